@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.13.4)
+
+find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+deal_ii_initialize_cached_variables()
+
+project(mbshell CXX)
+
+# Library: every module's sources. Programs and tests link against it.
+file(GLOB MBSHELL_SOURCES
+  ${CMAKE_SOURCE_DIR}/source/core/*.cc
+  ${CMAKE_SOURCE_DIR}/source/shell/*.cc
+  ${CMAKE_SOURCE_DIR}/source/statics/*.cc
+  ${CMAKE_SOURCE_DIR}/source/postprocess/*.cc)
+add_library(mbshell SHARED ${MBSHELL_SOURCES})
+target_include_directories(mbshell PUBLIC ${CMAKE_SOURCE_DIR}/include)
+deal_ii_setup_target(mbshell)
+
+foreach(_program mbshell-static)
+  add_executable(${_program} ${CMAKE_SOURCE_DIR}/source/programs/${_program}.cc)
+  target_link_libraries(${_program} mbshell)
+  deal_ii_setup_target(${_program})
+endforeach()
+
+enable_testing()
+set(MBSHELL_SOURCE_DIR ${CMAKE_SOURCE_DIR})
+set(MBSHELL_PLOT_SCRIPT ${CMAKE_SOURCE_DIR}/contrib/plot_bifurcation.py)
+add_subdirectory(tests)

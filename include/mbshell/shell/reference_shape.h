@@ -1,0 +1,67 @@
+#ifndef mbshell_shell_reference_shape_h
+#define mbshell_shell_reference_shape_h
+
+#include <deal.II/lac/vector.h>
+
+#include <mbshell/shell/bspline_curve.h>
+
+#include <string>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace mbshell
+{
+  namespace shell
+  {
+    /**
+     * Stress-free reference shape (model.md §6): a sphere of radius R_sph with
+     * a radial depression r0 = R_sph (1 - w(theta)) at the north pole or at
+     * both poles. The profile is interpolated at the knots of the shell's own
+     * basis (which regularises the slope discontinuity of the exponential
+     * profile at the pole), then all lengths are scaled by the equivalent
+     * radius R0 of the discrete shape, so that V0 = 4 pi / 3 exactly.
+     */
+    struct ReferenceShapeParameters
+    {
+      std::string location     = "none";        // none | north | both
+      std::string profile      = "exponential"; // exponential | gaussian
+      double      w0           = 0.1;
+      std::string width_from   = "target ratio"; // target ratio | theta0
+      double      theta0       = 0.1;
+      double      target_ratio = 0.999; // R0 / R_sph
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    struct ReferenceShape
+    {
+      dealii::Vector<double> q;        // dofs, lengths in units of R0
+      double                 R_sph;    // reference sphere radius / R0
+      double                 theta0;   // dimple width used
+      double                 ratio;    // R0 / R_sph achieved
+
+      /// Initial gas pressure from mass balance with the reference sphere,
+      /// P_G0 V0^gamma = (P_st + 2/(We R_sph)) V_sph^gamma.
+      double
+      initial_gas_pressure(const double P_st,
+                           const double inv_We,
+                           const double gamma) const;
+    };
+
+    ReferenceShape
+    make_reference_shape(const BSplineCurve &              curve,
+                         const ReferenceShapeParameters &p);
+
+    /// Convenience: the unit sphere.
+    ReferenceShape
+    make_sphere(const BSplineCurve &curve);
+  } // namespace shell
+} // namespace mbshell
+
+#endif

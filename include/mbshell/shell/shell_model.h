@@ -1,0 +1,182 @@
+#ifndef mbshell_shell_shell_model_h
+#define mbshell_shell_shell_model_h
+
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <mbshell/shell/bspline_curve.h>
+#include <mbshell/shell/constitutive_laws.h>
+
+#include <vector>
+
+namespace mbshell
+{
+  namespace shell
+  {
+    /// Reference (stress-free) geometry at one quadrature point.
+    struct ReferencePoint
+    {
+      double t;       // local element coordinate
+      double weight;  // quadrature weight times element length (d xi)
+      double x0;      // distance from the axis
+      double s0;      // arclength metric |dX0/dxi|
+      double k_s0;    // meridional curvature
+      double k_p0;    // azimuthal curvature
+    };
+
+    /// Kinematics at a point of the current curve relative to the reference.
+    template <typename Number>
+    struct Kinematics
+    {
+      Number lambda_s, lambda_p; // stretches
+      Number K_s, K_p;           // bending strains
+    };
+
+    /**
+     * The B-spline shell: kinematics, the internal virtual work of the
+     * membrane, bending and surface-tension laws (model.md §3-4) with its
+     * exact Jacobian, and the geometric functionals (volume, area, centroid)
+     * with their derivatives.
+     *
+     * The elastic part of the virtual work is the first variation of the
+     * stored energy (membrane + bending + A/We), so residual and Jacobian
+     * are the gradient and Hessian of the element energies, computed with
+     * Sacado through deal.II's Differentiation::AD::EnergyFunctional. The
+     * load (gas pressure, liquid traction) is not part of this class: the
+     * static solver adds a uniform pressure through the volume derivatives,
+     * the dynamic solver will add the liquid traction.
+     *
+     * All integrals include the factor 2 pi of the surface of revolution.
+     */
+    class ShellModel
+    {
+    public:
+      ShellModel(const BSplineCurve &          curve,
+                 const ShellMaterial &         material,
+                 const dealii::Vector<double> &reference,
+                 const unsigned int            n_quadrature_points = 5);
+
+      const BSplineCurve &
+      curve() const
+      {
+        return spline;
+      }
+      const ShellMaterial &
+      material() const
+      {
+        return mat;
+      }
+      const dealii::Vector<double> &
+      reference() const
+      {
+        return q_ref;
+      }
+      unsigned int
+      n_dofs() const
+      {
+        return spline.n_dofs();
+      }
+
+      /// Stored energy: membrane + bending + A/We.
+      double
+      internal_energy(const dealii::Vector<double> &q) const;
+
+      /**
+       * Internal virtual work residual R_i = dE/dq_i and, if J is not null,
+       * its exact Jacobian dR_i/dq_j (both overwritten).
+       */
+      void
+      internal_residual(const dealii::Vector<double> &q,
+                        dealii::Vector<double> &      R,
+                        dealii::FullMatrix<double> *  J) const;
+
+      /// Enclosed volume V = pi int x^2 (-z_xi) dxi.
+      double
+      volume(const dealii::Vector<double> &q) const;
+
+      /// dV/dq (overwritten) and, if d2V is not null, the Hessian.
+      void
+      volume_derivatives(const dealii::Vector<double> &q,
+                         dealii::Vector<double> &      dV,
+                         dealii::FullMatrix<double> *  d2V) const;
+
+      double
+      area(const dealii::Vector<double> &q) const;
+
+      /// z of the volume centroid.
+      double
+      centroid_z(const dealii::Vector<double> &q) const;
+
+      /// Stretches and bending strains at xi.
+      Kinematics<double>
+      kinematics(const dealii::Vector<double> &q, const double xi) const;
+
+      /**
+       * L^2 Gram matrix of the displacement basis on the reference surface,
+       * M_ij = int phi_i . phi_j dA0: the metric of the stability problem.
+       */
+      dealii::FullMatrix<double>
+      gram_matrix() const;
+
+      /**
+       * The linear functional l with l.q = area-weighted mean of z over the
+       * reference surface: the constraint that removes rigid translation.
+       */
+      dealii::Vector<double>
+      mean_z_functional() const;
+
+      double
+      reference_volume() const
+      {
+        return V_ref;
+      }
+      double
+      reference_area() const
+      {
+        return A_ref;
+      }
+
+      /// Reference geometry at the quadrature points of element e.
+      const std::vector<ReferencePoint> &
+      reference_points(const unsigned int e) const
+      {
+        return ref_points[e];
+      }
+
+    private:
+      template <typename Number>
+      Number
+      element_energy(const unsigned int             e,
+                     const std::array<Number, 8> &c) const;
+
+      template <typename Number>
+      Number
+      element_volume(const unsigned int e, const std::array<Number, 8> &c) const;
+
+      BSplineCurve                             spline;
+      ShellMaterial                            mat;
+      dealii::Vector<double>                   q_ref;
+      std::vector<std::vector<ReferencePoint>> ref_points;
+      double                                   V_ref;
+      double                                   A_ref;
+    };
+
+    /// Kinematics at a quadrature point, for any number type.
+    template <typename Number>
+    Kinematics<Number>
+    compute_kinematics(const CurvePoint<Number> &p, const ReferencePoint &r)
+    {
+      using std::sqrt;
+      Kinematics<Number> k;
+      const Number       s = sqrt(p.x_xi * p.x_xi + p.z_xi * p.z_xi);
+      k.lambda_s           = s / r.s0;
+      k.lambda_p           = p.x / r.x0;
+      // lambda_s k_s and lambda_p k_p written so that no 1/x appears.
+      k.K_s = (p.z_xi * p.x_xixi - p.x_xi * p.z_xixi) / (s * s * r.s0) - r.k_s0;
+      k.K_p = -p.z_xi / (s * r.x0) - r.k_p0;
+      return k;
+    }
+  } // namespace shell
+} // namespace mbshell
+
+#endif

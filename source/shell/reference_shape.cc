@@ -1,0 +1,144 @@
+#include <deal.II/base/numbers.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <mbshell/core/exceptions.h>
+#include <mbshell/shell/reference_shape.h>
+#include <mbshell/shell/shell_model.h>
+
+#include <cmath>
+
+namespace mbshell
+{
+  namespace shell
+  {
+    using namespace dealii;
+
+    void
+    ReferenceShapeParameters::declare_parameters(ParameterHandler &prm)
+    {
+      const ReferenceShapeParameters d;
+      prm.enter_subsection("Imperfection");
+      prm.declare_entry("Profile",
+                        d.profile,
+                        Patterns::Selection("exponential|gaussian"),
+                        "w = w0 exp(-theta/theta0) (exponential, the "
+                        "reference study's) or w0 exp(-(theta/theta0)^2).");
+      prm.declare_entry("Amplitude w0",
+                        std::to_string(d.w0),
+                        Patterns::Double(0., 0.5),
+                        "Depth of the dimple relative to R_sph.");
+      prm.declare_entry("Width from",
+                        d.width_from,
+                        Patterns::Selection("target ratio|theta0"),
+                        "Give theta0 directly, or solve theta0 so that the "
+                        "discrete shape has R0/R_sph = target ratio.");
+      prm.declare_entry("Width theta0",
+                        std::to_string(d.theta0),
+                        Patterns::Double(1e-3, 1.5),
+                        "Dimple width (rad), used if Width from = theta0.");
+      prm.declare_entry("Target R0/R_sph",
+                        std::to_string(d.target_ratio),
+                        Patterns::Double(0.5, 1.),
+                        "Equivalent radius over reference sphere radius.");
+      prm.leave_subsection();
+    }
+
+    void
+    ReferenceShapeParameters::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Imperfection");
+      profile      = prm.get("Profile");
+      w0           = prm.get_double("Amplitude w0");
+      width_from   = prm.get("Width from");
+      theta0       = prm.get_double("Width theta0");
+      target_ratio = prm.get_double("Target R0/R_sph");
+      prm.leave_subsection();
+    }
+
+    double
+    ReferenceShape::initial_gas_pressure(const double P_st,
+                                         const double inv_We,
+                                         const double gamma) const
+    {
+      // V_sph / V0 = R_sph^3 in units of R0.
+      return (P_st + 2. * inv_We / R_sph) * std::pow(R_sph, 3. * gamma);
+    }
+
+    namespace
+    {
+      /// Shape in units of R_sph before scaling; returns R0/R_sph.
+      double
+      build_unscaled(const BSplineCurve &             curve,
+                     const ReferenceShapeParameters &p,
+                     const double                     theta0,
+                     Vector<double> &                 q)
+      {
+        const double pi = numbers::PI;
+        auto         w  = [&](const double theta) {
+          if (p.location == "none" || p.w0 == 0.)
+            return 0.;
+          auto one = [&](const double th) {
+            return p.profile == "gaussian" ?
+                     p.w0 * std::exp(-(th / theta0) * (th / theta0)) :
+                     p.w0 * std::exp(-th / theta0);
+          };
+          return one(theta) + (p.location == "both" ? one(pi - theta) : 0.);
+        };
+        q = curve.interpolate(
+          [&](const double xi) {
+            return (1. - w(pi * xi)) * std::sin(pi * xi);
+          },
+          [&](const double xi) {
+            return (1. - w(pi * xi)) * std::cos(pi * xi);
+          });
+        const ShellModel shape(curve, ShellMaterial(), q);
+        return std::cbrt(shape.reference_volume() / (4. * pi / 3.));
+      }
+    } // namespace
+
+    ReferenceShape
+    make_reference_shape(const BSplineCurve &              curve,
+                         const ReferenceShapeParameters &p)
+    {
+      if (p.location != "none" && p.location != "north" && p.location != "both")
+        throw BadParameter("Imperfection location", p.location, "none|north|both");
+      ReferenceShape s;
+      s.theta0 = p.theta0;
+      if (p.location != "none" && p.width_from == "target ratio")
+        {
+          // R0/R_sph decreases monotonically with theta0: bisection.
+          Vector<double> q;
+          double         lo = 1e-3, hi = 1.5;
+          const double   r_lo = build_unscaled(curve, p, lo, q);
+          const double   r_hi = build_unscaled(curve, p, hi, q);
+          if (!(r_lo >= p.target_ratio && r_hi <= p.target_ratio))
+            throw BadParameter("Target R0/R_sph",
+                               std::to_string(p.target_ratio),
+                               "a value between " + std::to_string(r_hi) +
+                                 " and " + std::to_string(r_lo) +
+                                 " for w0 = " + std::to_string(p.w0) +
+                                 " at this resolution");
+          for (unsigned int it = 0; it < 100 && hi - lo > 1e-13; ++it)
+            {
+              const double mid = 0.5 * (lo + hi);
+              (build_unscaled(curve, p, mid, q) > p.target_ratio ? lo : hi) =
+                mid;
+            }
+          s.theta0 = 0.5 * (lo + hi);
+        }
+      const double ratio = build_unscaled(curve, p, s.theta0, s.q);
+      s.q /= ratio;
+      s.R_sph = 1. / ratio;
+      s.ratio = ratio;
+      return s;
+    }
+
+    ReferenceShape
+    make_sphere(const BSplineCurve &curve)
+    {
+      ReferenceShapeParameters p;
+      p.location = "none";
+      return make_reference_shape(curve, p);
+    }
+  } // namespace shell
+} // namespace mbshell

@@ -1,0 +1,286 @@
+#include <deal.II/base/numbers.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/differentiation/ad.h>
+
+#include <mbshell/shell/shell_model.h>
+
+#include <cmath>
+
+namespace mbshell
+{
+  namespace shell
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      using ADHelper = Differentiation::AD::EnergyFunctional<
+        Differentiation::AD::NumberTypes::sacado_dfad_dfad,
+        double>;
+      using ADNumber = typename ADHelper::ad_type;
+
+      /// Gradient and Hessian of an element functional by Sacado, scattered
+      /// into global storage with the signs of the pole reflection.
+      template <typename Functional>
+      void
+      assemble_functional(const BSplineCurve &   curve,
+                          const Vector<double> & q,
+                          const Functional &     f,
+                          Vector<double> &       gradient,
+                          FullMatrix<double> *   hessian)
+      {
+        gradient.reinit(curve.n_dofs());
+        if (hessian)
+          hessian->reinit(curve.n_dofs(), curve.n_dofs());
+        Vector<double>     g_local(8);
+        FullMatrix<double> H_local(8, 8);
+        for (unsigned int e = 0; e < curve.n_elements(); ++e)
+          {
+            const auto                map = curve.local_map(e);
+            const auto                c   = curve.gather(q, e);
+            ADHelper                  ad(8);
+            const std::vector<double> values(c.begin(), c.end());
+            ad.register_dof_values(values);
+            const std::vector<ADNumber> c_ad = ad.get_sensitive_dof_values();
+            std::array<ADNumber, 8>     ca;
+            std::copy(c_ad.begin(), c_ad.end(), ca.begin());
+            ad.register_energy_functional(f(e, ca));
+            ad.compute_residual(g_local);
+            if (hessian)
+              ad.compute_linearization(H_local);
+            for (unsigned int i = 0; i < 8; ++i)
+              {
+                if (map[i].sign == 0.)
+                  continue;
+                gradient[map[i].index] += map[i].sign * g_local[i];
+                if (hessian)
+                  for (unsigned int j = 0; j < 8; ++j)
+                    if (map[j].sign != 0.)
+                      (*hessian)(map[i].index, map[j].index) +=
+                        map[i].sign * map[j].sign * H_local(i, j);
+              }
+          }
+      }
+    } // namespace
+
+    ShellModel::ShellModel(const BSplineCurve &   curve,
+                           const ShellMaterial &  material,
+                           const Vector<double> & reference,
+                           const unsigned int     n_quadrature_points)
+      : spline(curve)
+      , mat(material)
+      , q_ref(reference)
+      , ref_points(curve.n_elements())
+    {
+      AssertThrow(reference.size() == curve.n_dofs(),
+                  ExcMessage("reference shape has the wrong number of dofs"));
+      const QGauss<1> gauss(n_quadrature_points);
+      const double    h = curve.element_length();
+      for (unsigned int e = 0; e < curve.n_elements(); ++e)
+        {
+          const auto c = curve.gather(reference, e);
+          for (unsigned int iq = 0; iq < gauss.size(); ++iq)
+            {
+              const double t = gauss.point(iq)[0];
+              const auto   p = BSplineCurve::evaluate_local(c, t, h);
+              const double s = std::hypot(p.x_xi, p.z_xi);
+              AssertThrow(p.x > 0. && s > 0.,
+                          ExcMessage("reference shape crosses the axis or "
+                                     "is degenerate at element " +
+                                     std::to_string(e)));
+              ReferencePoint r;
+              r.t      = t;
+              r.weight = gauss.weight(iq) * h;
+              r.x0     = p.x;
+              r.s0     = s;
+              r.k_s0   = (p.z_xi * p.x_xixi - p.x_xi * p.z_xixi) / (s * s * s);
+              r.k_p0   = -p.z_xi / (s * p.x);
+              ref_points[e].push_back(r);
+            }
+        }
+      V_ref = volume(reference);
+      A_ref = area(reference);
+    }
+
+    template <typename Number>
+    Number
+    ShellModel::element_energy(const unsigned int             e,
+                               const std::array<Number, 8> &c) const
+    {
+      Number energy = 0.;
+      for (const ReferencePoint &r : ref_points[e])
+        {
+          const auto p = BSplineCurve::evaluate_local(c, r.t, spline.element_length());
+          const Kinematics<Number> k = compute_kinematics(p, r);
+          const Number W = membrane_energy(mat, k.lambda_s, k.lambda_p) +
+                           bending_energy(mat, k.K_s, k.K_p) +
+                           mat.inv_We * k.lambda_s * k.lambda_p;
+          energy = energy + W * (2. * numbers::PI * r.x0 * r.s0 * r.weight);
+        }
+      return energy;
+    }
+
+    template <typename Number>
+    Number
+    ShellModel::element_volume(const unsigned int             e,
+                               const std::array<Number, 8> &c) const
+    {
+      Number V = 0.;
+      for (const ReferencePoint &r : ref_points[e])
+        {
+          const auto p = BSplineCurve::evaluate_local(c, r.t, spline.element_length());
+          V = V - numbers::PI * p.x * p.x * p.z_xi * r.weight;
+        }
+      return V;
+    }
+
+    double
+    ShellModel::internal_energy(const Vector<double> &q) const
+    {
+      double E = 0.;
+      for (unsigned int e = 0; e < spline.n_elements(); ++e)
+        E += element_energy<double>(e, spline.gather(q, e));
+      return E;
+    }
+
+    void
+    ShellModel::internal_residual(const Vector<double> &q,
+                                  Vector<double> &      R,
+                                  FullMatrix<double> *  J) const
+    {
+      assemble_functional(
+        spline,
+        q,
+        [this](const unsigned int e, const std::array<ADNumber, 8> &c) {
+          return element_energy<ADNumber>(e, c);
+        },
+        R,
+        J);
+    }
+
+    double
+    ShellModel::volume(const Vector<double> &q) const
+    {
+      double V = 0.;
+      for (unsigned int e = 0; e < spline.n_elements(); ++e)
+        V += element_volume<double>(e, spline.gather(q, e));
+      return V;
+    }
+
+    void
+    ShellModel::volume_derivatives(const Vector<double> &q,
+                                   Vector<double> &      dV,
+                                   FullMatrix<double> *  d2V) const
+    {
+      assemble_functional(
+        spline,
+        q,
+        [this](const unsigned int e, const std::array<ADNumber, 8> &c) {
+          return element_volume<ADNumber>(e, c);
+        },
+        dV,
+        d2V);
+    }
+
+    double
+    ShellModel::area(const Vector<double> &q) const
+    {
+      double A = 0.;
+      for (unsigned int e = 0; e < spline.n_elements(); ++e)
+        {
+          const auto c = spline.gather(q, e);
+          for (const ReferencePoint &r : ref_points[e])
+            {
+              const auto p = BSplineCurve::evaluate_local(c, r.t, spline.element_length());
+              A += 2. * numbers::PI * p.x * std::hypot(p.x_xi, p.z_xi) * r.weight;
+            }
+        }
+      return A;
+    }
+
+    double
+    ShellModel::centroid_z(const Vector<double> &q) const
+    {
+      double V = 0., Vz = 0.;
+      for (unsigned int e = 0; e < spline.n_elements(); ++e)
+        {
+          const auto c = spline.gather(q, e);
+          for (const ReferencePoint &r : ref_points[e])
+            {
+              const auto p = BSplineCurve::evaluate_local(c, r.t, spline.element_length());
+              const double dV = -numbers::PI * p.x * p.x * p.z_xi * r.weight;
+              V += dV;
+              Vz += p.z * dV;
+            }
+        }
+      return Vz / V;
+    }
+
+    Kinematics<double>
+    ShellModel::kinematics(const Vector<double> &q, const double xi) const
+    {
+      unsigned int e;
+      double       t;
+      spline.locate(xi, e, t);
+      const auto p  = BSplineCurve::evaluate_local(spline.gather(q, e), t, spline.element_length());
+      const auto p0 = BSplineCurve::evaluate_local(spline.gather(q_ref, e), t, spline.element_length());
+      ReferencePoint r;
+      r.t      = t;
+      r.weight = 0.;
+      r.x0     = p0.x;
+      r.s0     = std::hypot(p0.x_xi, p0.z_xi);
+      r.k_s0 = (p0.z_xi * p0.x_xixi - p0.x_xi * p0.z_xixi) / std::pow(r.s0, 3);
+      r.k_p0 = -p0.z_xi / (r.s0 * p0.x);
+      return compute_kinematics(p, r);
+    }
+
+    FullMatrix<double>
+    ShellModel::gram_matrix() const
+    {
+      FullMatrix<double> M(n_dofs(), n_dofs());
+      const double       h = spline.element_length();
+      for (unsigned int e = 0; e < spline.n_elements(); ++e)
+        {
+          const auto map = spline.local_map(e);
+          for (const ReferencePoint &r : ref_points[e])
+            {
+              double N[4], dN[4], d2N[4];
+              BSplineCurve::basis(r.t, h, N, dN, d2N);
+              const double dA0 = 2. * numbers::PI * r.x0 * r.s0 * r.weight;
+              for (unsigned int comp = 0; comp < 2; ++comp)
+                for (unsigned int a = 0; a < 4; ++a)
+                  for (unsigned int b = 0; b < 4; ++b)
+                    {
+                      const auto &ma = map[4 * comp + a];
+                      const auto &mb = map[4 * comp + b];
+                      if (ma.sign != 0. && mb.sign != 0.)
+                        M(ma.index, mb.index) +=
+                          ma.sign * mb.sign * N[a] * N[b] * dA0;
+                    }
+            }
+        }
+      return M;
+    }
+
+    Vector<double>
+    ShellModel::mean_z_functional() const
+    {
+      Vector<double> l(n_dofs());
+      const double   h = spline.element_length();
+      for (unsigned int e = 0; e < spline.n_elements(); ++e)
+        {
+          const auto map = spline.local_map(e);
+          for (const ReferencePoint &r : ref_points[e])
+            {
+              double N[4], dN[4], d2N[4];
+              BSplineCurve::basis(r.t, h, N, dN, d2N);
+              const double dA0 = 2. * numbers::PI * r.x0 * r.s0 * r.weight;
+              for (unsigned int a = 0; a < 4; ++a)
+                l[map[4 + a].index] += map[4 + a].sign * N[a] * dA0;
+            }
+        }
+      l /= A_ref;
+      return l;
+    }
+  } // namespace shell
+} // namespace mbshell

@@ -1,0 +1,189 @@
+#include <deal.II/lac/lapack_full_matrix.h>
+
+#include <mbshell/statics/static_problem.h>
+
+#include <cmath>
+
+namespace mbshell
+{
+  namespace statics
+  {
+    using namespace dealii;
+
+    StaticProblem::StaticProblem(const shell::ShellModel &model,
+                                 const double             P_st,
+                                 const double             P_G0,
+                                 const double             gamma)
+      : shell_model(model)
+      , P_st(P_st)
+      , P_G0(P_G0)
+      , gamma(gamma)
+      , ell(model.mean_z_functional())
+      , ell_value(ell * model.reference())
+      , gram_matrix(model.gram_matrix())
+    {
+      const unsigned int n = n_dofs();
+      // Householder reflector H = I - 2 w w^T mapping u = l/|l| to +-e_k.
+      Vector<double> u(ell);
+      u /= u.l2_norm();
+      unsigned int k = 0;
+      for (unsigned int i = 0; i < n; ++i)
+        if (std::abs(u[i]) > std::abs(u[k]))
+          k = i;
+      Vector<double> w(u);
+      w[k] += (u[k] >= 0 ? 1. : -1.);
+      w /= w.l2_norm();
+      FullMatrix<double> Z(n, n - 1);
+      for (unsigned int i = 0; i < n; ++i)
+        for (unsigned int j = 0, col = 0; j < n; ++j)
+          if (j != k)
+            Z(i, col++) = (i == j ? 1. : 0.) - 2. * w[i] * w[j];
+      // B = Z^T M Z = L L^T, W = Z L^{-T}.
+      FullMatrix<double> MZ(n, n - 1), B(n - 1, n - 1);
+      gram_matrix.mmult(MZ, Z);
+      Z.Tmmult(B, MZ);
+      // Cholesky of B (small, dense), then W = Z L^{-T} by forward
+      // substitution on each row of Z.
+      W.reinit(n, n - 1);
+      FullMatrix<double> Lf(n - 1, n - 1);
+      for (unsigned int i = 0; i < n - 1; ++i)
+        for (unsigned int j = 0; j <= i; ++j)
+          Lf(i, j) = B(i, j);
+      for (unsigned int j = 0; j < n - 1; ++j)
+        {
+          double d = Lf(j, j);
+          for (unsigned int p = 0; p < j; ++p)
+            d -= Lf(j, p) * Lf(j, p);
+          Lf(j, j) = std::sqrt(d);
+          for (unsigned int i = j + 1; i < n - 1; ++i)
+            {
+              double s = Lf(i, j);
+              for (unsigned int p = 0; p < j; ++p)
+                s -= Lf(i, p) * Lf(j, p);
+              Lf(i, j) = s / Lf(j, j);
+            }
+        }
+      for (unsigned int r = 0; r < n; ++r)
+        for (unsigned int i = 0; i < n - 1; ++i)
+          {
+            double s = Z(r, i);
+            for (unsigned int p = 0; p < i; ++p)
+              s -= Lf(i, p) * W(r, p);
+            W(r, i) = s / Lf(i, i);
+          }
+    }
+
+    double
+    StaticProblem::gas_pressure(const double V) const
+    {
+      return P_G0 * std::pow(V0() / V, gamma);
+    }
+
+    void
+    StaticProblem::residual(const Vector<double> &q,
+                            const double          eps,
+                            Vector<double> &      R,
+                            FullMatrix<double> *  J,
+                            Vector<double> *      R_eps) const
+    {
+      shell_model.internal_residual(q, R, J);
+      Vector<double>     dV;
+      FullMatrix<double> d2V;
+      shell_model.volume_derivatives(q, dV, J ? &d2V : nullptr);
+      const double V    = shell_model.volume(q);
+      const double P_G  = gas_pressure(V);
+      const double load = far_field_pressure(eps) - P_G;
+      R.add(load, dV);
+      if (J)
+        {
+          J->add(load, d2V);
+          const double c = gamma * P_G / V;
+          for (unsigned int i = 0; i < dV.size(); ++i)
+            for (unsigned int j = 0; j < dV.size(); ++j)
+              (*J)(i, j) += c * dV[i] * dV[j];
+        }
+      if (R_eps)
+        {
+          *R_eps = dV;
+          *R_eps *= P_st;
+        }
+    }
+
+    int
+    StaticProblem::solve(Vector<double> &      q,
+                         const double          eps,
+                         const NewtonSettings &settings) const
+    {
+      const unsigned int n = n_dofs();
+      Vector<double>     y(n + 1), R, rhs(n + 1);
+      for (unsigned int i = 0; i < n; ++i)
+        y[i] = q[i];
+      FullMatrix<double> J;
+      Vector<double>     qi(q);
+      for (unsigned int it = 0; it <= settings.max_iterations; ++it)
+        {
+          for (unsigned int i = 0; i < n; ++i)
+            qi[i] = y[i];
+          residual(qi, eps, R, &J, nullptr);
+          for (unsigned int i = 0; i < n; ++i)
+            rhs[i] = -(R[i] + y[n] * ell[i]);
+          rhs[n]             = -(ell * qi - ell_value);
+          const double res   = rhs.linfty_norm();
+          if (!std::isfinite(res))
+            return -1;
+          LAPACKFullMatrix<double> A(n + 1, n + 1);
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              for (unsigned int j = 0; j < n; ++j)
+                A(i, j) = J(i, j);
+              A(i, n) = A(n, i) = ell[i];
+            }
+          A.compute_lu_factorization();
+          A.solve(rhs);
+          y += rhs;
+          if (rhs.linfty_norm() < settings.tolerance &&
+              res < 1e3 * settings.tolerance)
+            {
+              for (unsigned int i = 0; i < n; ++i)
+                q[i] = y[i];
+              return it + 1;
+            }
+        }
+      return -1;
+    }
+
+    Stability
+    StaticProblem::stability(const FullMatrix<double> &J,
+                             const bool                want_vectors) const
+    {
+      const unsigned int n = n_dofs();
+      FullMatrix<double> JW(n, n - 1), C(n - 1, n - 1);
+      J.mmult(JW, W);
+      W.Tmmult(C, JW);
+      // symmetrise against round-off
+      for (unsigned int i = 0; i < n - 1; ++i)
+        for (unsigned int j = 0; j < i; ++j)
+          C(i, j) = C(j, i) = 0.5 * (C(i, j) + C(j, i));
+      LAPACKFullMatrix<double> A(n - 1, n - 1);
+      A = C;
+      Vector<double>     lambda;
+      FullMatrix<double> vectors;
+      A.compute_eigenvalues_symmetric(-1e300, 1e300, 0., lambda, vectors);
+      Stability s;
+      s.eigenvalues.assign(lambda.begin(), lambda.end());
+      for (const double l : s.eigenvalues)
+        if (l < 0.)
+          ++s.n_negative;
+      if (want_vectors)
+        for (unsigned int k = 0; k < lambda.size(); ++k)
+          {
+            Vector<double> v(n);
+            for (unsigned int r = 0; r < n; ++r)
+              for (unsigned int i = 0; i < n - 1; ++i)
+                v[r] += W(r, i) * vectors(i, k);
+            s.eigenvectors.push_back(v);
+          }
+      return s;
+    }
+  } // namespace statics
+} // namespace mbshell
