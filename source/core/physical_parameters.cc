@@ -16,55 +16,55 @@ namespace mbshell
     const auto positive = Patterns::Double(1e-300);
     prm.enter_subsection("Case");
     prm.declare_entry("Equivalent radius R0 (um)",
-                      std::to_string(d.R0_um),
+                      Patterns::Tools::to_string(d.R0_um),
                       positive,
                       "Radius of the sphere with the bubble's initial volume.");
     prm.declare_entry("Area dilatation modulus chi (N/m)",
-                      std::to_string(d.chi),
+                      Patterns::Tools::to_string(d.chi),
                       positive,
                       "Shell area dilatation modulus.");
     prm.declare_entry("Bending modulus kb (N m)",
-                      std::to_string(d.k_b),
+                      Patterns::Tools::to_string(d.k_b),
                       Patterns::Double(0.),
                       "Shell bending modulus.");
     prm.declare_entry("Shell dilatational viscosity mu_s (kg/s)",
-                      std::to_string(d.mu_s),
+                      Patterns::Tools::to_string(d.mu_s),
                       Patterns::Double(0.),
                       "Used by the viscous membrane law (dynamics only).");
     prm.declare_entry("Shell shear viscosity mu_sh (kg/s)",
-                      std::to_string(d.mu_sh),
+                      Patterns::Tools::to_string(d.mu_sh),
                       Patterns::Double(0.),
                       "Used by the viscous membrane law (dynamics only).");
     prm.declare_entry("Mooney-Rivlin softness b",
-                      std::to_string(d.softness_b),
+                      Patterns::Tools::to_string(d.softness_b),
                       Patterns::Double(0., 1.),
                       "b = 0 is neo-Hookean.");
     prm.declare_entry("Bending Poisson ratio nu",
-                      std::to_string(d.poisson_nu),
+                      Patterns::Tools::to_string(d.poisson_nu),
                       Patterns::Double(-1., 1.),
                       "Poisson ratio of the bending law.");
     prm.declare_entry("Surface tension sigma (N/m)",
-                      std::to_string(d.sigma),
+                      Patterns::Tools::to_string(d.sigma),
                       Patterns::Double(0.),
                       "Gas-liquid surface tension.");
     prm.declare_entry("Liquid density (kg/m3)",
-                      std::to_string(d.rho),
+                      Patterns::Tools::to_string(d.rho),
                       positive,
                       "Liquid density rho.");
     prm.declare_entry("Liquid viscosity (Pa s)",
-                      std::to_string(d.mu),
+                      Patterns::Tools::to_string(d.mu),
                       positive,
                       "Liquid dynamic viscosity mu.");
     prm.declare_entry("Ambient pressure (Pa)",
-                      std::to_string(d.p_st),
+                      Patterns::Tools::to_string(d.p_st),
                       positive,
                       "Static ambient pressure p_st.");
     prm.declare_entry("Polytropic exponent gamma",
-                      std::to_string(d.gamma),
+                      Patterns::Tools::to_string(d.gamma),
                       Patterns::Double(1., 5. / 3.),
                       "Gas law P V^gamma = const.");
     prm.declare_entry("Reference frequency (MHz)",
-                      std::to_string(d.frequency_MHz),
+                      Patterns::Tools::to_string(d.frequency_MHz),
                       positive,
                       "Time scale 1/omega, omega = 2 pi f. Statics: any value; "
                       "results are reported dimensionally.");

@@ -1,1 +1,333 @@
-int main() { return 1; }
+// mbshell-static: bifurcation diagrams of a coated microbubble under a
+// uniform overpressure P_inf = P_st (1 + eps) (model.md §10.1). One
+// parameter file describes one case and the branches to follow.
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
+
+#include <mbshell/core/exceptions.h>
+#include <mbshell/core/physical_parameters.h>
+#include <mbshell/postprocess/shape_output.h>
+#include <mbshell/shell/reference_shape.h>
+#include <mbshell/shell/shape_modes.h>
+#include <mbshell/statics/continuation.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+using namespace dealii;
+using namespace mbshell;
+
+namespace
+{
+  struct StudyParameters
+  {
+    unsigned int             n_elements   = 32;
+    unsigned int             n_quadrature = 5;
+    bool                     spherical    = true;
+    unsigned int             n_post       = 2;
+    std::vector<std::string> imperfect    = {"north", "both"};
+    statics::BranchLimits    limits;
+    std::vector<double>      shape_eps;
+    std::string              output_directory = "output-static";
+    bool                     test_mode        = false;
+  };
+
+  void
+  declare(ParameterHandler &prm)
+  {
+    PhysicalParameters::declare_parameters(prm);
+    shell::ReferenceShapeParameters::declare_parameters(prm);
+    statics::ContinuationSettings::declare_parameters(prm);
+    prm.enter_subsection("Shell");
+    prm.declare_entry("Number of elements",
+                      "32",
+                      Patterns::Integer(4, 1024),
+                      "Cubic B-spline elements from pole to pole.");
+    prm.declare_entry("Quadrature points per element",
+                      "5",
+                      Patterns::Integer(3, 12),
+                      "Gauss points per element.");
+    prm.leave_subsection();
+    prm.enter_subsection("Study");
+    prm.declare_entry("Spherical branch",
+                      "true",
+                      Patterns::Bool(),
+                      "Follow the perfect sphere's spherical branch.");
+    prm.declare_entry("Number of post-buckling branches",
+                      "2",
+                      Patterns::Integer(0, 10),
+                      "Branches switched onto at the first bifurcation points "
+                      "of the spherical branch (named P<mode>).");
+    prm.declare_entry("Imperfect branches",
+                      "north, both",
+                      Patterns::List(Patterns::Selection("north|both"), 0, 2),
+                      "Dimple at the north pole and/or at both poles.");
+    prm.declare_entry("Maximum eps",
+                      "2",
+                      Patterns::Double(0.),
+                      "A branch stops beyond this overpressure.");
+    prm.declare_entry("Minimum eps",
+                      "-0.5",
+                      Patterns::Double(-1.),
+                      "A branch stops below this overpressure.");
+    prm.declare_entry("Minimum V/V0",
+                      "0.5",
+                      Patterns::Double(0.05, 1.),
+                      "A branch stops below this volume ratio.");
+    prm.declare_entry("Shape eps values",
+                      "0.5, 1, 1.5",
+                      Patterns::List(Patterns::Double(-1.), 0, 100),
+                      "Shapes are written wherever a branch crosses these eps.");
+    prm.leave_subsection();
+    prm.enter_subsection("Output");
+    prm.declare_entry("Directory",
+                      "output-static",
+                      Patterns::FileName(Patterns::FileName::output),
+                      "Everything is written here.");
+    prm.declare_entry("Test mode",
+                      "false",
+                      Patterns::Bool(),
+                      "Suppress wall times (deterministic output for tests).");
+    prm.leave_subsection();
+  }
+
+  StudyParameters
+  parse(ParameterHandler &prm)
+  {
+    StudyParameters p;
+    prm.enter_subsection("Shell");
+    p.n_elements   = prm.get_integer("Number of elements");
+    p.n_quadrature = prm.get_integer("Quadrature points per element");
+    prm.leave_subsection();
+    prm.enter_subsection("Study");
+    p.spherical = prm.get_bool("Spherical branch");
+    p.n_post    = prm.get_integer("Number of post-buckling branches");
+    p.imperfect = Utilities::split_string_list(prm.get("Imperfect branches"));
+    p.limits.eps_max     = prm.get_double("Maximum eps");
+    p.limits.eps_min     = prm.get_double("Minimum eps");
+    p.limits.V_ratio_min = prm.get_double("Minimum V/V0");
+    p.shape_eps = Utilities::string_to_double(
+      Utilities::split_string_list(prm.get("Shape eps values")));
+    prm.leave_subsection();
+    prm.enter_subsection("Output");
+    p.output_directory = prm.get("Directory");
+    p.test_mode        = prm.get_bool("Test mode");
+    prm.leave_subsection();
+    if (p.n_post > 0 && !p.spherical)
+      throw BadParameter("Study/Number of post-buckling branches",
+                         std::to_string(p.n_post),
+                         "0 unless 'Spherical branch' is true (post-buckling "
+                         "branches start on the spherical branch)");
+    if (!(p.limits.eps_min < p.limits.eps_max))
+      throw BadParameter("Study/Minimum eps",
+                         std::to_string(p.limits.eps_min),
+                         "a value below Maximum eps");
+    if (p.output_directory.empty())
+      throw BadParameter("Output/Directory", "", "a non-empty path");
+    return p;
+  }
+
+  /// One case: its reference shape, shell, static problem, continuation.
+  struct Scene
+  {
+    shell::ReferenceShape                    shape;
+    std::unique_ptr<shell::ShellModel>       model;
+    std::unique_ptr<statics::StaticProblem>  problem;
+    std::unique_ptr<statics::Continuation>   continuation;
+  };
+
+  Scene
+  make_scene(const shell::BSplineCurve &             curve,
+             const shell::ShellMaterial &            material,
+             const Scales &                          scales,
+             const shell::ReferenceShapeParameters &shape_prm,
+             const statics::ContinuationSettings &   settings,
+             const unsigned int                      n_q)
+  {
+    Scene s;
+    s.shape = shell::make_reference_shape(curve, shape_prm);
+    s.model = std::make_unique<shell::ShellModel>(curve, material, s.shape.q, n_q);
+    s.problem = std::make_unique<statics::StaticProblem>(
+      *s.model,
+      scales.P_st,
+      s.shape.initial_gas_pressure(scales.P_st, material.inv_We, scales.gamma),
+      scales.gamma);
+    s.continuation =
+      std::make_unique<statics::Continuation>(*s.problem, settings);
+    return s;
+  }
+
+  void
+  write_branch(const Scene &            scene,
+               const statics::Branch &  branch,
+               const std::string &      name,
+               const Scales &           scales,
+               const StudyParameters &  p)
+  {
+    const auto &  cont  = *scene.continuation;
+    const auto &  model = *scene.model;
+    std::ofstream csv(p.output_directory + "/branch-" + name + ".csv");
+    csv << "arclength,eps,V_over_V0,stable,n_negative,min_eigenvalue,P_G_Pa,"
+           "P_inf_Pa,z_north_um,z_south_um,R_eq_um,A_over_A0,a2,a3,a4,a5,a6,"
+           "newton_its\n"
+        << std::setprecision(10);
+    const double um = scales.length * 1e6;
+    for (const auto &pt : branch.points)
+      {
+        const double V  = model.volume(pt.q);
+        const double zc = model.centroid_z(pt.q);
+        const auto   a  = shell::shape_modes(model, pt.q, 6);
+        csv << pt.arclength << ',' << pt.eps << ',' << cont.V_ratio(pt) << ','
+            << (pt.n_negative == 0 ? 1 : 0) << ',' << pt.n_negative << ','
+            << (pt.eigenvalues.empty() ? 0. : pt.eigenvalues[0]) << ','
+            << scene.problem->gas_pressure(V) * scales.pressure << ','
+            << scene.problem->far_field_pressure(pt.eps) * scales.pressure << ','
+            << (model.curve().evaluate(pt.q, 0.).z - zc) * um << ','
+            << (model.curve().evaluate(pt.q, 1.).z - zc) * um << ','
+            << std::cbrt(3. * V / (4. * M_PI)) * um << ','
+            << model.area(pt.q) / model.reference_area();
+        for (unsigned int n = 2; n <= 6; ++n)
+          csv << ',' << a[n];
+        csv << ',' << pt.newton_iterations << '\n';
+      }
+
+    // Shapes wherever the branch crosses a listed eps.
+    std::vector<std::pair<double, std::string>> records;
+    for (unsigned int i = 0; i + 1 < branch.points.size(); ++i)
+      for (const double target : p.shape_eps)
+        {
+          const auto &a = branch.points[i], &b = branch.points[i + 1];
+          if ((a.eps - target) * (b.eps - target) > 0. || b.eps == target)
+            continue;
+          const statics::BranchPoint x =
+            cont.point_at_eps(a, target, cont.step_between(a, b));
+          const std::string base =
+            "shape-" + name + "-" + std::to_string(records.size());
+          postprocess::write_shape(model, x.q, um, p.output_directory + "/" + base);
+          records.emplace_back(x.arclength, base + ".vtu");
+        }
+    postprocess::write_pvd(p.output_directory + "/shapes-" + name + ".pvd",
+                           records);
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  try
+    {
+      ParameterHandler prm;
+      declare(prm);
+      const std::string usage =
+        "usage: mbshell-static [--validate] FILE.prm | --print-parameters";
+      if (argc == 2 && std::string(argv[1]) == "--print-parameters")
+        {
+          prm.print_parameters(std::cout, ParameterHandler::PRM);
+          return 0;
+        }
+      const bool validate = (argc == 3 && std::string(argv[1]) == "--validate");
+      if (!(argc == 2 || validate))
+        {
+          std::cerr << usage << std::endl;
+          return 2;
+        }
+      const std::string file = argv[argc - 1];
+      prm.parse_input(file);
+      PhysicalParameters physical;
+      physical.parse_parameters(prm);
+      shell::ReferenceShapeParameters shape_prm;
+      shape_prm.parse_parameters(prm);
+      statics::ContinuationSettings settings;
+      settings.parse_parameters(prm);
+      const StudyParameters p = parse(prm);
+      if (validate)
+        {
+          std::cout << file << ": valid" << std::endl;
+          return 0;
+        }
+
+      // Nothing is written before the whole file has been checked.
+      std::filesystem::create_directories(p.output_directory);
+      {
+        std::ofstream used(p.output_directory + "/parameters.prm");
+        prm.print_parameters(used, ParameterHandler::PRM);
+      }
+      const Scales               scales(physical);
+      const shell::ShellMaterial material = shell::material_from_scales(scales);
+      const shell::BSplineCurve  curve(p.n_elements);
+      Timer                      timer;
+      std::ofstream critical(p.output_directory + "/critical-points.csv");
+      critical << "branch,type,eps,V_over_V0,mode\n" << std::setprecision(10);
+      bool failed = false;
+
+      auto report = [&](const std::string &name, const Scene &scene,
+                        const statics::Branch &b) {
+        write_branch(scene, b, name, scales, p);
+        for (const auto &c : b.critical)
+          critical << name << ',' << c.type << ',' << c.point.eps << ','
+                   << scene.continuation->V_ratio(c.point) << ',' << c.mode
+                   << std::endl;
+        std::cout << "branch " << std::setw(12) << std::left << name
+                  << std::right << " points " << std::setw(5)
+                  << b.points.size() << ", critical points "
+                  << b.critical.size() << ", ended: " << b.termination;
+        if (!p.test_mode)
+          std::cout << " [" << std::fixed << std::setprecision(1)
+                    << timer.wall_time() << " s]" << std::defaultfloat;
+        std::cout << std::endl;
+        failed = failed || b.failed;
+      };
+
+      if (p.spherical)
+        {
+          shell::ReferenceShapeParameters sphere_prm = shape_prm;
+          sphere_prm.location = "none";
+          const Scene scene =
+            make_scene(curve, material, scales, sphere_prm, settings, p.n_quadrature);
+          const auto &cont = *scene.continuation;
+          const statics::Branch b =
+            cont.follow(cont.start(scene.shape.q, 0.), p.limits);
+          report("spherical", scene, b);
+          unsigned int n_done = 0;
+          for (const auto &c : b.critical)
+            if (c.type == "bifurcation" && n_done < p.n_post)
+              {
+                ++n_done;
+                const statics::Branch post =
+                  cont.follow(cont.switch_branch(c), p.limits);
+                report("P" + std::to_string(c.mode), scene, post);
+              }
+        }
+      for (const std::string &where : p.imperfect)
+        {
+          shell::ReferenceShapeParameters dimple_prm = shape_prm;
+          dimple_prm.location = where;
+          const Scene scene =
+            make_scene(curve, material, scales, dimple_prm, settings, p.n_quadrature);
+          std::cout << std::setprecision(6) << "dimple-" << where
+                    << ": theta0 = " << scene.shape.theta0
+                    << ", R0/R_sph = " << scene.shape.ratio << std::endl;
+          const auto &cont = *scene.continuation;
+          report("dimple-" + where,
+                 scene,
+                 cont.follow(cont.start(scene.shape.q, 0.), p.limits));
+        }
+      if (failed)
+        {
+          std::cerr << "A branch ended with a solver failure (see above); the "
+                       "output written so far is kept."
+                    << std::endl;
+          return 3;
+        }
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "mbshell-static: error: " << e.what() << std::endl;
+      return 1;
+    }
+  return 0;
+}

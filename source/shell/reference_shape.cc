@@ -24,7 +24,7 @@ namespace mbshell
                         "w = w0 exp(-theta/theta0) (exponential, the "
                         "reference study's) or w0 exp(-(theta/theta0)^2).");
       prm.declare_entry("Amplitude w0",
-                        std::to_string(d.w0),
+                        Patterns::Tools::to_string(d.w0),
                         Patterns::Double(0., 0.5),
                         "Depth of the dimple relative to R_sph.");
       prm.declare_entry("Width from",
@@ -33,11 +33,11 @@ namespace mbshell
                         "Give theta0 directly, or solve theta0 so that the "
                         "discrete shape has R0/R_sph = target ratio.");
       prm.declare_entry("Width theta0",
-                        std::to_string(d.theta0),
+                        Patterns::Tools::to_string(d.theta0),
                         Patterns::Double(1e-3, 1.5),
                         "Dimple width (rad), used if Width from = theta0.");
       prm.declare_entry("Target R0/R_sph",
-                        std::to_string(d.target_ratio),
+                        Patterns::Tools::to_string(d.target_ratio),
                         Patterns::Double(0.5, 1.),
                         "Equivalent radius over reference sphere radius.");
       prm.leave_subsection();

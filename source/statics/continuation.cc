@@ -1,0 +1,477 @@
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/lac/lapack_full_matrix.h>
+
+#include <mbshell/core/exceptions.h>
+#include <mbshell/shell/shape_modes.h>
+#include <mbshell/statics/continuation.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace mbshell
+{
+  namespace statics
+  {
+    using namespace dealii;
+
+    void
+    ContinuationSettings::declare_parameters(ParameterHandler &prm)
+    {
+      const ContinuationSettings d;
+      prm.enter_subsection("Continuation");
+      prm.declare_entry("Method",
+                        d.method,
+                        Patterns::Selection("pseudo-arclength|natural"),
+                        "Natural continuation in eps cannot pass limit points.");
+      prm.declare_entry("Initial step",
+                        Patterns::Tools::to_string(d.initial_step),
+                        Patterns::Double(1e-8, 1.),
+                        "First step (arclength, or eps for natural).");
+      prm.declare_entry("Minimum step",
+                        Patterns::Tools::to_string(d.min_step),
+                        Patterns::Double(1e-12, 1.),
+                        "A branch stops with a diagnosis below this step.");
+      prm.declare_entry("Maximum step",
+                        Patterns::Tools::to_string(d.max_step),
+                        Patterns::Double(1e-8, 1.),
+                        "Largest step.");
+      prm.declare_entry("Target Newton iterations",
+                        Patterns::Tools::to_string(d.target_iterations),
+                        Patterns::Integer(1, 20),
+                        "The step grows or shrinks to meet this count.");
+      prm.declare_entry("Maximum points per branch",
+                        Patterns::Tools::to_string(d.max_points),
+                        Patterns::Integer(2, 100000),
+                        "Safety bound.");
+      prm.declare_entry("Location tolerance",
+                        Patterns::Tools::to_string(d.location_tolerance),
+                        Patterns::Double(1e-12, 1e-3),
+                        "Critical points are located to this accuracy in eps.");
+      prm.declare_entry("Branch switching step",
+                        Patterns::Tools::to_string(d.switch_step),
+                        Patterns::Double(1e-6, 0.5),
+                        "Size of the first step off a bifurcation point.");
+      prm.declare_entry("Newton tolerance",
+                        Patterns::Tools::to_string(d.newton.tolerance),
+                        Patterns::Double(1e-15, 1e-4),
+                        "Max-norm of the Newton update.");
+      prm.declare_entry("Maximum Newton iterations",
+                        Patterns::Tools::to_string(d.newton.max_iterations),
+                        Patterns::Integer(1, 100),
+                        "Per corrector.");
+      prm.leave_subsection();
+    }
+
+    void
+    ContinuationSettings::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Continuation");
+      method             = prm.get("Method");
+      initial_step       = prm.get_double("Initial step");
+      min_step           = prm.get_double("Minimum step");
+      max_step           = prm.get_double("Maximum step");
+      target_iterations  = prm.get_integer("Target Newton iterations");
+      max_points         = prm.get_integer("Maximum points per branch");
+      location_tolerance = prm.get_double("Location tolerance");
+      switch_step        = prm.get_double("Branch switching step");
+      newton.tolerance   = prm.get_double("Newton tolerance");
+      newton.max_iterations = prm.get_integer("Maximum Newton iterations");
+      prm.leave_subsection();
+      if (!(min_step <= initial_step && initial_step <= max_step))
+        throw BadParameter("Continuation/Initial step",
+                           std::to_string(initial_step),
+                           "a value between Minimum step (" +
+                             std::to_string(min_step) + ") and Maximum step (" +
+                             std::to_string(max_step) + ")");
+    }
+
+    Continuation::Continuation(const StaticProblem &       problem,
+                               const ContinuationSettings &s)
+      : problem(problem)
+      , settings(s)
+      , metric(problem.gram())
+    {
+      metric /= problem.model().reference_area();
+    }
+
+    double
+    Continuation::metric_dot(const Vector<double> &a_q,
+                             const double          a_eps,
+                             const Vector<double> &b_q,
+                             const double          b_eps) const
+    {
+      return metric.matrix_scalar_product(a_q, b_q) + a_eps * b_eps;
+    }
+
+    double
+    Continuation::V_ratio(const BranchPoint &p) const
+    {
+      return problem.model().volume(p.q) / problem.V0();
+    }
+
+    unsigned int
+    Continuation::mode_of(const BranchPoint &p, const Vector<double> &v) const
+    {
+      return shell::dominant_mode(
+        shell::normal_displacement_modes(problem.model(), p.q, v, 10));
+    }
+
+    void
+    Continuation::finish_point(BranchPoint &         p,
+                               const Vector<double> &prev_tq,
+                               const double          prev_te) const
+    {
+      const unsigned int n = problem.n_dofs();
+      Vector<double>     R, R_eps;
+      FullMatrix<double> J;
+      problem.residual(p.q, p.eps, R, &J, &R_eps);
+      // Tangent: [J l R_eps; l^T 0 0; (M t_prev)^T 0 te_prev] t = e_last.
+      LAPACKFullMatrix<double> A(n + 2, n + 2);
+      Vector<double>           Mt(n), rhs(n + 2);
+      metric.vmult(Mt, prev_tq);
+      const Vector<double> &ell = problem.constraint();
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          for (unsigned int j = 0; j < n; ++j)
+            A(i, j) = J(i, j);
+          A(i, n) = A(n, i) = ell[i];
+          A(i, n + 1)       = R_eps[i];
+          A(n + 1, i)       = Mt[i];
+        }
+      A(n + 1, n + 1) = prev_te;
+      rhs[n + 1]      = 1.;
+      A.compute_lu_factorization();
+      A.solve(rhs);
+      p.tangent_q.reinit(n);
+      for (unsigned int i = 0; i < n; ++i)
+        p.tangent_q[i] = rhs[i];
+      p.tangent_eps     = rhs[n + 1];
+      const double norm = std::sqrt(
+        metric_dot(p.tangent_q, p.tangent_eps, p.tangent_q, p.tangent_eps));
+      p.tangent_q /= norm;
+      p.tangent_eps /= norm;
+      const Stability s = problem.stability(J, false);
+      p.eigenvalues     = s.eigenvalues;
+      p.n_negative      = s.n_negative;
+    }
+
+    BranchPoint
+    Continuation::start(const Vector<double> &guess, const double eps) const
+    {
+      BranchPoint p;
+      p.q       = guess;
+      p.eps     = eps;
+      const int its = problem.solve(p.q, eps, settings.newton);
+      if (its < 0)
+        throw SolverFailure("Newton did not converge for the starting point "
+                            "at eps = " +
+                            std::to_string(eps));
+      p.newton_iterations = its;
+      finish_point(p, Vector<double>(problem.n_dofs()), 1.);
+      return p;
+    }
+
+    bool
+    Continuation::step(const BranchPoint &p,
+                       const double       ds,
+                       BranchPoint &      r,
+                       const bool         check_distance) const
+    {
+      const unsigned int n = problem.n_dofs();
+      r                    = p;
+      if (settings.method == "natural")
+        {
+          const double deps = (p.tangent_eps >= 0 ? ds : -ds);
+          r.q.add(deps / p.tangent_eps, p.tangent_q);
+          r.eps   = p.eps + deps;
+          const int its = problem.solve(r.q, r.eps, settings.newton);
+          if (its < 0)
+            return false;
+          r.newton_iterations = its;
+          Vector<double> dq(r.q);
+          dq -= p.q;
+          r.arclength =
+            p.arclength + std::sqrt(metric_dot(dq, deps, dq, deps));
+          finish_point(r, p.tangent_q, p.tangent_eps);
+          return true;
+        }
+
+      // Pseudo-arclength corrector on (q, mu, eps).
+      r.q.add(ds, p.tangent_q);
+      r.eps += ds * p.tangent_eps;
+      Vector<double> Mt(n);
+      metric.vmult(Mt, p.tangent_q);
+      const Vector<double> &ell = problem.constraint();
+      Vector<double>        R, R_eps, rhs(n + 2);
+      FullMatrix<double>    J;
+      for (unsigned int it = 0; it <= settings.newton.max_iterations; ++it)
+        {
+          problem.residual(r.q, r.eps, R, &J, &R_eps);
+          Vector<double> dq(r.q);
+          dq -= p.q;
+          for (unsigned int i = 0; i < n; ++i)
+            rhs[i] = -(R[i] + r.mu * ell[i]);
+          rhs[n]     = -(ell * r.q - problem.constraint_value());
+          rhs[n + 1] = -((Mt * dq) + p.tangent_eps * (r.eps - p.eps) - ds);
+          const double res = rhs.linfty_norm();
+          if (!std::isfinite(res))
+            return false;
+          LAPACKFullMatrix<double> A(n + 2, n + 2);
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              for (unsigned int j = 0; j < n; ++j)
+                A(i, j) = J(i, j);
+              A(i, n) = A(n, i) = ell[i];
+              A(i, n + 1)       = R_eps[i];
+              A(n + 1, i)       = Mt[i];
+            }
+          A(n + 1, n + 1) = p.tangent_eps;
+          A.compute_lu_factorization();
+          A.solve(rhs);
+          for (unsigned int i = 0; i < n; ++i)
+            r.q[i] += rhs[i];
+          r.mu += rhs[n];
+          r.eps += rhs[n + 1];
+          if (rhs.linfty_norm() < settings.newton.tolerance &&
+              res < 1e3 * settings.newton.tolerance)
+            {
+              // A corrector that travels further than the step itself has
+              // jumped to another part of the solution set: reject.
+              Vector<double> dq_pred(r.q);
+              dq_pred -= p.q;
+              dq_pred.add(-ds, p.tangent_q);
+              const double deps_pred = r.eps - p.eps - ds * p.tangent_eps;
+              if (check_distance &&
+                  std::sqrt(metric_dot(dq_pred, deps_pred, dq_pred, deps_pred)) >
+                    ds)
+                return false;
+              r.newton_iterations = it + 1;
+              r.arclength         = p.arclength + ds;
+              finish_point(r, p.tangent_q, p.tangent_eps);
+              return true;
+            }
+        }
+      return false;
+    }
+
+    BranchPoint
+    Continuation::locate(const BranchPoint &                              p,
+                         const double                                     ds,
+                         const std::function<double(const BranchPoint &)> &g,
+                         double                                           ga,
+                         double                                           gb) const
+    {
+      double      a = 0., b = ds;
+      BranchPoint xb, x;
+      AssertThrow(step(p, ds, xb),
+                  ExcMessage("corrector step failed while locating a point"));
+      double eps_a = p.eps;
+      int    side  = 0;
+      x            = xb;
+      for (unsigned int it = 0; it < 100; ++it)
+        {
+          if (std::abs(xb.eps - eps_a) < settings.location_tolerance &&
+              (b - a) < 1e-6 * ds)
+            break;
+          double s = (a * gb - b * ga) / (gb - ga);
+          if (!(s > a && s < b))
+            s = 0.5 * (a + b);
+          BranchPoint trial;
+          if (!step(p, s, trial))
+            {
+              s = 0.5 * (a + b);
+              if (!step(p, s, trial))
+                break;
+            }
+          x               = trial;
+          const double gs = g(x);
+          if (gs == 0.)
+            break;
+          if ((gs > 0) == (gb > 0))
+            {
+              b  = s;
+              gb = gs;
+              xb = x;
+              if (side == -1)
+                ga *= 0.5;
+              side = -1;
+            }
+          else
+            {
+              a     = s;
+              ga    = gs;
+              eps_a = x.eps;
+              if (side == +1)
+                gb *= 0.5;
+              side = +1;
+            }
+        }
+      return x;
+    }
+
+    BranchPoint
+    Continuation::point_at_eps(const BranchPoint &a,
+                               const double       target,
+                               const double       ds) const
+    {
+      BranchPoint b;
+      step(a, ds, b);
+      return locate(
+        a,
+        ds,
+        [target](const BranchPoint &x) { return x.eps - target; },
+        a.eps - target,
+        b.eps - target);
+    }
+
+    Branch
+    Continuation::follow(const BranchPoint &                              first,
+                         const BranchLimits &                             limits,
+                         const std::function<void(const BranchPoint &)> &on_point) const
+    {
+      Branch b;
+      b.points.push_back(first);
+      on_point(first);
+      // A branch leaving a bifurcation point starts with the switching step.
+      bool   skip_detection = (first.eigenvalues.empty());
+      double ds = (skip_detection ? settings.switch_step : settings.initial_step);
+      while (b.points.size() < settings.max_points)
+        {
+          const BranchPoint p = b.points.back();
+          BranchPoint       r;
+          if (!step(p, ds, r, !skip_detection) ||
+              r.newton_iterations > 2 * settings.target_iterations + 2)
+            {
+              ds *= 0.5;
+              if (ds < settings.min_step)
+                {
+                  std::ostringstream msg;
+                  msg << "Newton failed at every step down to the minimum step "
+                      << settings.min_step << " after eps = " << p.eps
+                      << ", V/V0 = " << V_ratio(p)
+                      << " (singular or folded configuration?)";
+                  b.termination = msg.str();
+                  b.failed      = true;
+                  break;
+                }
+              continue;
+            }
+          const double ds_taken = ds;
+
+          if (!skip_detection && r.n_negative != p.n_negative)
+            {
+              const bool limit = (p.tangent_eps > 0) != (r.tangent_eps > 0);
+              const unsigned int k0 = std::min(p.n_negative, r.n_negative);
+              const unsigned int k1 = std::max(p.n_negative, r.n_negative);
+              std::vector<CriticalPoint> found;
+              for (unsigned int k = k0; k < k1; ++k)
+                {
+                  CriticalPoint c;
+                  c.type  = "bifurcation";
+                  c.point = locate(
+                    p,
+                    ds_taken,
+                    [k](const BranchPoint &x) { return x.eigenvalues[k]; },
+                    p.eigenvalues[k],
+                    r.eigenvalues[k]);
+                  found.push_back(c);
+                }
+              if (limit)
+                {
+                  // The crossing nearest the turning point is the limit
+                  // point's own eigenvalue.
+                  CriticalPoint c;
+                  c.type  = "limit";
+                  c.point = locate(
+                    p,
+                    ds_taken,
+                    [](const BranchPoint &x) { return x.tangent_eps; },
+                    p.tangent_eps,
+                    r.tangent_eps);
+                  unsigned int nearest = 0;
+                  for (unsigned int i = 1; i < found.size(); ++i)
+                    if (std::abs(found[i].point.arclength - c.point.arclength) <
+                        std::abs(found[nearest].point.arclength -
+                                 c.point.arclength))
+                      nearest = i;
+                  found[nearest] = c;
+                }
+              for (CriticalPoint &c : found)
+                {
+                  Vector<double>     R;
+                  FullMatrix<double> J;
+                  problem.residual(c.point.q, c.point.eps, R, &J, nullptr);
+                  const Stability s = problem.stability(J, true);
+                  unsigned int    k = 0;
+                  for (unsigned int i = 1; i < s.eigenvalues.size(); ++i)
+                    if (std::abs(s.eigenvalues[i]) < std::abs(s.eigenvalues[k]))
+                      k = i;
+                                    c.eigenvector = s.eigenvectors[k];
+                  c.mode        = mode_of(c.point, c.eigenvector);
+                  b.critical.push_back(c);
+                }
+            }
+          skip_detection = false;
+
+          b.points.push_back(r);
+          on_point(r);
+          std::ostringstream msg;
+          Vector<double>     dq_first(r.q);
+          dq_first -= first.q;
+          const double deps_first = r.eps - first.eps;
+          if (r.eps > limits.eps_max)
+            msg << "eps > " << limits.eps_max;
+          else if (r.eps < limits.eps_min)
+            msg << "eps < " << limits.eps_min;
+          else if (V_ratio(r) < limits.V_ratio_min)
+            msg << "V/V0 < " << limits.V_ratio_min;
+          else if (b.points.size() > 10 &&
+                   std::sqrt(metric_dot(dq_first, deps_first, dq_first,
+                                        deps_first)) < 0.5 * ds_taken)
+            msg << "returned to its first point (closed loop)";
+          if (!msg.str().empty())
+            {
+              b.termination = msg.str();
+              break;
+            }
+          const double factor =
+            static_cast<double>(settings.target_iterations) /
+            std::max(1u, r.newton_iterations);
+          ds = std::min(settings.max_step,
+                        ds * std::min(2., std::max(0.5, factor)));
+        }
+      if (b.termination.empty())
+        b.termination = "maximum number of points reached";
+      return b;
+    }
+
+    BranchPoint
+    Continuation::switch_branch(const CriticalPoint &c) const
+    {
+      BranchPoint best;
+      double      best_eps = std::numeric_limits<double>::max();
+      for (const double sign : {1., -1.})
+        {
+          BranchPoint start = c.point;
+          start.tangent_q   = c.eigenvector;
+          start.tangent_q *=
+            sign / std::sqrt(metric.matrix_norm_square(c.eigenvector));
+          start.tangent_eps = 0.;
+          BranchPoint r;
+          if (step(start, settings.switch_step, r, false) && r.eps < best_eps)
+            {
+              best     = start;
+              best_eps = r.eps;
+            }
+        }
+      if (best_eps == std::numeric_limits<double>::max())
+        throw SolverFailure("could not leave the bifurcation point at eps = " +
+                            std::to_string(c.point.eps));
+      best.arclength = 0.;
+      best.eigenvalues.clear(); // no detection on the first step
+      return best;
+    }
+  } // namespace statics
+} // namespace mbshell
