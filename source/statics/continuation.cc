@@ -263,26 +263,29 @@ namespace mbshell
                          double                                           ga,
                          double                                           gb) const
     {
+      // The bracket [a, b] in step length from p. Each trial corrector starts
+      // from the bracket end on p's side, so that its predictor stays close
+      // to the branch (near a transcritical bifurcation a far predictor could
+      // converge onto the crossing branch).
       double      a = 0., b = ds;
-      BranchPoint xb, x;
+      BranchPoint xa = p, xb, x;
       AssertThrow(step(p, ds, xb),
                   ExcMessage("corrector step failed while locating a point"));
-      double eps_a = p.eps;
-      int    side  = 0;
-      x            = xb;
+      int side = 0;
+      x        = xb;
       for (unsigned int it = 0; it < 100; ++it)
         {
-          if (std::abs(xb.eps - eps_a) < settings.location_tolerance &&
+          if (std::abs(xb.eps - xa.eps) < settings.location_tolerance &&
               (b - a) < 1e-6 * ds)
             break;
           double s = (a * gb - b * ga) / (gb - ga);
           if (!(s > a && s < b))
             s = 0.5 * (a + b);
           BranchPoint trial;
-          if (!step(p, s, trial))
+          if (!step(xa, s - a, trial))
             {
               s = 0.5 * (a + b);
-              if (!step(p, s, trial))
+              if (!step(xa, s - a, trial))
                 break;
             }
           x               = trial;
@@ -300,9 +303,9 @@ namespace mbshell
             }
           else
             {
-              a     = s;
-              ga    = gs;
-              eps_a = x.eps;
+              a  = s;
+              ga = gs;
+              xa = x;
               if (side == +1)
                 gb *= 0.5;
               side = +1;

@@ -1,1 +1,16 @@
-deal_ii_pickup_tests()
+# Program-level tests: plain ctest entries driving mbshell-static.
+file(GLOB _prm_files ${MBSHELL_SOURCE_DIR}/prm/*.prm)
+add_test(NAME programs/validate_prm
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_prm.sh
+          $<TARGET_FILE:mbshell-static> ${_prm_files})
+add_test(NAME programs/bad_parameter
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_parameter.sh
+          $<TARGET_FILE:mbshell-static> ${CMAKE_CURRENT_BINARY_DIR}/bad_parameter)
+add_test(NAME programs/static_study_contract
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/static_study_contract.sh
+          $<TARGET_FILE:mbshell-static>
+          ${CMAKE_CURRENT_SOURCE_DIR}/static-quick.prm
+          ${CMAKE_CURRENT_BINARY_DIR}/static_study_contract)
+set_tests_properties(programs/validate_prm programs/bad_parameter
+  PROPERTIES LABELS quick)
+set_tests_properties(programs/static_study_contract PROPERTIES LABELS convergence)

@@ -1,0 +1,22 @@
+#!/bin/bash
+# Install what mbshell needs on a fresh Debian 12 machine (run as root), then
+# configure and build. Usage: contrib/setup.sh [build-dir] [build-type]
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$here/build}
+type=${2:-Release}
+packages="libdeal.ii-dev numdiff cmake g++ make ccache python3-matplotlib python3-numpy"
+missing=""
+for p in $packages; do
+  dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  echo "installing:$missing"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update
+  apt-get install -y --no-install-recommends $missing
+fi
+launcher=""
+command -v ccache >/dev/null && launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE="$type" $launcher
+cmake --build "$build" -j2

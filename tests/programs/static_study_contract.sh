@@ -1,0 +1,42 @@
+#!/bin/bash
+# Runs a coarse Case I study and checks the output contract and the
+# continuation: every branch file has the contract columns, is monotone in
+# arclength, has no jump in V/V0 larger than the maximum step; the P4 and P5
+# branches pass through limit points; the P4 branch reaches V/V0 = 0.5.
+set -eu
+exe=$1; prm=$2; dir=$3
+rm -rf "$dir"; mkdir -p "$dir"; cd "$dir"
+"$exe" "$prm"
+exec /usr/bin/python3 - <<'PY'
+import csv, glob, sys
+need = "eps,V_over_V0,stable,n_negative,min_eigenvalue,P_G_Pa,z_north_um,z_south_um".split(",")
+def fail(msg):
+    print("FAILED:", msg); sys.exit(1)
+names = sorted(f[len("out/branch-"):-4] for f in glob.glob("out/branch-*.csv"))
+print("branches:", names)
+for n in ["spherical", "P4", "P5", "dimple-north", "dimple-both"]:
+    if n not in names: fail("missing branch " + n)
+max_step = 0.02
+for n in names:
+    rows = list(csv.DictReader(open("out/branch-%s.csv" % n)))
+    for c in need:
+        if c not in rows[0]: fail("%s lacks column %s" % (n, c))
+    s = [float(r["arclength"]) for r in rows]
+    v = [float(r["V_over_V0"]) for r in rows]
+    if any(b <= a for a, b in zip(s, s[1:])): fail(n + " not monotone in arclength")
+    jump = max(abs(b - a) for a, b in zip(v, v[1:]))
+    if jump > max_step: fail("%s: V/V0 jumps by %g" % (n, jump))
+    for r in rows:
+        if (r["stable"] == "1") != (r["n_negative"] == "0"): fail(n + ": stable column")
+    print("%-13s %4d points, largest V/V0 step %.4f" % (n, len(rows), jump))
+crit = list(csv.DictReader(open("out/critical-points.csv")))
+for n in ["P4", "P5"]:
+    if not any(c["branch"] == n and c["type"] == "limit" for c in crit):
+        fail("no limit point on " + n)
+p4 = list(csv.DictReader(open("out/branch-P4.csv")))
+if float(p4[-1]["V_over_V0"]) > 0.5: fail("P4 does not reach V/V0 = 0.5")
+for f in ["out/parameters.prm", "out/shapes-spherical.pvd", "out/shape-spherical-0.vtu",
+          "out/shape-spherical-0.csv"]:
+    open(f)
+print("contract OK")
+PY

@@ -1,0 +1,70 @@
+// A compressed perfect sphere against the scalar radial balance
+//   P_G(R) - P_inf = 2/(We R) + 2 tau(R)/R,
+// tau the Mooney-Rivlin tension at the uniform stretch lambda = R and R the
+// equivalent radius of the computed shape, over eps in [0, 1.5]. The discrete
+// reference sphere is only O(h^4) round; the uniformly scaled discrete shape
+// is nevertheless an exact discrete equilibrium up to that O(h^4), so the
+// relative error is printed against the resolution and the finest must be
+// below 1e-9.
+
+#include <deal.II/base/convergence_table.h>
+
+#include <mbshell/shell/reference_shape.h>
+#include <mbshell/statics/static_problem.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "../tests.h"
+
+using namespace mbshell;
+using namespace dealii;
+
+int
+main()
+{
+  std::ofstream            out("output");
+  const PhysicalParameters phys;
+  const Scales             sc(phys);
+  const auto               mat = shell::material_from_scales(sc);
+  ConvergenceTable         table;
+  double                   finest = 0.;
+  for (const unsigned int N : {16u, 32u, 64u})
+    {
+      const shell::BSplineCurve curve(N);
+      const auto                sphere = shell::make_sphere(curve);
+      const shell::ShellModel   model(curve, mat, sphere.q);
+      const statics::StaticProblem problem(
+        model,
+        sc.P_st,
+        sphere.initial_gas_pressure(sc.P_st, mat.inv_We, sc.gamma),
+        sc.gamma);
+      Vector<double> q(sphere.q);
+      double         max_err = 0.;
+      for (double eps = 0.; eps <= 1.5 + 1e-12; eps += 0.25)
+        {
+          MBSHELL_CHECK(problem.solve(q, eps, statics::NewtonSettings()) > 0,
+                        "Newton failed at eps = " << eps);
+          const double V = model.volume(q);
+          const double R = std::cbrt(3. * V / (4. * M_PI));
+          double       tau_s, tau_p;
+          shell::membrane_tensions(mat, R, R, tau_s, tau_p);
+          const double lhs = problem.gas_pressure(V) - problem.far_field_pressure(eps);
+          const double rhs = 2. * mat.inv_We / R + 2. * tau_s / R;
+          max_err = std::max(max_err, std::abs(lhs - rhs) / std::abs(rhs));
+        }
+      table.add_value("elements", N);
+      table.add_value("max rel error", max_err);
+      finest = max_err;
+    }
+  table.set_scientific("max rel error", true);
+  table.set_precision("max rel error", 2);
+  table.evaluate_convergence_rates("max rel error",
+                                   "elements",
+                                   ConvergenceTable::reduction_rate_log2,
+                                   1);
+  table.write_text(std::cout);
+  out << "finest resolution: relative error below 1e-9: " << (finest < 1e-9)
+      << std::endl;
+  MBSHELL_CHECK(finest < 1e-9, "relative error " << finest);
+}
