@@ -11,12 +11,12 @@
 #include <mbshell/shell/reference_shape.h>
 #include <mbshell/shell/shape_modes.h>
 #include <mbshell/statics/continuation.h>
+#include <mbshell/statics/static_scene.h>
 
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <memory>
 
 using namespace dealii;
 using namespace mbshell;
@@ -131,45 +131,15 @@ namespace
     return p;
   }
 
-  /// One case: its reference shape, shell, static problem, continuation.
-  struct Scene
-  {
-    shell::ReferenceShape                    shape;
-    std::unique_ptr<shell::ShellModel>       model;
-    std::unique_ptr<statics::StaticProblem>  problem;
-    std::unique_ptr<statics::Continuation>   continuation;
-  };
-
-  Scene
-  make_scene(const shell::BSplineCurve &             curve,
-             const shell::ShellMaterial &            material,
-             const Scales &                          scales,
-             const shell::ReferenceShapeParameters &shape_prm,
-             const statics::ContinuationSettings &   settings,
-             const unsigned int                      n_q)
-  {
-    Scene s;
-    s.shape = shell::make_reference_shape(curve, shape_prm);
-    s.model = std::make_unique<shell::ShellModel>(curve, material, s.shape.q, n_q);
-    s.problem = std::make_unique<statics::StaticProblem>(
-      *s.model,
-      scales.P_st,
-      s.shape.initial_gas_pressure(scales.P_st, material.inv_We, scales.gamma),
-      scales.gamma);
-    s.continuation =
-      std::make_unique<statics::Continuation>(*s.problem, settings);
-    return s;
-  }
-
   void
-  write_branch(const Scene &            scene,
-               const statics::Branch &  branch,
-               const std::string &      name,
-               const Scales &           scales,
-               const StudyParameters &  p)
+  write_branch(const statics::StaticScene & scene,
+               const statics::Continuation &cont,
+               const statics::Branch &      branch,
+               const std::string &          name,
+               const Scales &               scales,
+               const StudyParameters &      p)
   {
-    const auto &  cont  = *scene.continuation;
-    const auto &  model = *scene.model;
+    const auto &  model = scene.model;
     std::ofstream csv(p.output_directory + "/branch-" + name + ".csv");
     csv << "arclength,eps,V_over_V0,stable,n_negative,min_eigenvalue,P_G_Pa,"
            "P_inf_Pa,z_north_um,z_south_um,R_eq_um,A_over_A0,a2,a3,a4,a5,a6,"
@@ -184,8 +154,8 @@ namespace
         csv << pt.arclength << ',' << pt.eps << ',' << cont.V_ratio(pt) << ','
             << (pt.n_negative == 0 ? 1 : 0) << ',' << pt.n_negative << ','
             << (pt.eigenvalues.empty() ? 0. : pt.eigenvalues[0]) << ','
-            << scene.problem->gas_pressure(V) * scales.pressure << ','
-            << scene.problem->far_field_pressure(pt.eps) * scales.pressure << ','
+            << scene.problem.gas_pressure(V) * scales.pressure << ','
+            << scene.problem.far_field_pressure(pt.eps) * scales.pressure << ','
             << (model.curve().evaluate(pt.q, 0.).z - zc) * um << ','
             << (model.curve().evaluate(pt.q, 1.).z - zc) * um << ','
             << std::cbrt(3. * V / (4. * M_PI)) * um << ','
@@ -257,19 +227,20 @@ main(int argc, char **argv)
         prm.print_parameters(used, ParameterHandler::PRM);
       }
       const Scales               scales(physical);
-      const shell::ShellMaterial material = shell::material_from_scales(scales);
       const shell::BSplineCurve  curve(p.n_elements);
       Timer                      timer;
       std::ofstream critical(p.output_directory + "/critical-points.csv");
       critical << "branch,type,eps,V_over_V0,mode\n" << std::setprecision(10);
       bool failed = false;
 
-      auto report = [&](const std::string &name, const Scene &scene,
-                        const statics::Branch &b) {
-        write_branch(scene, b, name, scales, p);
+      auto report = [&](const std::string &          name,
+                        const statics::StaticScene & scene,
+                        const statics::Continuation &cont,
+                        const statics::Branch &      b) {
+        write_branch(scene, cont, b, name, scales, p);
         for (const auto &c : b.critical)
           critical << name << ',' << c.type << ',' << c.point.eps << ','
-                   << scene.continuation->V_ratio(c.point) << ',' << c.mode
+                   << cont.V_ratio(c.point) << ',' << c.mode
                    << std::endl;
         std::cout << "branch " << std::setw(12) << std::left << name
                   << std::right << " points " << std::setw(5)
@@ -286,12 +257,11 @@ main(int argc, char **argv)
         {
           shell::ReferenceShapeParameters sphere_prm = shape_prm;
           sphere_prm.location = "none";
-          const Scene scene =
-            make_scene(curve, material, scales, sphere_prm, settings, p.n_quadrature);
-          const auto &cont = *scene.continuation;
+          const statics::StaticScene scene(curve, scales, sphere_prm, p.n_quadrature);
+          const statics::Continuation cont(scene.problem, settings);
           const statics::Branch b =
             cont.follow(cont.start(scene.shape.q, 0.), p.limits);
-          report("spherical", scene, b);
+          report("spherical", scene, cont, b);
           unsigned int n_done = 0;
           for (const auto &c : b.critical)
             if (c.type == "bifurcation" && n_done < p.n_post)
@@ -299,21 +269,21 @@ main(int argc, char **argv)
                 ++n_done;
                 const statics::Branch post =
                   cont.follow(cont.switch_branch(c), p.limits);
-                report("P" + std::to_string(c.mode), scene, post);
+                report("P" + std::to_string(c.mode), scene, cont, post);
               }
         }
       for (const std::string &where : p.imperfect)
         {
           shell::ReferenceShapeParameters dimple_prm = shape_prm;
           dimple_prm.location = where;
-          const Scene scene =
-            make_scene(curve, material, scales, dimple_prm, settings, p.n_quadrature);
+          const statics::StaticScene scene(curve, scales, dimple_prm, p.n_quadrature);
+          const statics::Continuation cont(scene.problem, settings);
           std::cout << std::setprecision(6) << "dimple-" << where
                     << ": theta0 = " << scene.shape.theta0
                     << ", R0/R_sph = " << scene.shape.ratio << std::endl;
-          const auto &cont = *scene.continuation;
           report("dimple-" + where,
                  scene,
+                 cont,
                  cont.follow(cont.start(scene.shape.q, 0.), p.limits));
         }
       if (failed)

@@ -132,13 +132,5 @@ namespace mbshell
       s.ratio = ratio;
       return s;
     }
-
-    ReferenceShape
-    make_sphere(const BSplineCurve &curve)
-    {
-      ReferenceShapeParameters p;
-      p.location = "none";
-      return make_reference_shape(curve, p);
-    }
   } // namespace shell
 } // namespace mbshell

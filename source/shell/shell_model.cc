@@ -61,6 +61,23 @@ namespace mbshell
               }
           }
       }
+
+      /// Reference geometry of the point p0 of the stress-free curve.
+      ReferencePoint
+      make_reference_point(const CurvePoint<double> &p0,
+                           const double              t,
+                           const double              weight)
+      {
+        const double   s = std::hypot(p0.x_xi, p0.z_xi);
+        ReferencePoint r;
+        r.t      = t;
+        r.weight = weight;
+        r.x0     = p0.x;
+        r.s0     = s;
+        r.k_s0   = (p0.z_xi * p0.x_xixi - p0.x_xi * p0.z_xixi) / (s * s * s);
+        r.k_p0   = -p0.z_xi / (s * p0.x);
+        return r;
+      }
     } // namespace
 
     ShellModel::ShellModel(const BSplineCurve &   curve,
@@ -83,19 +100,12 @@ namespace mbshell
             {
               const double t = gauss.point(iq)[0];
               const auto   p = BSplineCurve::evaluate_local(c, t, h);
-              const double s = std::hypot(p.x_xi, p.z_xi);
-              AssertThrow(p.x > 0. && s > 0.,
+              AssertThrow(p.x > 0. && std::hypot(p.x_xi, p.z_xi) > 0.,
                           ExcMessage("reference shape crosses the axis or "
                                      "is degenerate at element " +
                                      std::to_string(e)));
-              ReferencePoint r;
-              r.t      = t;
-              r.weight = gauss.weight(iq) * h;
-              r.x0     = p.x;
-              r.s0     = s;
-              r.k_s0   = (p.z_xi * p.x_xixi - p.x_xi * p.z_xixi) / (s * s * s);
-              r.k_p0   = -p.z_xi / (s * p.x);
-              ref_points[e].push_back(r);
+              ref_points[e].push_back(
+                make_reference_point(p, t, gauss.weight(iq) * h));
             }
         }
       V_ref = volume(reference);
@@ -224,14 +234,7 @@ namespace mbshell
       spline.locate(xi, e, t);
       const auto p  = BSplineCurve::evaluate_local(spline.gather(q, e), t, spline.element_length());
       const auto p0 = BSplineCurve::evaluate_local(spline.gather(q_ref, e), t, spline.element_length());
-      ReferencePoint r;
-      r.t      = t;
-      r.weight = 0.;
-      r.x0     = p0.x;
-      r.s0     = std::hypot(p0.x_xi, p0.z_xi);
-      r.k_s0 = (p0.z_xi * p0.x_xixi - p0.x_xi * p0.z_xixi) / std::pow(r.s0, 3);
-      r.k_p0 = -p0.z_xi / (r.s0 * p0.x);
-      return compute_kinematics(p, r);
+      return compute_kinematics(p, make_reference_point(p0, t, 0.));
     }
 
     FullMatrix<double>

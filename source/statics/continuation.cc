@@ -128,19 +128,10 @@ namespace mbshell
       FullMatrix<double> J;
       problem.residual(p.q, p.eps, R, &J, &R_eps);
       // Tangent: [J l R_eps; l^T 0 0; (M t_prev)^T 0 te_prev] t = e_last.
-      LAPACKFullMatrix<double> A(n + 2, n + 2);
-      Vector<double>           Mt(n), rhs(n + 2);
+      Vector<double> Mt(n), rhs(n + 2);
       metric.vmult(Mt, prev_tq);
-      const Vector<double> &ell = problem.constraint();
-      for (unsigned int i = 0; i < n; ++i)
-        {
-          for (unsigned int j = 0; j < n; ++j)
-            A(i, j) = J(i, j);
-          A(i, n) = A(n, i) = ell[i];
-          A(i, n + 1)       = R_eps[i];
-          A(n + 1, i)       = Mt[i];
-        }
-      A(n + 1, n + 1) = prev_te;
+      LAPACKFullMatrix<double> A =
+        problem.bordered_jacobian(J, &R_eps, &Mt, prev_te);
       rhs[n + 1]      = 1.;
       A.compute_lu_factorization();
       A.solve(rhs);
@@ -218,16 +209,8 @@ namespace mbshell
           const double res = rhs.linfty_norm();
           if (!std::isfinite(res))
             return false;
-          LAPACKFullMatrix<double> A(n + 2, n + 2);
-          for (unsigned int i = 0; i < n; ++i)
-            {
-              for (unsigned int j = 0; j < n; ++j)
-                A(i, j) = J(i, j);
-              A(i, n) = A(n, i) = ell[i];
-              A(i, n + 1)       = R_eps[i];
-              A(n + 1, i)       = Mt[i];
-            }
-          A(n + 1, n + 1) = p.tangent_eps;
+          LAPACKFullMatrix<double> A =
+            problem.bordered_jacobian(J, &R_eps, &Mt, p.tangent_eps);
           A.compute_lu_factorization();
           A.solve(rhs);
           for (unsigned int i = 0; i < n; ++i)
@@ -369,7 +352,9 @@ namespace mbshell
               const unsigned int k0 = std::min(p.n_negative, r.n_negative);
               const unsigned int k1 = std::max(p.n_negative, r.n_negative);
               std::vector<CriticalPoint> found;
-              for (unsigned int k = k0; k < k1; ++k)
+              // With a limit point and a single crossing, that crossing is
+              // the limit point's own: locating it as well would be wasted.
+              for (unsigned int k = k0; k < k1 && !(limit && k1 - k0 == 1); ++k)
                 {
                   CriticalPoint c;
                   c.type  = "bifurcation";
@@ -399,7 +384,10 @@ namespace mbshell
                         std::abs(found[nearest].point.arclength -
                                  c.point.arclength))
                       nearest = i;
-                  found[nearest] = c;
+                  if (found.empty())
+                    found.push_back(c);
+                  else
+                    found[nearest] = c;
                 }
               for (CriticalPoint &c : found)
                 {

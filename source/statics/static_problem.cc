@@ -42,35 +42,11 @@ namespace mbshell
       FullMatrix<double> MZ(n, n - 1), B(n - 1, n - 1);
       gram_matrix.mmult(MZ, Z);
       Z.Tmmult(B, MZ);
-      // Cholesky of B (small, dense), then W = Z L^{-T} by forward
-      // substitution on each row of Z.
+      FullMatrix<double> L(n - 1, n - 1), L_inverse(n - 1, n - 1);
+      L.cholesky(B);
+      L_inverse.invert(L);
       W.reinit(n, n - 1);
-      FullMatrix<double> Lf(n - 1, n - 1);
-      for (unsigned int i = 0; i < n - 1; ++i)
-        for (unsigned int j = 0; j <= i; ++j)
-          Lf(i, j) = B(i, j);
-      for (unsigned int j = 0; j < n - 1; ++j)
-        {
-          double d = Lf(j, j);
-          for (unsigned int p = 0; p < j; ++p)
-            d -= Lf(j, p) * Lf(j, p);
-          Lf(j, j) = std::sqrt(d);
-          for (unsigned int i = j + 1; i < n - 1; ++i)
-            {
-              double s = Lf(i, j);
-              for (unsigned int p = 0; p < j; ++p)
-                s -= Lf(i, p) * Lf(j, p);
-              Lf(i, j) = s / Lf(j, j);
-            }
-        }
-      for (unsigned int r = 0; r < n; ++r)
-        for (unsigned int i = 0; i < n - 1; ++i)
-          {
-            double s = Z(r, i);
-            for (unsigned int p = 0; p < i; ++p)
-              s -= Lf(i, p) * W(r, p);
-            W(r, i) = s / Lf(i, i);
-          }
+      Z.mTmult(W, L_inverse);
     }
 
     double
@@ -109,6 +85,31 @@ namespace mbshell
         }
     }
 
+    LAPACKFullMatrix<double>
+    StaticProblem::bordered_jacobian(const FullMatrix<double> &J,
+                                     const Vector<double> *    R_eps,
+                                     const Vector<double> *    last_row,
+                                     const double              corner) const
+    {
+      const unsigned int n = n_dofs();
+      const unsigned int m = (R_eps ? n + 2 : n + 1);
+      LAPACKFullMatrix<double> A(m, m);
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          for (unsigned int j = 0; j < n; ++j)
+            A(i, j) = J(i, j);
+          A(i, n) = A(n, i) = ell[i];
+          if (R_eps)
+            {
+              A(i, n + 1) = (*R_eps)[i];
+              A(n + 1, i) = (*last_row)[i];
+            }
+        }
+      if (R_eps)
+        A(n + 1, n + 1) = corner;
+      return A;
+    }
+
     int
     StaticProblem::solve(Vector<double> &      q,
                          const double          eps,
@@ -131,13 +132,7 @@ namespace mbshell
           const double res   = rhs.linfty_norm();
           if (!std::isfinite(res))
             return -1;
-          LAPACKFullMatrix<double> A(n + 1, n + 1);
-          for (unsigned int i = 0; i < n; ++i)
-            {
-              for (unsigned int j = 0; j < n; ++j)
-                A(i, j) = J(i, j);
-              A(i, n) = A(n, i) = ell[i];
-            }
+          LAPACKFullMatrix<double> A = bordered_jacobian(J);
           A.compute_lu_factorization();
           A.solve(rhs);
           y += rhs;

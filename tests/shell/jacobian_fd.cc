@@ -3,7 +3,7 @@
 // a dimpled shape and a strongly deformed (buckled-like) shape.
 
 #include <mbshell/shell/reference_shape.h>
-#include <mbshell/statics/static_problem.h>
+#include <mbshell/statics/static_scene.h>
 
 #include <cmath>
 #include <fstream>
@@ -47,13 +47,10 @@ main()
   std::ofstream             out("output");
   const PhysicalParameters  phys;
   const Scales              scales(phys);
-  const auto                mat = shell::material_from_scales(scales);
   const shell::BSplineCurve curve(16);
 
   shell::ReferenceShapeParameters dimple;
   dimple.location = "north";
-  const auto sphere  = shell::make_sphere(curve);
-  const auto dimpled = shell::make_reference_shape(curve, dimple);
 
   // A strongly deformed state: the sphere compressed by 20 % with a P4
   // indentation of amplitude 0.15 and a P3 tilt of the poles.
@@ -70,24 +67,14 @@ main()
       return 0.8 * (1. - 0.15 * P4 + 0.05 * P3) * c;
     });
 
-  const shell::ShellModel       sphere_model(curve, mat, sphere.q);
-  const shell::ShellModel       dimple_model(curve, mat, dimpled.q);
-  const statics::StaticProblem  p_sphere(sphere_model,
-                                        scales.P_st,
-                                        sphere.initial_gas_pressure(
-                                          scales.P_st, mat.inv_We, scales.gamma),
-                                        scales.gamma);
-  const statics::StaticProblem p_dimple(dimple_model,
-                                        scales.P_st,
-                                        dimpled.initial_gas_pressure(
-                                          scales.P_st, mat.inv_We, scales.gamma),
-                                        scales.gamma);
-  Vector<double> compressed(sphere.q);
+  const statics::StaticScene sphere(curve, scales, shell::ReferenceShapeParameters());
+  const statics::StaticScene dimpled(curve, scales, dimple);
+  Vector<double>             compressed(sphere.shape.q);
   compressed *= 0.9;
 
-  const double e1 = fd_error(p_sphere, compressed, 1.0);
-  const double e2 = fd_error(p_dimple, dimpled.q, 0.5);
-  const double e3 = fd_error(p_sphere, deformed, 1.5);
+  const double e1 = fd_error(sphere.problem, compressed, 1.0);
+  const double e2 = fd_error(dimpled.problem, dimpled.shape.q, 0.5);
+  const double e3 = fd_error(sphere.problem, deformed, 1.5);
   out << "relative FD error below 1e-6:" << std::endl
       << "  perfect sphere (compressed): " << (e1 < 1e-6) << std::endl
       << "  dimpled shape:               " << (e2 < 1e-6) << std::endl

@@ -8,6 +8,7 @@
 
 #include <mbshell/shell/reference_shape.h>
 #include <mbshell/statics/continuation.h>
+#include <mbshell/statics/static_scene.h>
 
 #include <cmath>
 #include <fstream>
@@ -24,27 +25,20 @@ main()
   std::ofstream            out("output");
   const PhysicalParameters phys;
   const Scales             sc(phys);
-  const auto               mat = shell::material_from_scales(sc);
   ConvergenceTable         table;
   std::vector<std::array<double, 2>> eps;
   for (const unsigned int N : {16u, 32u, 64u})
     {
-      const shell::BSplineCurve    curve(N);
-      const auto                   sphere = shell::make_sphere(curve);
-      const shell::ShellModel      model(curve, mat, sphere.q);
-      const statics::StaticProblem problem(
-        model,
-        sc.P_st,
-        sphere.initial_gas_pressure(sc.P_st, mat.inv_We, sc.gamma),
-        sc.gamma);
+      const shell::BSplineCurve  curve(N);
+      const statics::StaticScene scene(curve, sc, shell::ReferenceShapeParameters());
       statics::ContinuationSettings s;
       s.initial_step = 0.05;
       s.max_step     = 0.05;
       s.location_tolerance = 1e-9;
-      const statics::Continuation cont(problem, s);
+      const statics::Continuation cont(scene.problem, s);
       statics::BranchLimits       limits;
       limits.eps_max = 1.75;
-      const statics::Branch b = cont.follow(cont.start(sphere.q, 0.), limits);
+      const statics::Branch b = cont.follow(cont.start(scene.shape.q, 0.), limits);
       MBSHELL_CHECK(b.critical.size() >= 2, "two bifurcations expected");
       MBSHELL_CHECK(b.critical[0].mode == 4 && b.critical[1].mode == 5,
                     "modes " << b.critical[0].mode << " " << b.critical[1].mode);

@@ -13,7 +13,7 @@
 
 #include <mbshell/shell/reference_shape.h>
 #include <mbshell/shell/shape_modes.h>
-#include <mbshell/statics/static_problem.h>
+#include <mbshell/statics/static_scene.h>
 
 #include <cmath>
 #include <fstream>
@@ -50,15 +50,11 @@ main()
   std::vector<double>      finest_error(2, 0.);
   for (const unsigned int N : {16u, 32u, 64u})
     {
-      const shell::BSplineCurve curve(N);
-      const auto                sphere = shell::make_sphere(curve);
-      const shell::ShellModel   model(curve, mat, sphere.q);
-      const statics::StaticProblem problem(
-        model,
-        sc.P_st,
-        sphere.initial_gas_pressure(sc.P_st, mat.inv_We, sc.gamma),
-        sc.gamma);
-      Vector<double> q(sphere.q);
+      const shell::BSplineCurve   curve(N);
+      const statics::StaticScene  scene(curve, sc, shell::ReferenceShapeParameters());
+      const auto &                model   = scene.model;
+      const auto &                problem = scene.problem;
+      Vector<double>              q(scene.shape.q);
       MBSHELL_CHECK(problem.solve(q, 0., statics::NewtonSettings()) > 0,
                     "Newton failed");
       Vector<double>     R;

@@ -10,7 +10,7 @@
 #include <deal.II/base/convergence_table.h>
 
 #include <mbshell/shell/reference_shape.h>
-#include <mbshell/statics/static_problem.h>
+#include <mbshell/statics/static_scene.h>
 
 #include <cmath>
 #include <fstream>
@@ -31,15 +31,11 @@ main()
   double                   finest = 0.;
   for (const unsigned int N : {16u, 32u, 64u})
     {
-      const shell::BSplineCurve curve(N);
-      const auto                sphere = shell::make_sphere(curve);
-      const shell::ShellModel   model(curve, mat, sphere.q);
-      const statics::StaticProblem problem(
-        model,
-        sc.P_st,
-        sphere.initial_gas_pressure(sc.P_st, mat.inv_We, sc.gamma),
-        sc.gamma);
-      Vector<double> q(sphere.q);
+      const shell::BSplineCurve   curve(N);
+      const statics::StaticScene  scene(curve, sc, shell::ReferenceShapeParameters());
+      const auto &                model   = scene.model;
+      const auto &                problem = scene.problem;
+      Vector<double>              q(scene.shape.q);
       double         max_err = 0.;
       for (double eps = 0.; eps <= 1.5 + 1e-12; eps += 0.25)
         {

@@ -57,10 +57,6 @@ namespace mbshell
     ReferenceShape
     make_reference_shape(const BSplineCurve &              curve,
                          const ReferenceShapeParameters &p);
-
-    /// Convenience: the unit sphere.
-    ReferenceShape
-    make_sphere(const BSplineCurve &curve);
   } // namespace shell
 } // namespace mbshell
 

@@ -2,6 +2,7 @@
 #define mbshell_statics_static_problem_h
 
 #include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/lapack_full_matrix.h>
 #include <deal.II/lac/vector.h>
 
 #include <mbshell/shell/shell_model.h>
@@ -86,6 +87,18 @@ namespace mbshell
       {
         return ell_value;
       }
+
+      /**
+       * The Jacobian bordered by the translation constraint,
+       * [J l; l^T 0], and, if R_eps is given, also by the load derivative
+       * and a last row (the arclength equation):
+       * [J l R_eps; l^T 0 0; last_row^T 0 corner].
+       */
+      dealii::LAPACKFullMatrix<double>
+      bordered_jacobian(const dealii::FullMatrix<double> &J,
+                        const dealii::Vector<double> *    R_eps    = nullptr,
+                        const dealii::Vector<double> *    last_row = nullptr,
+                        const double                      corner   = 0.) const;
 
       /**
        * Newton at fixed eps (with the constraint). q is the initial guess and
