@@ -11,6 +11,7 @@
 #include <mbshell/shell/reference_shape.h>
 #include <mbshell/shell/shape_modes.h>
 #include <mbshell/statics/continuation.h>
+#include <mbshell/statics/spherical_branch.h>
 #include <mbshell/statics/static_scene.h>
 
 #include <filesystem>
@@ -78,10 +79,11 @@ namespace
                       "0.5",
                       Patterns::Double(0.05, 1.),
                       "A branch stops below this volume ratio.");
-    prm.declare_entry("Shape eps values",
-                      "0.5, 1, 1.5",
-                      Patterns::List(Patterns::Double(-1.), 0, 100),
-                      "Shapes are written wherever a branch crosses these eps.");
+    prm.declare_entry(
+      "Shape eps values",
+      "0.5, 1, 1.5",
+      Patterns::List(Patterns::Double(-1.), 0, 100),
+      "Shapes are written wherever a branch crosses these eps.");
     prm.leave_subsection();
     prm.enter_subsection("Output");
     prm.declare_entry("Directory",
@@ -110,7 +112,7 @@ namespace
     p.limits.eps_max     = prm.get_double("Maximum eps");
     p.limits.eps_min     = prm.get_double("Minimum eps");
     p.limits.V_ratio_min = prm.get_double("Minimum V/V0");
-    p.shape_eps = Utilities::string_to_double(
+    p.shape_eps          = Utilities::string_to_double(
       Utilities::split_string_list(prm.get("Shape eps values")));
     prm.leave_subsection();
     prm.enter_subsection("Output");
@@ -131,15 +133,33 @@ namespace
     return p;
   }
 
-  void
-  write_branch(const statics::StaticScene & scene,
-               const statics::Continuation &cont,
-               const statics::Branch &      branch,
-               const std::string &          name,
-               const Scales &               scales,
-               const StudyParameters &      p)
+  /// The point at eps = target between two consecutive points a, b.
+  using PointAtEps =
+    std::function<statics::BranchPoint(const statics::BranchPoint &a,
+                                       const statics::BranchPoint &b,
+                                       double                      target)>;
+
+  /// Shape points on a continued branch: located in arclength.
+  PointAtEps
+  along(const statics::Continuation &cont)
   {
-    const auto &  model = scene.model;
+    return [&cont](const statics::BranchPoint &a,
+                   const statics::BranchPoint &b,
+                   const double                target) {
+      return cont.point_at_eps(a, target, cont.step_between(a, b));
+    };
+  }
+
+  void
+  write_branch(const statics::StaticScene  &scene,
+               const statics::Continuation &cont,
+               const statics::Branch       &branch,
+               const PointAtEps            &point_at_eps,
+               const std::string           &name,
+               const Scales                &scales,
+               const StudyParameters       &p)
+  {
+    const auto   &model = scene.model;
     std::ofstream csv(p.output_directory + "/branch-" + name + ".csv");
     csv << "arclength,eps,V_over_V0,stable,n_negative,min_eigenvalue,P_G_Pa,"
            "P_inf_Pa,z_north_um,z_south_um,R_eq_um,A_over_A0,a2,a3,a4,a5,a6,"
@@ -173,11 +193,13 @@ namespace
           const auto &a = branch.points[i], &b = branch.points[i + 1];
           if ((a.eps - target) * (b.eps - target) > 0. || b.eps == target)
             continue;
-          const statics::BranchPoint x =
-            cont.point_at_eps(a, target, cont.step_between(a, b));
-          const std::string base =
+          const statics::BranchPoint x = point_at_eps(a, b, target);
+          const std::string          base =
             "shape-" + name + "-" + std::to_string(records.size());
-          postprocess::write_shape(model, x.q, um, p.output_directory + "/" + base);
+          postprocess::write_shape(model,
+                                   x.q,
+                                   um,
+                                   p.output_directory + "/" + base);
           records.emplace_back(x.arclength, base + ".vtu");
         }
     postprocess::write_pvd(p.output_directory + "/shapes-" + name + ".pvd",
@@ -226,26 +248,26 @@ main(int argc, char **argv)
         std::ofstream used(p.output_directory + "/parameters.prm");
         prm.print_parameters(used, ParameterHandler::PRM);
       }
-      const Scales               scales(physical);
-      const shell::BSplineCurve  curve(p.n_elements);
-      Timer                      timer;
+      const Scales              scales(physical);
+      const shell::BSplineCurve curve(p.n_elements);
+      Timer                     timer;
       std::ofstream critical(p.output_directory + "/critical-points.csv");
       critical << "branch,type,eps,V_over_V0,mode\n" << std::setprecision(10);
       bool failed = false;
 
-      auto report = [&](const std::string &          name,
-                        const statics::StaticScene & scene,
+      auto report = [&](const std::string           &name,
+                        const statics::StaticScene  &scene,
                         const statics::Continuation &cont,
-                        const statics::Branch &      b) {
-        write_branch(scene, cont, b, name, scales, p);
+                        const statics::Branch       &b,
+                        const PointAtEps            &point_at_eps) {
+        write_branch(scene, cont, b, point_at_eps, name, scales, p);
         for (const auto &c : b.critical)
           critical << name << ',' << c.type << ',' << c.point.eps << ','
-                   << cont.V_ratio(c.point) << ',' << c.mode
-                   << std::endl;
+                   << cont.V_ratio(c.point) << ',' << c.mode << std::endl;
         std::cout << "branch " << std::setw(12) << std::left << name
-                  << std::right << " points " << std::setw(5)
-                  << b.points.size() << ", critical points "
-                  << b.critical.size() << ", ended: " << b.termination;
+                  << std::right << " points " << std::setw(5) << b.points.size()
+                  << ", critical points " << b.critical.size()
+                  << ", ended: " << b.termination;
         if (!p.test_mode)
           std::cout << " [" << std::fixed << std::setprecision(1)
                     << timer.wall_time() << " s]" << std::defaultfloat;
@@ -256,12 +278,31 @@ main(int argc, char **argv)
       if (p.spherical)
         {
           shell::ReferenceShapeParameters sphere_prm = shape_prm;
-          sphere_prm.location = "none";
-          const statics::StaticScene scene(curve, scales, sphere_prm, p.n_quadrature);
+          sphere_prm.location                        = "none";
+          const statics::StaticScene  scene(curve,
+                                           scales,
+                                           sphere_prm,
+                                           p.n_quadrature);
           const statics::Continuation cont(scene.problem, settings);
-          const statics::Branch b =
-            cont.follow(cont.start(scene.shape.q, 0.), p.limits);
-          report("spherical", scene, cont, b);
+          const PointAtEps            on_branch = along(cont);
+          // The perfect sphere's own branch by the reduced radial model,
+          // with the stability of the full discrete shell.
+          const statics::SphericalBranch sphere(cont,
+                                                scene.problem,
+                                                scene.shape.q,
+                                                settings);
+          const statics::Branch          b = sphere.follow(p.limits);
+          report("spherical",
+                 scene,
+                 cont,
+                 b,
+                 [&](const statics::BranchPoint &a,
+                     const statics::BranchPoint &,
+                     const double target) {
+                   return sphere.point(target,
+                                       a.q * scene.shape.q /
+                                         (scene.shape.q * scene.shape.q));
+                 });
           unsigned int n_done = 0;
           for (const auto &c : b.critical)
             if (c.type == "bifurcation" && n_done < p.n_post)
@@ -269,22 +310,28 @@ main(int argc, char **argv)
                 ++n_done;
                 const statics::Branch post =
                   cont.follow(cont.switch_branch(c), p.limits);
-                report("P" + std::to_string(c.mode), scene, cont, post);
+                report(
+                  "P" + std::to_string(c.mode), scene, cont, post, on_branch);
               }
         }
       for (const std::string &where : p.imperfect)
         {
           shell::ReferenceShapeParameters dimple_prm = shape_prm;
-          dimple_prm.location = where;
-          const statics::StaticScene scene(curve, scales, dimple_prm, p.n_quadrature);
+          dimple_prm.location                        = where;
+          const statics::StaticScene  scene(curve,
+                                           scales,
+                                           dimple_prm,
+                                           p.n_quadrature);
           const statics::Continuation cont(scene.problem, settings);
+          const PointAtEps            on_branch = along(cont);
           std::cout << std::setprecision(6) << "dimple-" << where
                     << ": theta0 = " << scene.shape.theta0
                     << ", R0/R_sph = " << scene.shape.ratio << std::endl;
           report("dimple-" + where,
                  scene,
                  cont,
-                 cont.follow(cont.start(scene.shape.q, 0.), p.limits));
+                 cont.follow(cont.start(scene.shape.q, 0.), p.limits),
+                 on_branch);
         }
       if (failed)
         {
