@@ -10,6 +10,8 @@ file(GLOB MBSHELL_SOURCES
   ${CMAKE_SOURCE_DIR}/source/core/*.cc
   ${CMAKE_SOURCE_DIR}/source/shell/*.cc
   ${CMAKE_SOURCE_DIR}/source/statics/*.cc
+  ${CMAKE_SOURCE_DIR}/source/flow/*.cc
+  ${CMAKE_SOURCE_DIR}/source/time/*.cc
   ${CMAKE_SOURCE_DIR}/source/postprocess/*.cc)
 add_library(mbshell SHARED ${MBSHELL_SOURCES})
 target_include_directories(mbshell PUBLIC ${CMAKE_SOURCE_DIR}/include)
@@ -20,6 +22,14 @@ foreach(_program mbshell-static)
   target_link_libraries(${_program} mbshell)
   deal_ii_setup_target(${_program})
 endforeach()
+
+# Benchmark drivers (not tests): contrib/benchmarks/*.sh configure with this on.
+option(MBSHELL_BENCHMARKS "Build the benchmark drivers in contrib/benchmarks" OFF)
+if(MBSHELL_BENCHMARKS)
+  add_executable(static-kernels ${CMAKE_SOURCE_DIR}/contrib/benchmarks/static_kernels.cc)
+  target_link_libraries(static-kernels mbshell)
+  deal_ii_setup_target(static-kernels)
+endif()
 
 enable_testing()
 set(MBSHELL_SOURCE_DIR ${CMAKE_SOURCE_DIR})

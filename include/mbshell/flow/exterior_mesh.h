@@ -1,0 +1,62 @@
+#ifndef mbshell_flow_exterior_mesh_h
+#define mbshell_flow_exterior_mesh_h
+
+#include <deal.II/base/types.h>
+
+#include <vector>
+
+namespace dealii
+{
+  class ParameterHandler;
+  template <int dim, int spacedim>
+  class Triangulation;
+} // namespace dealii
+
+namespace mbshell
+{
+  namespace flow
+  {
+    /// Boundary indicators of the meridian half-plane domain.
+    namespace boundary
+    {
+      constexpr dealii::types::boundary_id interface = 0; // bubble surface
+      constexpr dealii::types::boundary_id far_field = 1; // sphere R_inf
+      constexpr dealii::types::boundary_id axis      = 2; // x = 0
+    }                                                     // namespace boundary
+
+    /**
+     * The liquid between the bubble (the unit sphere in the reference
+     * configuration) and the truncation sphere r = R_inf, in the meridian
+     * half-plane x >= 0: a polar grid of quadrilaterals, uniform in the polar
+     * angle theta (the interface faces; theta = pi xi matches the shell's
+     * material label), geometrically graded in r from a first cell of given
+     * thickness, so that the Stokes layer sqrt(2/Re) is resolved. All cells
+     * carry a polar manifold, so a MappingQ(2) describes the curved cells.
+     */
+    struct ExteriorMeshParameters
+    {
+      double       outer_radius    = 20.;  // R_inf / R0
+      double       first_cell      = 0.02; // radial size at the interface / R0
+      double       growth          = 1.15; // ratio of neighbouring radial sizes
+      unsigned int interface_faces = 32;   // from pole to pole
+      unsigned int refinements     = 0;    // global refinements
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /// The radial cell sizes from r = 1 to the outer radius.
+    std::vector<double>
+    radial_cell_sizes(const ExteriorMeshParameters &p);
+
+    /// Build (and refine) the mesh into an empty triangulation (serial or
+    /// parallel::distributed).
+    void
+    make_exterior_mesh(dealii::Triangulation<2, 2>  &tria,
+                       const ExteriorMeshParameters &p);
+  } // namespace flow
+} // namespace mbshell
+
+#endif

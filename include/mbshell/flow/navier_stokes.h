@@ -1,0 +1,168 @@
+#ifndef mbshell_flow_navier_stokes_h
+#define mbshell_flow_navier_stokes_h
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/index_set.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <mbshell/flow/mesh_motion.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace mbshell
+{
+  namespace flow
+  {
+    struct FlowParameters
+    {
+      double       Re               = 100.;
+      std::string  far_field        = "potential correction"; // | traction
+      std::string  linear_solver    = "direct";               // | gmres
+      std::string  direct_solver    = "Amesos_Klu";           // | Amesos_Mumps
+      double       newton_tolerance = 1e-9; // max-norm of the update
+      unsigned int max_newton       = 12;
+      unsigned int max_gmres        = 30; // refactorise above this count
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /// Everything a time step of the flow needs from the integrator.
+    struct FlowStepData
+    {
+      /// dy/dt(t_{n+1}) = bdf[0] y_{n+1} + sum_i bdf[i] old[i-1].
+      std::vector<double>                                        bdf;
+      std::vector<const dealii::TrilinosWrappers::MPI::Vector *> old; // ghosted
+      /// Mesh velocity on the mesh-motion DoFHandler (ghosted).
+      const dealii::TrilinosWrappers::MPI::Vector *mesh_velocity = nullptr;
+      /// Pressure imposed through the traction on the outer sphere.
+      double far_field_pressure = 0.;
+    };
+
+    struct NewtonReport
+    {
+      bool         converged         = false;
+      unsigned int iterations        = 0;
+      unsigned int linear_iterations = 0;
+      double       residual          = 0.;
+    };
+
+    /// Forces on the bubble (3D, along z) and the volume flux out of it.
+    struct InterfaceIntegrals
+    {
+      double F_P = 0., F_V = 0., Q = 0.;
+    };
+
+    /**
+     * Axisymmetric incompressible Navier-Stokes on the moving mesh,
+     * Taylor-Hood Q2/Q1 in the meridian half-plane (x, z), ALE in the
+     * non-conservative form (the time derivative is taken at fixed mesh
+     * nodes, the convective velocity is u - w). Weak form per unit
+     * azimuthal angle (the factor 2 pi dropped; forces and fluxes are
+     * reported for the whole bubble):
+     *   int x [v.(du/dt + ((u-w).grad)u) + 2/Re D(u):D(v) - p div v]
+     *   + int [2/Re u_x v_x / x - p v_x] + int_{R_inf} x P_far v.n = 0,
+     *   int q (x div u + u_x) = 0,
+     * D the symmetric gradient in the meridian plane, the hoop terms
+     * written out. Boundary conditions: u = w on the interface (no slip with
+     * the moving boundary), u_x = 0 on the axis, traction -P_far n on the
+     * outer sphere with P_far = P_inf or P_inf + dQ/dt /(4 pi R_inf).
+     */
+    class AxisymmetricNavierStokes
+    {
+    public:
+      AxisymmetricNavierStokes(
+        const dealii::parallel::distributed::Triangulation<2> &tria,
+        const MeshMotion                                      &mesh,
+        const FlowParameters                                  &parameters);
+
+      const dealii::DoFHandler<2> &
+      dof_handler() const
+      {
+        return dofs;
+      }
+      /// Ghosted vector of the solution layout.
+      dealii::TrilinosWrappers::MPI::Vector
+      new_vector() const;
+
+      /// Newton on the current mesh; solution is the initial guess and the
+      /// result (ghosted).
+      NewtonReport
+      solve(const FlowStepData                    &data,
+            dealii::TrilinosWrappers::MPI::Vector &solution);
+
+      /// Forces from the weak residual (total) and the pressure integral
+      /// (F_P); F_V = total - F_P. Flux Q = dV/dt of the bubble.
+      InterfaceIntegrals
+      interface_integrals(
+        const FlowStepData                          &data,
+        const dealii::TrilinosWrappers::MPI::Vector &solution) const;
+
+      /// Errors against an exact solution (u_x, u_z, p) on the current mesh:
+      /// x-weighted L2 norms over the domain (2 pi dropped) and the max of
+      /// |p - p_exact| over the interface quadrature points.
+      struct Errors
+      {
+        double velocity_L2 = 0., pressure_L2 = 0., interface_pressure_max = 0.;
+      };
+      Errors
+      errors(const dealii::TrilinosWrappers::MPI::Vector &solution,
+             const dealii::Function<2>                   &exact) const;
+
+      /// Mean pressure on the interface (area weighted).
+      double
+      mean_interface_pressure(
+        const dealii::TrilinosWrappers::MPI::Vector &solution) const;
+
+      const FlowParameters &
+      parameters() const
+      {
+        return prm;
+      }
+
+    private:
+      void
+      make_constraints(const FlowStepData &data);
+      /// Residual (and Jacobian if asked) into rhs = -R, with constraints c.
+      void
+      assemble(const FlowStepData                          &data,
+               const dealii::TrilinosWrappers::MPI::Vector &u,
+               const bool                                   with_jacobian,
+               const dealii::AffineConstraints<double>     &c,
+               dealii::TrilinosWrappers::MPI::Vector       &rhs);
+      unsigned int
+      linear_solve(dealii::TrilinosWrappers::MPI::Vector       &du,
+                   const dealii::TrilinosWrappers::MPI::Vector &rhs);
+
+      const dealii::parallel::distributed::Triangulation<2> &tria;
+      MPI_Comm                                               comm;
+      const MeshMotion                                      &mesh;
+      const FlowParameters                                   prm;
+      dealii::FESystem<2>                                    fe;
+      dealii::DoFHandler<2>                                  dofs;
+      dealii::IndexSet                                       owned, relevant;
+      dealii::AffineConstraints<double>       boundary_values, homogeneous;
+      dealii::TrilinosWrappers::SparseMatrix  jacobian;
+      dealii::SolverControl direct_control;
+      std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> factorisation;
+    };
+  } // namespace flow
+} // namespace mbshell
+
+#endif

@@ -1,0 +1,106 @@
+#ifndef mbshell_time_bdf_h
+#define mbshell_time_bdf_h
+
+#include <vector>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace mbshell
+{
+  namespace time
+  {
+    /**
+     * Weights w_i such that sum_i w_i y(times[i]) is the derivative of the
+     * given order at t of the polynomial through the points (times[i], y_i).
+     * BDF-k coefficients (derivative 1 at times[0] through k+1 points),
+     * extrapolation predictors (order 0) and second differences (order 2)
+     * for unequal steps all come from this one formula.
+     */
+    std::vector<double>
+    lagrange_weights(const std::vector<double> &times,
+                     const double               t,
+                     const unsigned int         derivative);
+
+    /// The step history t_{n+1}, t_n, t_{n-1}, ... (newest first).
+    class TimeHistory
+    {
+    public:
+      explicit TimeHistory(const double t0)
+        : times{t0}
+      {
+      }
+
+      /// The time of the newest accepted level.
+      double
+      current() const
+      {
+        return times.front();
+      }
+      unsigned int
+      n_levels() const
+      {
+        return times.size();
+      }
+      /// Accept a new level at t (keeps the newest `keep` levels).
+      void
+      push(const double t, const unsigned int keep = 4);
+
+      /// BDF coefficients of order min(order, available) for a step to t,
+      /// applying to y(t), y_n, y_{n-1}, ...: dy/dt(t) = sum a_i y_i.
+      std::vector<double>
+      bdf(const double t, const unsigned int order) const;
+
+      /// Extrapolation weights for y(t) from y_n, y_{n-1}, ... (order + 1
+      /// levels, fewer if not available).
+      std::vector<double>
+      predictor(const double t, const unsigned int order) const;
+
+      /// The levels as a vector, newest first.
+      const std::vector<double> &
+      levels() const
+      {
+        return times;
+      }
+
+    private:
+      std::vector<double> times;
+    };
+
+    /**
+     * Step-size control for BDF2 from the difference between the corrector
+     * and a second-order extrapolation predictor (Milne's device; the
+     * constant-step factor 2/11 is used for the local error).
+     */
+    struct StepControl
+    {
+      bool         adaptive       = true;
+      double       tolerance      = 1e-4; // local error, relative
+      double       initial        = 1e-3; // first step
+      double       minimum        = 1e-8;
+      double       maximum        = 0.1;
+      double       safety         = 0.9;
+      unsigned int max_rejections = 20; // in a row
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+
+      /// Local error estimate from the corrector-predictor difference.
+      static double
+      local_error(const double corrector_minus_predictor)
+      {
+        return 2. / 11. * corrector_minus_predictor;
+      }
+
+      /// Next step after a step dt with the given error estimate.
+      double
+      next_step(const double dt, const double error) const;
+    };
+  } // namespace time
+} // namespace mbshell
+
+#endif

@@ -1,0 +1,133 @@
+#ifndef mbshell_time_flow_integrator_h
+#define mbshell_time_flow_integrator_h
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/tensor.h>
+
+#include <mbshell/flow/exterior_mesh.h>
+#include <mbshell/flow/mesh_motion.h>
+#include <mbshell/flow/navier_stokes.h>
+#include <mbshell/time/bdf.h>
+
+#include <functional>
+#include <memory>
+
+namespace mbshell
+{
+  namespace time
+  {
+    /// A prescribed motion of the bubble boundary.
+    class BoundaryMotion
+    {
+    public:
+      virtual ~BoundaryMotion() = default;
+      /// Displacement at time t of the interface point whose reference
+      /// position is X (on the unit sphere).
+      virtual dealii::Tensor<1, 2>
+      displacement(const dealii::Point<2> &X, const double t) const = 0;
+      /// Rigid translation of the whole mesh along z (the mesh follows the
+      /// bubble; the outer sphere moves with it).
+      virtual double
+      shift(const double /*t*/) const
+      {
+        return 0.;
+      }
+    };
+
+    /// One accepted step, for observers.
+    struct StepReport
+    {
+      double       t = 0., dt = 0., error = 0.;
+      unsigned int newton_iterations = 0, linear_iterations = 0, rejections = 0;
+      double min_jacobian_ratio = 1., volume = 0., far_field_pressure = 0.;
+    };
+
+    /**
+     * The liquid around a bubble whose boundary moves as prescribed:
+     * variable-step BDF2 (BDF1 for the first step) for the velocity and the
+     * mesh, the mesh first (from the boundary position at t_{n+1}), then
+     * Newton for the flow on the new mesh; a step is rejected and halved when
+     * Newton fails, and, if adaptive, when the local error estimate
+     * (corrector against the quadratic extrapolation of the velocity) exceeds
+     * the tolerance. A run stops with a diagnosis when the step falls below
+     * the minimum or a cell would fold (min det(dx/dX) below the threshold).
+     */
+    class PrescribedMotionFlow
+    {
+    public:
+      PrescribedMotionFlow(const flow::ExteriorMeshParameters  &mesh_parameters,
+                           const flow::FlowParameters          &flow_parameters,
+                           const StepControl                   &step_control,
+                           const BoundaryMotion                &motion,
+                           const std::function<double(double)> &P_inf,
+                           MPI_Comm                             comm);
+      ~PrescribedMotionFlow();
+
+      /// Initial velocity (components u_x, u_z; the pressure is ignored).
+      void
+      set_initial_velocity(const dealii::Function<2> &u0);
+
+      /// Advance to t_end.
+      void
+      run(const double                                   t_end,
+          const std::function<void(const StepReport &)> &observer);
+
+      double
+      time() const
+      {
+        return history.current();
+      }
+      const flow::AxisymmetricNavierStokes &
+      navier_stokes() const
+      {
+        return *ns;
+      }
+      const flow::MeshMotion &
+      mesh_motion() const
+      {
+        return *mesh;
+      }
+      const dealii::TrilinosWrappers::MPI::Vector &
+      solution() const
+      {
+        return u.front();
+      }
+      /// The step data of the last accepted step (for forces).
+      const flow::FlowStepData &
+      last_step_data() const
+      {
+        return step_data;
+      }
+      const dealii::parallel::distributed::Triangulation<2> &
+      triangulation() const
+      {
+        return *tria;
+      }
+      double
+      minimum_jacobian_ratio_allowed() const
+      {
+        return 0.05;
+      }
+
+    private:
+      bool
+      try_step(const double dt, StepReport &report);
+
+      const flow::ExteriorMeshParameters  mesh_parameters;
+      const StepControl                   control;
+      const BoundaryMotion               &motion;
+      const std::function<double(double)> P_inf;
+      std::unique_ptr<dealii::parallel::distributed::Triangulation<2>> tria;
+      std::unique_ptr<flow::MeshMotion>                                mesh;
+      std::unique_ptr<flow::AxisymmetricNavierStokes>                  ns;
+      TimeHistory                                                      history;
+      std::vector<dealii::TrilinosWrappers::MPI::Vector> u, d; // newest first
+      std::vector<double>                   volumes;           // newest first
+      dealii::TrilinosWrappers::MPI::Vector mesh_velocity;
+      flow::FlowStepData                    step_data;
+      double                                dt_next;
+    };
+  } // namespace time
+} // namespace mbshell
+
+#endif

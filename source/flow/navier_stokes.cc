@@ -1,0 +1,535 @@
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_renumbering.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <mbshell/core/exceptions.h>
+#include <mbshell/flow/exterior_mesh.h>
+#include <mbshell/flow/navier_stokes.h>
+#include <mbshell/flow/vector_helpers.h>
+
+#include <cmath>
+
+namespace mbshell
+{
+  namespace flow
+  {
+    using namespace dealii;
+    using TrilinosWrappers::MPI::Vector;
+
+    void
+    FlowParameters::declare_parameters(ParameterHandler &prm)
+    {
+      const FlowParameters d;
+      prm.enter_subsection("Flow");
+      prm.declare_entry(
+        "Far-field condition",
+        d.far_field,
+        Patterns::Selection("traction|potential correction"),
+        "Traction -P_inf n on the outer sphere, or with the "
+        "potential-flow correction P_inf + dQ/dt/(4 pi R_inf).");
+      prm.declare_entry("Linear solver",
+                        d.linear_solver,
+                        Patterns::Selection("direct|gmres"),
+                        "direct: factorise every Newton iteration; gmres: "
+                        "GMRES preconditioned by a lagged factorisation, "
+                        "refactorised when GMRES needs too many iterations.");
+      prm.declare_entry("Direct solver",
+                        d.direct_solver,
+                        Patterns::Selection("Amesos_Klu|Amesos_Mumps"),
+                        "Trilinos Amesos package for the factorisation.");
+      prm.declare_entry("Newton tolerance",
+                        Patterns::Tools::to_string(d.newton_tolerance),
+                        Patterns::Double(1e-15, 1e-3),
+                        "Max-norm of the Newton update, relative.");
+      prm.declare_entry(
+        "Maximum Newton iterations",
+        Patterns::Tools::to_string(d.max_newton),
+        Patterns::Integer(1, 100),
+        "A step is rejected (and retried smaller) beyond this.");
+      prm.declare_entry("Maximum GMRES iterations",
+                        Patterns::Tools::to_string(d.max_gmres),
+                        Patterns::Integer(1, 1000),
+                        "With the gmres solver: refactorise beyond this.");
+      prm.leave_subsection();
+    }
+
+    void
+    FlowParameters::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Flow");
+      far_field        = prm.get("Far-field condition");
+      linear_solver    = prm.get("Linear solver");
+      direct_solver    = prm.get("Direct solver");
+      newton_tolerance = prm.get_double("Newton tolerance");
+      max_newton       = prm.get_integer("Maximum Newton iterations");
+      max_gmres        = prm.get_integer("Maximum GMRES iterations");
+      prm.leave_subsection();
+    }
+
+    AxisymmetricNavierStokes::AxisymmetricNavierStokes(
+      const parallel::distributed::Triangulation<2> &tria,
+      const MeshMotion                              &mesh,
+      const FlowParameters                          &parameters)
+      : tria(tria)
+      , comm(tria.get_communicator())
+      , mesh(mesh)
+      , prm(parameters)
+      , fe(FE_Q<2>(2), 2, FE_Q<2>(1), 1)
+      , dofs(tria)
+    {
+      dofs.distribute_dofs(fe);
+      DoFRenumbering::component_wise(dofs);
+      owned = dofs.locally_owned_dofs();
+      DoFTools::extract_locally_relevant_dofs(dofs, relevant);
+      FlowStepData none;
+      make_constraints(none);
+      DynamicSparsityPattern dsp(relevant);
+      DoFTools::make_sparsity_pattern(dofs, dsp, homogeneous, false);
+      SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, relevant);
+      jacobian.reinit(owned, owned, dsp, comm);
+    }
+
+    Vector
+    AxisymmetricNavierStokes::new_vector() const
+    {
+      return Vector(owned, relevant, comm);
+    }
+
+    void
+    AxisymmetricNavierStokes::make_constraints(const FlowStepData &data)
+    {
+      const FEValuesExtractors::Vector velocity(0);
+      for (AffineConstraints<double> *c : {&boundary_values, &homogeneous})
+        {
+          c->clear();
+          c->reinit(relevant);
+          DoFTools::make_hanging_node_constraints(dofs, *c);
+        }
+      // No slip with the moving interface: u = w at the interface nodes,
+      // copied node by node from the mesh velocity (same Q2 support points).
+      const FiniteElement<2> &mesh_fe = mesh.dof_handler().get_fe();
+      std::vector<types::global_dof_index> flow_indices(fe.dofs_per_cell),
+        mesh_indices(mesh_fe.dofs_per_cell);
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (!cell->is_artificial() && cell->at_boundary())
+          {
+            cell->get_dof_indices(flow_indices);
+            const typename DoFHandler<2>::active_cell_iterator mesh_cell(
+              &tria, cell->level(), cell->index(), &mesh.dof_handler());
+            mesh_cell->get_dof_indices(mesh_indices);
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary())
+                for (unsigned int i = 0; i < fe.dofs_per_cell; ++i)
+                  {
+                    const auto [component, base] =
+                      fe.system_to_component_index(i);
+                    if (component > 1 || !fe.has_support_on_face(i, f))
+                      continue;
+                    const types::global_dof_index dof = flow_indices[i];
+                    const auto id = cell->face(f)->boundary_id();
+                    if (id == boundary::interface)
+                      {
+                        const double w =
+                          data.mesh_velocity ?
+                            (*data.mesh_velocity)
+                              [mesh_indices[mesh_fe.component_to_system_index(
+                                component, base)]] :
+                            0.;
+                        for (AffineConstraints<double> *c :
+                             {&boundary_values, &homogeneous})
+                          if (!c->is_constrained(dof))
+                            {
+                              c->add_line(dof);
+                              c->set_inhomogeneity(dof,
+                                                   c == &boundary_values ? w :
+                                                                           0.);
+                            }
+                      }
+                  }
+          }
+      // Axis: no radial velocity (u_z and the pressure are free).
+      for (AffineConstraints<double> *c : {&boundary_values, &homogeneous})
+        {
+          VectorTools::interpolate_boundary_values(
+            mesh.mapping(),
+            dofs,
+            boundary::axis,
+            Functions::ZeroFunction<2>(3),
+            *c,
+            ComponentMask(std::vector<bool>{true, false, false}));
+          c->close();
+        }
+    }
+
+    void
+    AxisymmetricNavierStokes::assemble(const FlowStepData &data,
+                                       const Vector       &u,
+                                       const bool          with_jacobian,
+                                       const AffineConstraints<double> &c,
+                                       Vector                          &rhs)
+    {
+      const QGauss<2>   quadrature(3);
+      const QGauss<1>   face_quadrature(3);
+      const Mapping<2> &mapping = mesh.mapping();
+      const auto       &mesh_fe = mesh.dof_handler().get_fe();
+      FEValues<2>       fev(mapping,
+                      fe,
+                      quadrature,
+                      update_values | update_gradients |
+                        update_quadrature_points | update_JxW_values);
+      FEValues<2>       mesh_fev(mapping, mesh_fe, quadrature, update_values);
+      FEFaceValues<2>   face_fev(mapping,
+                               fe,
+                               face_quadrature,
+                               update_values | update_normal_vectors |
+                                 update_quadrature_points | update_JxW_values);
+      const FEValuesExtractors::Vector velocity(0), mesh_velocity(0);
+      const FEValuesExtractors::Scalar pressure(2);
+      const unsigned int     n = fe.dofs_per_cell, nq = quadrature.size();
+      FullMatrix<double>     A(n, n);
+      dealii::Vector<double> b(n);
+      std::vector<types::global_dof_index> indices(n);
+      std::vector<Tensor<1, 2>>            u_q(nq), w_q(nq), u_t(nq), old_q(nq);
+      std::vector<Tensor<2, 2>>            grad_u(nq);
+      std::vector<double>                  p_q(nq);
+      std::vector<Tensor<1, 2>>            phi(n);
+      std::vector<Tensor<2, 2>>            grad_phi(n);
+      std::vector<SymmetricTensor<2, 2>>   D_phi(n);
+      std::vector<double>                  div_phi(n), psi(n);
+      const double                         nu2 = 2. / prm.Re;
+      const double a0 = data.bdf.empty() ? 0. : data.bdf[0];
+
+      if (with_jacobian)
+        jacobian = 0.;
+      rhs = 0.;
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fev.reinit(cell);
+            const typename DoFHandler<2>::active_cell_iterator mesh_cell(
+              &tria, cell->level(), cell->index(), &mesh.dof_handler());
+            mesh_fev.reinit(mesh_cell);
+            fev[velocity].get_function_values(u, u_q);
+            fev[velocity].get_function_gradients(u, grad_u);
+            fev[pressure].get_function_values(u, p_q);
+            for (unsigned int q = 0; q < nq; ++q)
+              {
+                u_t[q] = a0 * u_q[q];
+                w_q[q] = Tensor<1, 2>();
+              }
+            for (unsigned int k = 0; k < data.old.size(); ++k)
+              {
+                fev[velocity].get_function_values(*data.old[k], old_q);
+                for (unsigned int q = 0; q < nq; ++q)
+                  u_t[q] += data.bdf[k + 1] * old_q[q];
+              }
+            if (data.mesh_velocity)
+              mesh_fev[mesh_velocity].get_function_values(*data.mesh_velocity,
+                                                          w_q);
+
+            A = 0.;
+            b = 0.;
+            for (unsigned int q = 0; q < nq; ++q)
+              {
+                const double                x     = fev.quadrature_point(q)[0];
+                const double                dx    = fev.JxW(q);
+                const Tensor<1, 2>          conv  = u_q[q] - w_q[q];
+                const SymmetricTensor<2, 2> D_u   = symmetrize(grad_u[q]);
+                const double                div_u = trace(grad_u[q]);
+                const Tensor<1, 2>          accel = u_t[q] + grad_u[q] * conv;
+                for (unsigned int i = 0; i < n; ++i)
+                  {
+                    phi[i]      = fev[velocity].value(i, q);
+                    grad_phi[i] = fev[velocity].gradient(i, q);
+                    D_phi[i]    = symmetrize(grad_phi[i]);
+                    div_phi[i]  = trace(grad_phi[i]);
+                    psi[i]      = fev[pressure].value(i, q);
+                  }
+                for (unsigned int i = 0; i < n; ++i)
+                  {
+                    const double R =
+                      x * (phi[i] * accel + nu2 * (D_u * D_phi[i]) -
+                           p_q[q] * div_phi[i]) +
+                      nu2 * u_q[q][0] * phi[i][0] / x - p_q[q] * phi[i][0] -
+                      psi[i] * (x * div_u + u_q[q][0]);
+                    b(i) -= R * dx;
+                    if (!with_jacobian)
+                      continue;
+                    for (unsigned int j = 0; j < n; ++j)
+                      {
+                        const double J =
+                          x * (phi[i] * (a0 * phi[j] + grad_phi[j] * conv +
+                                         grad_u[q] * phi[j]) +
+                               nu2 * (D_phi[j] * D_phi[i]) -
+                               psi[j] * div_phi[i]) +
+                          nu2 * phi[j][0] * phi[i][0] / x - psi[j] * phi[i][0] -
+                          psi[i] * (x * div_phi[j] + phi[j][0]);
+                        A(i, j) += J * dx;
+                      }
+                  }
+              }
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() &&
+                  cell->face(f)->boundary_id() == boundary::far_field)
+                {
+                  face_fev.reinit(cell, f);
+                  for (const unsigned int q :
+                       face_fev.quadrature_point_indices())
+                    {
+                      const double x = face_fev.quadrature_point(q)[0];
+                      for (unsigned int i = 0; i < n; ++i)
+                        b(i) -= x * data.far_field_pressure *
+                                (face_fev[velocity].value(i, q) *
+                                 face_fev.normal_vector(q)) *
+                                face_fev.JxW(q);
+                    }
+                }
+            cell->get_dof_indices(indices);
+            if (with_jacobian)
+              c.distribute_local_to_global(A, b, indices, jacobian, rhs);
+            else
+              c.distribute_local_to_global(b, indices, rhs);
+          }
+      if (with_jacobian)
+        jacobian.compress(VectorOperation::add);
+      rhs.compress(VectorOperation::add);
+    }
+
+    namespace
+    {
+      /// A lagged factorisation used as a preconditioner.
+      struct FactorisationPreconditioner
+      {
+        TrilinosWrappers::SolverDirect *solver;
+        void
+        vmult(Vector &dst, const Vector &src) const
+        {
+          solver->solve(dst, src);
+        }
+      };
+    } // namespace
+
+    unsigned int
+    AxisymmetricNavierStokes::linear_solve(Vector &du, const Vector &rhs)
+    {
+      auto refactorise = [&]() {
+        factorisation = std::make_unique<TrilinosWrappers::SolverDirect>(
+          direct_control,
+          TrilinosWrappers::SolverDirect::AdditionalData(false,
+                                                         prm.direct_solver));
+        factorisation->initialize(jacobian);
+      };
+      if (prm.linear_solver == "direct" || !factorisation)
+        {
+          refactorise();
+          factorisation->solve(du, rhs);
+          return 1;
+        }
+      SolverControl       control(prm.max_gmres, 1e-10 * rhs.l2_norm());
+      SolverGMRES<Vector> gmres(control);
+      try
+        {
+          du = 0.;
+          gmres.solve(jacobian,
+                      du,
+                      rhs,
+                      FactorisationPreconditioner{factorisation.get()});
+          return control.last_step();
+        }
+      catch (const SolverControl::NoConvergence &)
+        {
+          refactorise();
+          factorisation->solve(du, rhs);
+          return control.last_step() + 1;
+        }
+    }
+
+    NewtonReport
+    AxisymmetricNavierStokes::solve(const FlowStepData &data, Vector &solution)
+    {
+      make_constraints(data);
+      Vector u(owned, comm), du(owned, comm), rhs(owned, comm);
+      add_owned(1., solution, u);
+      boundary_values.distribute(u);
+      solution = u;
+      NewtonReport report;
+      for (unsigned int it = 0; it < prm.max_newton; ++it)
+        {
+          assemble(data, solution, true, homogeneous, rhs);
+          report.residual = rhs.linfty_norm();
+          if (!std::isfinite(report.residual))
+            return report;
+          report.linear_iterations += linear_solve(du, rhs);
+          homogeneous.distribute(du);
+          u += du;
+          solution          = u;
+          report.iterations = it + 1;
+          if (du.linfty_norm() <
+              prm.newton_tolerance * std::max(1., u.linfty_norm()))
+            {
+              report.converged = true;
+              return report;
+            }
+        }
+      return report;
+    }
+
+    InterfaceIntegrals
+    AxisymmetricNavierStokes::interface_integrals(const FlowStepData &data,
+                                                  const Vector &solution) const
+    {
+      // The total force is the weak residual tested with the lifting of e_z
+      // on the interface (consistent with the discrete equations).
+      auto &self = const_cast<AxisymmetricNavierStokes &>(*this);
+      AffineConstraints<double> none;
+      none.close();
+      Vector r(owned, comm);
+      self.assemble(data, solution, false, none, r);
+
+      const QGauss<1>                      face_quadrature(3);
+      FEFaceValues<2>                      face_fev(mesh.mapping(),
+                               fe,
+                               face_quadrature,
+                               update_values | update_normal_vectors |
+                                 update_quadrature_points | update_JxW_values);
+      const FEValuesExtractors::Vector     velocity(0);
+      const FEValuesExtractors::Scalar     pressure(2);
+      std::vector<Tensor<1, 2>>            u_q(face_quadrature.size());
+      std::vector<double>                  p_q(face_quadrature.size());
+      std::vector<types::global_dof_index> indices(fe.dofs_per_cell);
+      IndexSet                             z_dofs(dofs.n_dofs());
+      double                               total = 0., F_P = 0., Q = 0.;
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                cell->face(f)->boundary_id() == boundary::interface)
+              {
+                cell->get_dof_indices(indices);
+                for (unsigned int i = 0; i < fe.dofs_per_cell; ++i)
+                  if (fe.system_to_component_index(i).first == 1 &&
+                      fe.has_support_on_face(i, f) &&
+                      owned.is_element(indices[i]))
+                    z_dofs.add_index(indices[i]);
+                face_fev.reinit(cell, f);
+                face_fev[velocity].get_function_values(solution, u_q);
+                face_fev[pressure].get_function_values(solution, p_q);
+                for (const unsigned int q : face_fev.quadrature_point_indices())
+                  {
+                    // The bubble's outward normal is minus the domain's.
+                    const Tensor<1, 2> n_b = -face_fev.normal_vector(q);
+                    const double       x   = face_fev.quadrature_point(q)[0];
+                    F_P -= x * p_q[q] * n_b[1] * face_fev.JxW(q);
+                    Q += x * (u_q[q] * n_b) * face_fev.JxW(q);
+                  }
+              }
+      for (const auto i : z_dofs)
+        total += r[i]; // r = -R
+      const double       two_pi = 2. * numbers::PI;
+      InterfaceIntegrals result;
+      result.F_P = two_pi * Utilities::MPI::sum(F_P, comm);
+      result.Q   = two_pi * Utilities::MPI::sum(Q, comm);
+      result.F_V = two_pi * Utilities::MPI::sum(total, comm) - result.F_P;
+      return result;
+    }
+
+    AxisymmetricNavierStokes::Errors
+    AxisymmetricNavierStokes::errors(const Vector      &solution,
+                                     const Function<2> &exact) const
+    {
+      const QGauss<2>                  quadrature(4);
+      const QGauss<1>                  face_quadrature(4);
+      FEValues<2>                      fev(mesh.mapping(),
+                      fe,
+                      quadrature,
+                      update_values | update_quadrature_points |
+                        update_JxW_values);
+      FEFaceValues<2>                  face_fev(mesh.mapping(),
+                               fe,
+                               face_quadrature,
+                               update_values | update_quadrature_points);
+      const FEValuesExtractors::Vector velocity(0);
+      const FEValuesExtractors::Scalar pressure(2);
+      std::vector<Tensor<1, 2>>        u_q(quadrature.size());
+      std::vector<double> p_q(quadrature.size()), pf_q(face_quadrature.size());
+      dealii::Vector<double> e(3);
+      Errors                 r;
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fev.reinit(cell);
+            fev[velocity].get_function_values(solution, u_q);
+            fev[pressure].get_function_values(solution, p_q);
+            for (const unsigned int q : fev.quadrature_point_indices())
+              {
+                const Point<2> &X = fev.quadrature_point(q);
+                exact.vector_value(X, e);
+                const double w = X[0] * fev.JxW(q);
+                r.velocity_L2 += w * (std::pow(u_q[q][0] - e[0], 2) +
+                                      std::pow(u_q[q][1] - e[1], 2));
+                r.pressure_L2 += w * std::pow(p_q[q] - e[2], 2);
+              }
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() &&
+                  cell->face(f)->boundary_id() == boundary::interface)
+                {
+                  face_fev.reinit(cell, f);
+                  face_fev[pressure].get_function_values(solution, pf_q);
+                  for (const unsigned int q :
+                       face_fev.quadrature_point_indices())
+                    r.interface_pressure_max =
+                      std::max(r.interface_pressure_max,
+                               std::abs(
+                                 pf_q[q] -
+                                 exact.value(face_fev.quadrature_point(q), 2)));
+                }
+          }
+      r.velocity_L2 = std::sqrt(Utilities::MPI::sum(r.velocity_L2, comm));
+      r.pressure_L2 = std::sqrt(Utilities::MPI::sum(r.pressure_L2, comm));
+      r.interface_pressure_max =
+        Utilities::MPI::max(r.interface_pressure_max, comm);
+      return r;
+    }
+
+    double
+    AxisymmetricNavierStokes::mean_interface_pressure(
+      const Vector &solution) const
+    {
+      const QGauss<1>                  face_quadrature(3);
+      FEFaceValues<2>                  face_fev(mesh.mapping(),
+                               fe,
+                               face_quadrature,
+                               update_values | update_quadrature_points |
+                                 update_JxW_values);
+      const FEValuesExtractors::Scalar pressure(2);
+      std::vector<double>              p_q(face_quadrature.size());
+      double                           integral = 0., area = 0.;
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                cell->face(f)->boundary_id() == boundary::interface)
+              {
+                face_fev.reinit(cell, f);
+                face_fev[pressure].get_function_values(solution, p_q);
+                for (const unsigned int q : face_fev.quadrature_point_indices())
+                  {
+                    const double w =
+                      face_fev.quadrature_point(q)[0] * face_fev.JxW(q);
+                    integral += w * p_q[q];
+                    area += w;
+                  }
+              }
+      return Utilities::MPI::sum(integral, comm) /
+             Utilities::MPI::sum(area, comm);
+    }
+  } // namespace flow
+} // namespace mbshell

@@ -1,0 +1,145 @@
+#include <deal.II/base/parameter_handler.h>
+
+#include <mbshell/core/exceptions.h>
+#include <mbshell/time/bdf.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mbshell
+{
+  namespace time
+  {
+    using namespace dealii;
+
+    std::vector<double>
+    lagrange_weights(const std::vector<double> &times,
+                     const double               t,
+                     const unsigned int         derivative)
+    {
+      // Derivatives of the Lagrange basis polynomials by the product rule:
+      // l_i(t) = prod_{j != i} (t - t_j)/(t_i - t_j). Enumerate which
+      // factors are differentiated (at most 2 here).
+      const unsigned int  n = times.size();
+      std::vector<double> w(n, 0.);
+      AssertThrow(derivative <= 2 && derivative < n,
+                  ExcMessage("lagrange_weights: derivative order too high"));
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          double denominator = 1.;
+          for (unsigned int j = 0; j < n; ++j)
+            if (j != i)
+              denominator *= times[i] - times[j];
+          auto product_without = [&](const unsigned int a,
+                                     const unsigned int b) {
+            double p = 1.;
+            for (unsigned int j = 0; j < n; ++j)
+              if (j != i && j != a && j != b)
+                p *= t - times[j];
+            return p;
+          };
+          double numerator = 0.;
+          if (derivative == 0)
+            numerator = product_without(i, i);
+          else if (derivative == 1)
+            {
+              for (unsigned int a = 0; a < n; ++a)
+                if (a != i)
+                  numerator += product_without(a, a);
+            }
+          else
+            for (unsigned int a = 0; a < n; ++a)
+              for (unsigned int b = 0; b < n; ++b)
+                if (a != i && b != i && a != b)
+                  numerator += product_without(a, b);
+          w[i] = numerator / denominator;
+        }
+      return w;
+    }
+
+    void
+    TimeHistory::push(const double t, const unsigned int keep)
+    {
+      times.insert(times.begin(), t);
+      if (times.size() > keep)
+        times.resize(keep);
+    }
+
+    std::vector<double>
+    TimeHistory::bdf(const double t, const unsigned int order) const
+    {
+      std::vector<double> pts{t};
+      for (unsigned int i = 0; i < std::min<unsigned int>(order, times.size());
+           ++i)
+        pts.push_back(times[i]);
+      return lagrange_weights(pts, t, 1);
+    }
+
+    std::vector<double>
+    TimeHistory::predictor(const double t, const unsigned int order) const
+    {
+      const std::vector<double> pts(times.begin(),
+                                    times.begin() +
+                                      std::min<unsigned int>(order + 1,
+                                                             times.size()));
+      return lagrange_weights(pts, t, 0);
+    }
+
+    void
+    StepControl::declare_parameters(ParameterHandler &prm)
+    {
+      const StepControl d;
+      prm.enter_subsection("Time stepping");
+      prm.declare_entry("Adaptive",
+                        d.adaptive ? "true" : "false",
+                        Patterns::Bool(),
+                        "Choose the step from the local error estimate; "
+                        "otherwise every step is Initial step.");
+      prm.declare_entry("Tolerance",
+                        Patterns::Tools::to_string(d.tolerance),
+                        Patterns::Double(1e-12, 1.),
+                        "Relative local error per step.");
+      prm.declare_entry("Initial step",
+                        Patterns::Tools::to_string(d.initial),
+                        Patterns::Double(1e-12, 10.),
+                        "First step (dimensionless time 1/omega).");
+      prm.declare_entry("Minimum step",
+                        Patterns::Tools::to_string(d.minimum),
+                        Patterns::Double(1e-14, 1.),
+                        "A run stops with a diagnosis below this step.");
+      prm.declare_entry("Maximum step",
+                        Patterns::Tools::to_string(d.maximum),
+                        Patterns::Double(1e-12, 10.),
+                        "Largest step.");
+      prm.leave_subsection();
+    }
+
+    void
+    StepControl::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Time stepping");
+      adaptive  = prm.get_bool("Adaptive");
+      tolerance = prm.get_double("Tolerance");
+      initial   = prm.get_double("Initial step");
+      minimum   = prm.get_double("Minimum step");
+      maximum   = prm.get_double("Maximum step");
+      prm.leave_subsection();
+      if (!(minimum <= initial && initial <= maximum))
+        throw BadParameter("Time stepping/Initial step",
+                           std::to_string(initial),
+                           "a value between Minimum step (" +
+                             std::to_string(minimum) + ") and Maximum step (" +
+                             std::to_string(maximum) + ")");
+    }
+
+    double
+    StepControl::next_step(const double dt, const double error) const
+    {
+      if (!adaptive)
+        return dt;
+      const double factor =
+        error > 0. ? safety * std::cbrt(tolerance / error) : 2.;
+      return std::clamp(dt * std::clamp(factor, 0.2, 2.), minimum, maximum);
+    }
+  } // namespace time
+} // namespace mbshell

@@ -1,0 +1,241 @@
+#include <deal.II/numerics/vector_tools.h>
+
+#include <mbshell/core/exceptions.h>
+#include <mbshell/flow/vector_helpers.h>
+#include <mbshell/time/flow_integrator.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace mbshell
+{
+  namespace time
+  {
+    using namespace dealii;
+    using TrilinosWrappers::MPI::Vector;
+
+    namespace
+    {
+      /// The prescribed interface displacement at one time, as a Function.
+      class DisplacementAt : public Function<2>
+      {
+      public:
+        DisplacementAt(const BoundaryMotion &m, const double t)
+          : Function<2>(2)
+          , motion(m)
+          , t(t)
+        {
+        }
+        double
+        value(const Point<2> &X, const unsigned int c) const override
+        {
+          return motion.displacement(X, t)[c];
+        }
+
+      private:
+        const BoundaryMotion &motion;
+        const double          t;
+      };
+
+      /// sum_i w_i v_i into an owned vector.
+      void
+      combine(const std::vector<double>         &w,
+              const std::vector<const Vector *> &v,
+              Vector                            &out)
+      {
+        out = 0.;
+        for (unsigned int i = 0; i < w.size(); ++i)
+          flow::add_owned(w[i], *v[i], out);
+      }
+    } // namespace
+
+    PrescribedMotionFlow::PrescribedMotionFlow(
+      const flow::ExteriorMeshParameters  &mesh_parameters,
+      const flow::FlowParameters          &flow_parameters,
+      const StepControl                   &step_control,
+      const BoundaryMotion                &motion,
+      const std::function<double(double)> &P_inf,
+      MPI_Comm                             comm)
+      : mesh_parameters(mesh_parameters)
+      , control(step_control)
+      , motion(motion)
+      , P_inf(P_inf)
+      , tria(std::make_unique<parallel::distributed::Triangulation<2>>(comm))
+      , history(0.)
+      , dt_next(step_control.initial)
+    {
+      flow::make_exterior_mesh(*tria, mesh_parameters);
+      mesh = std::make_unique<flow::MeshMotion>(*tria,
+                                                flow_parameters.direct_solver);
+      ns   = std::make_unique<flow::AxisymmetricNavierStokes>(*tria,
+                                                            *mesh,
+                                                            flow_parameters);
+      mesh->update(DisplacementAt(motion, 0.), motion.shift(0.));
+      d.push_back(mesh->displacement());
+      volumes.push_back(mesh->enclosed_volume());
+      u.push_back(ns->new_vector());
+      mesh_velocity = mesh->displacement();
+      mesh_velocity = 0.;
+    }
+
+    PrescribedMotionFlow::~PrescribedMotionFlow() = default;
+
+    void
+    PrescribedMotionFlow::set_initial_velocity(const Function<2> &u0)
+    {
+      AssertThrow(u0.n_components == 3,
+                  ExcMessage("initial solution needs (u_x, u_z, p)"));
+      Vector owned(ns->dof_handler().locally_owned_dofs(),
+                   tria->get_communicator());
+      VectorTools::interpolate(mesh->mapping(), ns->dof_handler(), u0, owned);
+      u.front() = owned;
+    }
+
+    bool
+    PrescribedMotionFlow::try_step(const double dt, StepReport &report)
+    {
+      const double t1 = history.current() + dt;
+      report.error    = 0.;
+      mesh->update(DisplacementAt(motion, t1), motion.shift(t1));
+      report.min_jacobian_ratio = mesh->min_jacobian_ratio();
+      if (report.min_jacobian_ratio < minimum_jacobian_ratio_allowed())
+        {
+          std::ostringstream msg;
+          msg << "mesh motion: a cell is about to fold at t = " << t1
+              << " (min det(dx/dX) = " << report.min_jacobian_ratio << " < "
+              << minimum_jacobian_ratio_allowed()
+              << "); the boundary deformation is too large for the mesh "
+                 "extension";
+          mesh->set_displacement(d.front());
+          throw SolverFailure(msg.str());
+        }
+      const unsigned int        order = std::min<unsigned int>(2, u.size());
+      const std::vector<double> a     = history.bdf(t1, order);
+
+      // Mesh velocity by the same BDF formula as the flow.
+      std::vector<const Vector *> levels{&mesh->displacement()};
+      for (unsigned int i = 0; i < order; ++i)
+        levels.push_back(&d[i]);
+      Vector w_owned(mesh->new_vector());
+      combine(a, levels, w_owned);
+      mesh_velocity = w_owned;
+
+      // Far-field pressure, with the potential-flow correction from the
+      // second derivative of the bubble volume (Q = dV/dt).
+      report.volume = mesh->enclosed_volume();
+      double P_far  = P_inf(t1);
+      if (ns->parameters().far_field == "potential correction" &&
+          volumes.size() >= 2)
+        {
+          std::vector<double> times{t1}, V{report.volume};
+          for (unsigned int i = 0; i < std::min<std::size_t>(3, volumes.size());
+               ++i)
+            {
+              times.push_back(history.levels()[i]);
+              V.push_back(volumes[i]);
+            }
+          const std::vector<double> w2  = lagrange_weights(times, t1, 2);
+          double                    Vdd = 0.;
+          for (unsigned int i = 0; i < w2.size(); ++i)
+            Vdd += w2[i] * V[i];
+          P_far += Vdd / (4. * numbers::PI * mesh_parameters.outer_radius);
+        }
+      report.far_field_pressure = P_far;
+
+      step_data.bdf = a;
+      step_data.old.clear();
+      for (unsigned int i = 0; i < order; ++i)
+        step_data.old.push_back(&u[i]);
+      step_data.mesh_velocity      = &mesh_velocity;
+      step_data.far_field_pressure = P_far;
+
+      // Newton from the extrapolated solution.
+      std::vector<const Vector *> previous;
+      for (unsigned int i = 0; i < std::min<std::size_t>(3, u.size()); ++i)
+        previous.push_back(&u[i]);
+      Vector predicted(ns->dof_handler().locally_owned_dofs(),
+                       tria->get_communicator());
+      combine(history.predictor(t1, previous.size() - 1), previous, predicted);
+      Vector solution                 = ns->new_vector();
+      solution                        = predicted;
+      const flow::NewtonReport newton = ns->solve(step_data, solution);
+      report.newton_iterations        = newton.iterations;
+      report.linear_iterations        = newton.linear_iterations;
+      if (!newton.converged)
+        {
+          mesh->set_displacement(d.front());
+          return false;
+        }
+      report.error = 0.;
+      if (previous.size() == 3)
+        {
+          Vector difference(predicted);
+          difference         = solution;
+          const double scale = std::max(difference.linfty_norm(), 1e-3);
+          difference -= predicted;
+          report.error =
+            StepControl::local_error(difference.linfty_norm()) / scale;
+          if (control.adaptive && report.error > control.tolerance)
+            {
+              mesh->set_displacement(d.front());
+              return false;
+            }
+        }
+      // Accept.
+      history.push(t1);
+      u.insert(u.begin(), solution);
+      d.insert(d.begin(), mesh->displacement());
+      volumes.insert(volumes.begin(), report.volume);
+      const std::size_t keep = 3;
+      if (u.size() > keep)
+        {
+          u.resize(keep);
+          d.resize(keep);
+        }
+      if (volumes.size() > keep)
+        volumes.resize(keep);
+      // The step data now refers to the levels behind the new one.
+      for (unsigned int i = 0; i < order; ++i)
+        step_data.old[i] = &u[i + 1];
+      report.t  = t1;
+      report.dt = dt;
+      return true;
+    }
+
+    void
+    PrescribedMotionFlow::run(
+      const double                                   t_end,
+      const std::function<void(const StepReport &)> &observer)
+    {
+      while (history.current() < t_end - 1e-12 * std::max(1., std::abs(t_end)))
+        {
+          double dt = std::min(control.adaptive ? dt_next : control.initial,
+                               t_end - history.current());
+          StepReport report;
+          while (!try_step(dt, report))
+            {
+              ++report.rejections;
+              dt *= (control.adaptive && report.error > control.tolerance) ?
+                      std::max(0.2,
+                               control.safety *
+                                 std::cbrt(control.tolerance / report.error)) :
+                      0.5;
+              if (dt < control.minimum ||
+                  report.rejections > control.max_rejections)
+                {
+                  std::ostringstream msg;
+                  msg << "time step " << dt << " below the minimum "
+                      << control.minimum << " (or " << report.rejections
+                      << " rejections) at t = " << history.current()
+                      << ": Newton failed "
+                      << "or the error estimate " << report.error
+                      << " stayed above the tolerance";
+                  throw SolverFailure(msg.str());
+                }
+            }
+          observer(report);
+          dt_next = control.next_step(dt, report.error);
+        }
+    }
+  } // namespace time
+} // namespace mbshell

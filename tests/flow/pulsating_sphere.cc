@@ -1,0 +1,122 @@
+// Pulsating sphere R(t) = 1 + a sin t (a = 0.1 and 0.3) with the plain
+// traction condition at R_inf: the discrete solution against the exact
+// truncated solution (flow::PulsatingSphereSolution, doc/flow.md).
+// Space: velocity and pressure L2 errors over three meshes (Q2/Q1 give
+// orders 3 and 2) at a time step small enough not to matter. Time: BDF2
+// on one mesh, the interface pressure against the step halved (order 2).
+
+#include <deal.II/base/convergence_table.h>
+#include <deal.II/base/mpi.h>
+
+#include <mbshell/flow/analytic_solutions.h>
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+
+#include "../tests.h"
+
+using namespace mbshell;
+using namespace dealii;
+
+namespace
+{
+  struct Result
+  {
+    flow::AxisymmetricNavierStokes::Errors errors;
+    double                                 interface_pressure;
+    unsigned int                           steps;
+  };
+
+  Result
+  run(const double amplitude, const unsigned int refinements, const double dt,
+      const double t_end)
+  {
+    flow::ExteriorMeshParameters mesh;
+    mesh.outer_radius    = 5.;
+    mesh.first_cell      = 0.1;
+    mesh.growth          = 1.3;
+    mesh.interface_faces = 8;
+    mesh.refinements     = refinements;
+    flow::FlowParameters fp;
+    fp.Re        = 10.;
+    fp.far_field = "traction";
+    time::StepControl sc;
+    sc.adaptive = false;
+    sc.initial  = dt;
+    sc.maximum  = dt;
+    sc.minimum  = 1e-3 * dt;
+    const flow::PulsatingSphere motion(amplitude);
+    time::PrescribedMotionFlow  solver(
+      mesh, fp, sc, motion, [](double) { return 0.; }, MPI_COMM_WORLD);
+    solver.set_initial_velocity(flow::PulsatingSphereSolution(
+      motion, fp.Re, mesh.outer_radius, 0., "traction", 0.));
+    Result r;
+    r.steps = 0;
+    solver.run(t_end, [&](const time::StepReport &) { ++r.steps; });
+    const flow::PulsatingSphereSolution exact(
+      motion, fp.Re, mesh.outer_radius, 0., "traction", solver.time());
+    r.errors = solver.navier_stokes().errors(solver.solution(), exact);
+    r.interface_pressure =
+      solver.navier_stokes().mean_interface_pressure(solver.solution());
+    return r;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  std::ofstream                    out("output");
+  for (const double a : {0.1, 0.3})
+    {
+      ConvergenceTable    table;
+      std::vector<Result> results;
+      for (const unsigned int k : {0u, 1u, 2u})
+        {
+          results.push_back(run(a, k, 2e-3, 0.1));
+          const Result &r = results.back();
+          table.add_value("refinements", k);
+          table.add_value("u_L2", r.errors.velocity_L2);
+          table.add_value("p_L2", r.errors.pressure_L2);
+          table.add_value("p_interface_max", r.errors.interface_pressure_max);
+        }
+      for (const std::string c : {"u_L2", "p_L2", "p_interface_max"})
+        {
+          table.set_scientific(c, true);
+          table.set_precision(c, 2);
+          table.evaluate_convergence_rates(c, ConvergenceTable::reduction_rate_log2);
+        }
+      std::cout << "amplitude " << a << ", space (dt = 2e-3, t = 0.1)" << std::endl;
+      table.write_text(std::cout);
+      const double order_u = std::log2(results[1].errors.velocity_L2 /
+                                       results[2].errors.velocity_L2);
+      const double order_p = std::log2(results[1].errors.pressure_L2 /
+                                       results[2].errors.pressure_L2);
+      out << "amplitude " << a << ": velocity order >= 2.7: " << (order_u >= 2.7)
+          << ", pressure order >= 1.8: " << (order_p >= 1.8) << std::endl;
+      MBSHELL_CHECK(order_u >= 2.7 && order_p >= 1.8,
+                    "orders " << order_u << " " << order_p);
+    }
+
+  // Time: BDF2 self-convergence of the interface pressure at t = 0.8.
+  ConvergenceTable    table;
+  std::vector<double> p, dts{0.08, 0.04, 0.02, 0.01};
+  for (const double dt : dts)
+    p.push_back(run(0.3, 1, dt, 0.8).interface_pressure);
+  for (unsigned int i = 0; i + 1 < p.size(); ++i)
+    {
+      table.add_value("dt", dts[i]);
+      table.add_value("|p(dt) - p(dt/2)|", std::abs(p[i] - p[i + 1]));
+    }
+  table.set_scientific("|p(dt) - p(dt/2)|", true);
+  table.evaluate_convergence_rates("|p(dt) - p(dt/2)|",
+                                   ConvergenceTable::reduction_rate_log2);
+  std::cout << "amplitude 0.3, time (1 refinement, t = 0.8)" << std::endl;
+  table.write_text(std::cout);
+  const unsigned int k = p.size() - 1;
+  const double order = std::log2(std::abs(p[k - 2] - p[k - 1]) /
+                                 std::abs(p[k - 1] - p[k]));
+  out << "time order >= 1.8: " << (order >= 1.8) << std::endl;
+  MBSHELL_CHECK(order >= 1.8, "time order " << order);
+}
