@@ -90,7 +90,7 @@ namespace mbshell
       // r = 1 (2), r = R_inf (3).
       const std::vector<double> h_theta(p.interface_faces,
                                         numbers::PI / p.interface_faces);
-      Triangulation<2> polar;
+      Triangulation<2>          polar;
       GridGenerator::subdivided_hyper_rectangle(polar,
                                                 {h_theta, radial_cell_sizes(p)},
                                                 Point<2>(0., 1.),
@@ -100,9 +100,9 @@ namespace mbshell
       GridTools::transform(
         [](const Point<2> &tr) {
           // Exactly on the axis at theta = pi.
-          const double x = (std::abs(tr[0] - numbers::PI) < 1e-12 ?
-                              0. :
-                              tr[1] * std::sin(tr[0]));
+          const double x =
+            (std::abs(tr[0] - numbers::PI) < 1e-12 ? 0. :
+                                                     tr[1] * std::sin(tr[0]));
           return Point<2>(x, tr[1] * std::cos(tr[0]));
         },
         polar);

@@ -39,12 +39,13 @@ namespace mbshell
           std::vector<double>{0., shift_z});
         VectorTools::interpolate_boundary_values(
           reference, dofs, boundary::far_field, shift, c);
-        VectorTools::interpolate_boundary_values(reference,
-                                                 dofs,
-                                                 boundary::axis,
-                                                 Functions::ZeroFunction<2>(2),
-                                                 c,
-                                                 ComponentMask(std::vector<bool>{true, false}));
+        VectorTools::interpolate_boundary_values(
+          reference,
+          dofs,
+          boundary::axis,
+          Functions::ZeroFunction<2>(2),
+          c,
+          ComponentMask(std::vector<bool>{true, false}));
         c.close();
       }
 
@@ -111,7 +112,8 @@ namespace mbshell
       displacement_ghosted.reinit(owned, relevant, comm);
       {
         const Functions::IdentityFunction<2> identity;
-        TrilinosWrappers::MPI::Vector curved(owned, comm), straight(owned, comm);
+        TrilinosWrappers::MPI::Vector        curved(owned, comm),
+          straight(owned, comm);
         VectorTools::interpolate(reference, dofs, identity, curved);
         VectorTools::interpolate(MappingQ<2>(1), dofs, identity, straight);
         curvature_offset.reinit(owned, comm);

@@ -16,6 +16,7 @@
 #include <mbshell/flow/vector_helpers.h>
 
 #include <cmath>
+#include <limits>
 
 namespace mbshell
 {
@@ -155,6 +156,40 @@ namespace mbshell
                       }
                   }
           }
+      if (data.far_field_velocity)
+        {
+          VectorTools::interpolate_boundary_values(mesh.mapping(),
+                                                   dofs,
+                                                   boundary::far_field,
+                                                   *data.far_field_velocity,
+                                                   boundary_values,
+                                                   fe.component_mask(velocity));
+          VectorTools::interpolate_boundary_values(mesh.mapping(),
+                                                   dofs,
+                                                   boundary::far_field,
+                                                   Functions::ZeroFunction<2>(
+                                                     3),
+                                                   homogeneous,
+                                                   fe.component_mask(velocity));
+          // With the velocity given on the whole boundary the pressure is
+          // fixed only up to a constant: pin one far-field pressure dof
+          // (forces do not depend on the constant).
+          const FEValuesExtractors::Scalar pressure(2);
+          const IndexSet                   p_far =
+            DoFTools::extract_boundary_dofs(dofs,
+                                            fe.component_mask(pressure),
+                                            {boundary::far_field});
+          const types::global_dof_index pinned = Utilities::MPI::min(
+            p_far.n_elements() > 0 ?
+              *p_far.begin() :
+              std::numeric_limits<types::global_dof_index>::max(),
+            comm);
+          if (relevant.is_element(pinned))
+            for (AffineConstraints<double> *c :
+                 {&boundary_values, &homogeneous})
+              if (!c->is_constrained(pinned))
+                c->add_line(pinned);
+        }
       // Axis: no radial velocity (u_z and the pressure are free).
       for (AffineConstraints<double> *c : {&boundary_values, &homogeneous})
         {
@@ -278,7 +313,8 @@ namespace mbshell
               }
             for (const unsigned int f : cell->face_indices())
               if (cell->face(f)->at_boundary() &&
-                  cell->face(f)->boundary_id() == boundary::far_field)
+                  cell->face(f)->boundary_id() == boundary::far_field &&
+                  !data.far_field_velocity)
                 {
                   face_fev.reinit(cell, f);
                   for (const unsigned int q :

@@ -40,7 +40,20 @@ namespace mbshell
                         Patterns::Tools::to_string(d.target_ratio),
                         Patterns::Double(0.5, 1.),
                         "Equivalent radius over reference sphere radius.");
+      prm.declare_entry("Pole grading",
+                        Patterns::Tools::to_string(d.pole_grading),
+                        Patterns::Double(0., 0.8),
+                        "c in theta(xi) = pi xi - (c/2) sin(2 pi xi): the shell "
+                        "elements are (1-c) pi/N long at the poles and "
+                        "(1+c) pi/N at the equator (0: uniform in theta).");
       prm.leave_subsection();
+    }
+
+    double
+    ReferenceShapeParameters::theta_of_xi(const double xi) const
+    {
+      return numbers::PI * xi -
+             0.5 * pole_grading * std::sin(2. * numbers::PI * xi);
     }
 
     void
@@ -52,6 +65,7 @@ namespace mbshell
       width_from   = prm.get("Width from");
       theta0       = prm.get_double("Width theta0");
       target_ratio = prm.get_double("Target R0/R_sph");
+      pole_grading = prm.get_double("Pole grading");
       prm.leave_subsection();
     }
 
@@ -86,10 +100,12 @@ namespace mbshell
         };
         q = curve.interpolate(
           [&](const double xi) {
-            return (1. - w(pi * xi)) * std::sin(pi * xi);
+            const double theta = p.theta_of_xi(xi);
+            return (1. - w(theta)) * std::sin(theta);
           },
           [&](const double xi) {
-            return (1. - w(pi * xi)) * std::cos(pi * xi);
+            const double theta = p.theta_of_xi(xi);
+            return (1. - w(theta)) * std::cos(theta);
           });
         const ShellModel shape(curve, ShellMaterial(), q);
         return std::cbrt(shape.reference_volume() / (4. * pi / 3.));

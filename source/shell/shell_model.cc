@@ -1,6 +1,6 @@
+#include <Sacado.hpp>
 #include <deal.II/base/numbers.h>
 #include <deal.II/base/quadrature_lib.h>
-#include <deal.II/differentiation/ad.h>
 
 #include <mbshell/shell/shell_model.h>
 
@@ -14,50 +14,44 @@ namespace mbshell
 
     namespace
     {
-      using ADHelper = Differentiation::AD::EnergyFunctional<
-        Differentiation::AD::NumberTypes::sacado_dfad_dfad,
-        double>;
-      using ADNumber = typename ADHelper::ad_type;
+      // Second-order forward AD with sizes fixed at compile time (an element
+      // has 8 dofs): Sacado's SFad needs no heap memory, where the dynamic
+      // types behind Differentiation::AD spend a third of a static study in
+      // malloc/free (measured with perf, doc/benchmarks.md).
+      using Inner    = Sacado::Fad::SFad<double, 8>;
+      using ADNumber = Sacado::Fad::SFad<Inner, 8>;
 
       /// Gradient and Hessian of an element functional by Sacado, scattered
       /// into global storage with the signs of the pole reflection.
       template <typename Functional>
       void
-      assemble_functional(const BSplineCurve &   curve,
-                          const Vector<double> & q,
-                          const Functional &     f,
-                          Vector<double> &       gradient,
-                          FullMatrix<double> *   hessian)
+      assemble_functional(const BSplineCurve   &curve,
+                          const Vector<double> &q,
+                          const Functional     &f,
+                          Vector<double>       &gradient,
+                          FullMatrix<double>   *hessian)
       {
         gradient.reinit(curve.n_dofs());
         if (hessian)
           hessian->reinit(curve.n_dofs(), curve.n_dofs());
-        Vector<double>     g_local(8);
-        FullMatrix<double> H_local(8, 8);
         for (unsigned int e = 0; e < curve.n_elements(); ++e)
           {
-            const auto                map = curve.local_map(e);
-            const auto                c   = curve.gather(q, e);
-            ADHelper                  ad(8);
-            const std::vector<double> values(c.begin(), c.end());
-            ad.register_dof_values(values);
-            const std::vector<ADNumber> c_ad = ad.get_sensitive_dof_values();
-            std::array<ADNumber, 8>     ca;
-            std::copy(c_ad.begin(), c_ad.end(), ca.begin());
-            ad.register_energy_functional(f(e, ca));
-            ad.compute_residual(g_local);
-            if (hessian)
-              ad.compute_linearization(H_local);
+            const auto              map = curve.local_map(e);
+            const auto              c   = curve.gather(q, e);
+            std::array<ADNumber, 8> ca;
+            for (unsigned int i = 0; i < 8; ++i)
+              ca[i] = ADNumber(8, i, Inner(8, i, c[i]));
+            const ADNumber F = f(e, ca);
             for (unsigned int i = 0; i < 8; ++i)
               {
                 if (map[i].sign == 0.)
                   continue;
-                gradient[map[i].index] += map[i].sign * g_local[i];
+                gradient[map[i].index] += map[i].sign * F.dx(i).val();
                 if (hessian)
                   for (unsigned int j = 0; j < 8; ++j)
                     if (map[j].sign != 0.)
                       (*hessian)(map[i].index, map[j].index) +=
-                        map[i].sign * map[j].sign * H_local(i, j);
+                        map[i].sign * map[j].sign * F.dx(i).dx(j);
               }
           }
       }
@@ -80,10 +74,10 @@ namespace mbshell
       }
     } // namespace
 
-    ShellModel::ShellModel(const BSplineCurve &   curve,
-                           const ShellMaterial &  material,
-                           const Vector<double> & reference,
-                           const unsigned int     n_quadrature_points)
+    ShellModel::ShellModel(const BSplineCurve   &curve,
+                           const ShellMaterial  &material,
+                           const Vector<double> &reference,
+                           const unsigned int    n_quadrature_points)
       : spline(curve)
       , mat(material)
       , q_ref(reference)
@@ -114,13 +108,14 @@ namespace mbshell
 
     template <typename Number>
     Number
-    ShellModel::element_energy(const unsigned int             e,
+    ShellModel::element_energy(const unsigned int           e,
                                const std::array<Number, 8> &c) const
     {
       Number energy = 0.;
       for (const ReferencePoint &r : ref_points[e])
         {
-          const auto p = BSplineCurve::evaluate_local(c, r.t, spline.element_length());
+          const auto p =
+            BSplineCurve::evaluate_local(c, r.t, spline.element_length());
           const Kinematics<Number> k = compute_kinematics(p, r);
           const Number W = membrane_energy(mat, k.lambda_s, k.lambda_p) +
                            bending_energy(mat, k.K_s, k.K_p) +
@@ -132,13 +127,14 @@ namespace mbshell
 
     template <typename Number>
     Number
-    ShellModel::element_volume(const unsigned int             e,
+    ShellModel::element_volume(const unsigned int           e,
                                const std::array<Number, 8> &c) const
     {
       Number V = 0.;
       for (const ReferencePoint &r : ref_points[e])
         {
-          const auto p = BSplineCurve::evaluate_local(c, r.t, spline.element_length());
+          const auto p =
+            BSplineCurve::evaluate_local(c, r.t, spline.element_length());
           V = V - numbers::PI * p.x * p.x * p.z_xi * r.weight;
         }
       return V;
@@ -155,8 +151,8 @@ namespace mbshell
 
     void
     ShellModel::internal_residual(const Vector<double> &q,
-                                  Vector<double> &      R,
-                                  FullMatrix<double> *  J) const
+                                  Vector<double>       &R,
+                                  FullMatrix<double>   *J) const
     {
       assemble_functional(
         spline,
@@ -179,8 +175,8 @@ namespace mbshell
 
     void
     ShellModel::volume_derivatives(const Vector<double> &q,
-                                   Vector<double> &      dV,
-                                   FullMatrix<double> *  d2V) const
+                                   Vector<double>       &dV,
+                                   FullMatrix<double>   *d2V) const
     {
       assemble_functional(
         spline,
@@ -201,8 +197,10 @@ namespace mbshell
           const auto c = spline.gather(q, e);
           for (const ReferencePoint &r : ref_points[e])
             {
-              const auto p = BSplineCurve::evaluate_local(c, r.t, spline.element_length());
-              A += 2. * numbers::PI * p.x * std::hypot(p.x_xi, p.z_xi) * r.weight;
+              const auto p =
+                BSplineCurve::evaluate_local(c, r.t, spline.element_length());
+              A +=
+                2. * numbers::PI * p.x * std::hypot(p.x_xi, p.z_xi) * r.weight;
             }
         }
       return A;
@@ -217,7 +215,8 @@ namespace mbshell
           const auto c = spline.gather(q, e);
           for (const ReferencePoint &r : ref_points[e])
             {
-              const auto p = BSplineCurve::evaluate_local(c, r.t, spline.element_length());
+              const auto p =
+                BSplineCurve::evaluate_local(c, r.t, spline.element_length());
               const double dV = -numbers::PI * p.x * p.x * p.z_xi * r.weight;
               V += dV;
               Vz += p.z * dV;
@@ -232,8 +231,12 @@ namespace mbshell
       unsigned int e;
       double       t;
       spline.locate(xi, e, t);
-      const auto p  = BSplineCurve::evaluate_local(spline.gather(q, e), t, spline.element_length());
-      const auto p0 = BSplineCurve::evaluate_local(spline.gather(q_ref, e), t, spline.element_length());
+      const auto p  = BSplineCurve::evaluate_local(spline.gather(q, e),
+                                                  t,
+                                                  spline.element_length());
+      const auto p0 = BSplineCurve::evaluate_local(spline.gather(q_ref, e),
+                                                   t,
+                                                   spline.element_length());
       return compute_kinematics(p, make_reference_point(p0, t, 0.));
     }
 

@@ -148,6 +148,9 @@ namespace mbshell
         step_data.old.push_back(&u[i]);
       step_data.mesh_velocity      = &mesh_velocity;
       step_data.far_field_pressure = P_far;
+      if (far_field_velocity)
+        far_field_velocity->set_time(t1);
+      step_data.far_field_velocity = far_field_velocity;
 
       // Newton from the extrapolated solution.
       std::vector<const Vector *> previous;

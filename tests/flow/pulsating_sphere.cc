@@ -29,8 +29,10 @@ namespace
   };
 
   Result
-  run(const double amplitude, const unsigned int refinements, const double dt,
-      const double t_end)
+  run(const double       amplitude,
+      const unsigned int refinements,
+      const double       dt,
+      const double       t_end)
   {
     flow::ExteriorMeshParameters mesh;
     mesh.outer_radius    = 5.;
@@ -85,15 +87,18 @@ main(int argc, char **argv)
         {
           table.set_scientific(c, true);
           table.set_precision(c, 2);
-          table.evaluate_convergence_rates(c, ConvergenceTable::reduction_rate_log2);
+          table.evaluate_convergence_rates(
+            c, ConvergenceTable::reduction_rate_log2);
         }
-      std::cout << "amplitude " << a << ", space (dt = 2e-3, t = 0.1)" << std::endl;
+      std::cout << "amplitude " << a << ", space (dt = 2e-3, t = 0.1)"
+                << std::endl;
       table.write_text(std::cout);
       const double order_u = std::log2(results[1].errors.velocity_L2 /
                                        results[2].errors.velocity_L2);
       const double order_p = std::log2(results[1].errors.pressure_L2 /
                                        results[2].errors.pressure_L2);
-      out << "amplitude " << a << ": velocity order >= 2.7: " << (order_u >= 2.7)
+      out << "amplitude " << a
+          << ": velocity order >= 2.7: " << (order_u >= 2.7)
           << ", pressure order >= 1.8: " << (order_p >= 1.8) << std::endl;
       MBSHELL_CHECK(order_u >= 2.7 && order_p >= 1.8,
                     "orders " << order_u << " " << order_p);
@@ -115,8 +120,8 @@ main(int argc, char **argv)
   std::cout << "amplitude 0.3, time (1 refinement, t = 0.8)" << std::endl;
   table.write_text(std::cout);
   const unsigned int k = p.size() - 1;
-  const double order = std::log2(std::abs(p[k - 2] - p[k - 1]) /
-                                 std::abs(p[k - 1] - p[k]));
+  const double       order =
+    std::log2(std::abs(p[k - 2] - p[k - 1]) / std::abs(p[k - 1] - p[k]));
   out << "time order >= 1.8: " << (order >= 1.8) << std::endl;
   MBSHELL_CHECK(order >= 1.8, "time order " << order);
 }

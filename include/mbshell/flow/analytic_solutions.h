@@ -25,7 +25,8 @@ namespace mbshell
     public:
       PulsatingSphere(const double amplitude)
         : a(amplitude)
-      {}
+      {
+      }
       double
       R(const double t) const
       {
@@ -61,13 +62,39 @@ namespace mbshell
                               const double           Re,
                               const double           R_inf,
                               const double           P_inf,
-                              const std::string &    truncation,
+                              const std::string     &truncation,
                               const double           t);
       double
-      value(const dealii::Point<2> &p, const unsigned int component) const override;
+      value(const dealii::Point<2> &p,
+            const unsigned int      component) const override;
 
     private:
       double R, R_dot, A, B, C;
+    };
+
+    /**
+     * Stokes flow past a fixed sphere of radius 1 in the stream U e_z
+     * (dimensionless viscosity 1/Re), (u_x, u_z, p):
+     *   u_r =  U cos(theta) (1 - 3/(2r) + 1/(2r^3)),
+     *   u_t = -U sin(theta) (1 - 3/(4r) - 1/(4r^3)),
+     *   p   = -(3 U / (2 Re)) cos(theta) / r^2.
+     * Its force on the sphere: F_V = 4 pi U / Re, F_P = 2 pi U / Re.
+     */
+    class StokesFlowPastSphere : public dealii::Function<2>
+    {
+    public:
+      StokesFlowPastSphere(const double U, const double Re)
+        : dealii::Function<2>(3)
+        , U(U)
+        , Re(Re)
+      {
+      }
+      double
+      value(const dealii::Point<2> &p,
+            const unsigned int      component) const override;
+
+    private:
+      const double U, Re;
     };
   } // namespace flow
 } // namespace mbshell

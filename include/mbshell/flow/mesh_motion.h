@@ -94,7 +94,7 @@ namespace mbshell
       dealii::MappingQ<2>                                     reference;
       dealii::IndexSet                                        owned, relevant;
       dealii::TrilinosWrappers::SparseMatrix                  matrix;
-      dealii::SolverControl                 solver_control;
+      dealii::SolverControl                                   solver_control;
       std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> solver;
       dealii::TrilinosWrappers::MPI::Vector displacement_ghosted;
       /// MappingQEulerian adds its vector to the straight (Q1) cells: the

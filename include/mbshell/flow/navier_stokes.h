@@ -53,6 +53,9 @@ namespace mbshell
       const dealii::TrilinosWrappers::MPI::Vector *mesh_velocity = nullptr;
       /// Pressure imposed through the traction on the outer sphere.
       double far_field_pressure = 0.;
+      /// If set: the velocity (u_x, u_z, unused p) prescribed on the outer
+      /// sphere instead of the traction (verification problems).
+      const dealii::Function<2> *far_field_velocity = nullptr;
     };
 
     struct NewtonReport
@@ -157,9 +160,9 @@ namespace mbshell
       dealii::FESystem<2>                                    fe;
       dealii::DoFHandler<2>                                  dofs;
       dealii::IndexSet                                       owned, relevant;
-      dealii::AffineConstraints<double>       boundary_values, homogeneous;
-      dealii::TrilinosWrappers::SparseMatrix  jacobian;
-      dealii::SolverControl direct_control;
+      dealii::AffineConstraints<double>      boundary_values, homogeneous;
+      dealii::TrilinosWrappers::SparseMatrix jacobian;
+      dealii::SolverControl                  direct_control;
       std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> factorisation;
     };
   } // namespace flow

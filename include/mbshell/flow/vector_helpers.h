@@ -13,7 +13,7 @@ namespace mbshell
     inline void
     add_owned(const double                                 factor,
               const dealii::TrilinosWrappers::MPI::Vector &in,
-              dealii::TrilinosWrappers::MPI::Vector &      out)
+              dealii::TrilinosWrappers::MPI::Vector       &out)
     {
       for (const auto i : out.locally_owned_elements())
         out[i] += factor * in[i];

@@ -23,6 +23,13 @@ namespace mbshell
      * basis (which regularises the slope discontinuity of the exponential
      * profile at the pole), then all lengths are scaled by the equivalent
      * radius R0 of the discrete shape, so that V0 = 4 pi / 3 exactly.
+     *
+     * Material labels: the point xi of the curve sits at the polar angle
+     * theta(xi) = pi xi - (c/2) sin(2 pi xi) of the reference shape, c the
+     * pole grading. Uniform elements in xi are then (1 - c) pi/N long at the
+     * poles, where the dimples and their snap-through need resolution, and
+     * (1 + c) pi/N at the equator. theta(xi) is odd about both poles, so the
+     * pole regularity of the curve is kept.
      */
     struct ReferenceShapeParameters
     {
@@ -32,6 +39,11 @@ namespace mbshell
       std::string width_from   = "target ratio"; // target ratio | theta0
       double      theta0       = 0.1;
       double      target_ratio = 0.999; // R0 / R_sph
+      double      pole_grading = 0.6;   // c in theta(xi)
+
+      /// Polar angle of the reference point with material label xi.
+      double
+      theta_of_xi(const double xi) const;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

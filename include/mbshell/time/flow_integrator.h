@@ -67,6 +67,14 @@ namespace mbshell
       void
       set_initial_velocity(const dealii::Function<2> &u0);
 
+      /// Prescribe the velocity on the outer sphere (its time is set to each
+      /// step's) instead of the traction condition; nullptr to undo.
+      void
+      set_far_field_velocity(dealii::Function<2> *u_far)
+      {
+        far_field_velocity = u_far;
+      }
+
       /// Advance to t_end.
       void
       run(const double                                   t_end,
@@ -126,6 +134,7 @@ namespace mbshell
       dealii::TrilinosWrappers::MPI::Vector mesh_velocity;
       flow::FlowStepData                    step_data;
       double                                dt_next;
+      dealii::Function<2>                  *far_field_velocity = nullptr;
     };
   } // namespace time
 } // namespace mbshell

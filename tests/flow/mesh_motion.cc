@@ -1,0 +1,175 @@
+// Mesh motion: (1) a P4 deformation of the interface of amplitude 0.3 R0
+// keeps every cell valid (min det(dx/dX) reported); (2) a translation by
+// 5 R0 with the whole mesh following rigidly keeps every cell exactly as it
+// was and the enclosed volume unchanged; (3) a steady state stays steady on
+// a moving, deforming mesh: the bubble translates at U = 0.5 with the
+// liquid moving with it (u = U e_z, p = P_inf is exact) while the outer
+// sphere stays fixed, so the mesh is compressed in front and stretched
+// behind.
+
+#include <deal.II/base/mpi.h>
+
+#include <mbshell/flow/analytic_solutions.h>
+
+#include <boost/math/special_functions/legendre.hpp>
+
+#include <cmath>
+#include <fstream>
+
+#include "../tests.h"
+
+using namespace mbshell;
+using namespace dealii;
+
+namespace
+{
+  /// Normal displacement a P_n(cos theta) e_r, growing linearly to t = 1.
+  class ShapeMode : public time::BoundaryMotion
+  {
+  public:
+    ShapeMode(const unsigned int n, const double a)
+      : n(n)
+      , a(a)
+    {
+    }
+    Tensor<1, 2>
+    displacement(const Point<2> &X, const double t) const override
+    {
+      const double r = X.norm();
+      return std::min(t, 1.) * a * boost::math::legendre_p(n, X[1] / r) * X / r;
+    }
+
+  private:
+    const unsigned int n;
+    const double       a;
+  };
+
+  /// Rigid translation by U t; the outer sphere follows or stays.
+  class Translation : public time::BoundaryMotion
+  {
+  public:
+    Translation(const double U, const bool mesh_follows)
+      : U(U)
+      , follows(mesh_follows)
+    {
+    }
+    Tensor<1, 2>
+    displacement(const Point<2> &, const double t) const override
+    {
+      Tensor<1, 2> d;
+      d[1] = U * t;
+      return d;
+    }
+    double
+    shift(const double t) const override
+    {
+      return follows ? U * t : 0.;
+    }
+
+  private:
+    const double U;
+    const bool   follows;
+  };
+
+  class UniformStream : public Function<2>
+  {
+  public:
+    UniformStream(const double U)
+      : Function<2>(3)
+      , U(U)
+    {
+    }
+    double
+    value(const Point<2> &, const unsigned int c) const override
+    {
+      return c == 1 ? U : 0.;
+    }
+
+  private:
+    const double U;
+  };
+
+  flow::ExteriorMeshParameters
+  mesh_parameters()
+  {
+    flow::ExteriorMeshParameters m;
+    m.outer_radius    = 10.;
+    m.first_cell      = 0.05;
+    m.growth          = 1.2;
+    m.interface_faces = 16;
+    m.refinements     = 0;
+    return m;
+  }
+
+  time::StepControl
+  fixed_steps(const double dt)
+  {
+    time::StepControl sc;
+    sc.adaptive = false;
+    sc.initial = sc.maximum = dt;
+    sc.minimum              = 1e-3 * dt;
+    return sc;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  std::ofstream                    out("output");
+  const flow::FlowParameters       fp;
+  const auto                       P_inf = [](double) { return 0.; };
+
+  {
+    const ShapeMode            p4(4, 0.3);
+    time::PrescribedMotionFlow s(
+      mesh_parameters(), fp, fixed_steps(0.25), p4, P_inf, MPI_COMM_WORLD);
+    double min_ratio = 1.;
+    s.run(1., [&](const time::StepReport &r) {
+      min_ratio = std::min(min_ratio, r.min_jacobian_ratio);
+    });
+    std::cout << "P4, amplitude 0.3: min det(dx/dX) = " << min_ratio
+              << std::endl;
+    out << "P4 amplitude 0.3: all cells valid (min det > 0.2): "
+        << (min_ratio > 0.2) << std::endl;
+    MBSHELL_CHECK(min_ratio > 0.2, "min det " << min_ratio);
+  }
+  {
+    const Translation          move(5., true);
+    time::PrescribedMotionFlow s(
+      mesh_parameters(), fp, fixed_steps(0.25), move, P_inf, MPI_COMM_WORLD);
+    double       min_ratio = 1., max_ratio_error = 0., volume_error = 0.;
+    const double V0 = s.mesh_motion().enclosed_volume();
+    s.run(1., [&](const time::StepReport &r) {
+      min_ratio = std::min(min_ratio, r.min_jacobian_ratio);
+      max_ratio_error =
+        std::max(max_ratio_error, std::abs(r.min_jacobian_ratio - 1.));
+      volume_error = std::max(volume_error, std::abs(r.volume / V0 - 1.));
+    });
+    std::cout << "translation by 5: |min det - 1| = " << max_ratio_error
+              << ", volume relative change = " << volume_error << std::endl;
+    out << "translation by 5 R0: cells unchanged and volume kept (1e-9): "
+        << (max_ratio_error < 1e-9 && volume_error < 1e-9) << std::endl;
+    MBSHELL_CHECK(max_ratio_error < 1e-9 && volume_error < 1e-9, "rigid");
+  }
+  {
+    const double               U = 0.5;
+    const Translation          move(U, false);
+    time::PrescribedMotionFlow s(
+      mesh_parameters(), fp, fixed_steps(0.1), move, P_inf, MPI_COMM_WORLD);
+    s.set_initial_velocity(UniformStream(U));
+    double min_ratio = 1.;
+    s.run(2., [&](const time::StepReport &r) {
+      min_ratio = std::min(min_ratio, r.min_jacobian_ratio);
+    });
+    const auto e = s.navier_stokes().errors(s.solution(), UniformStream(U));
+    std::cout << "steady stream on a deforming mesh (min det " << min_ratio
+              << "): velocity error " << e.velocity_L2 << ", pressure error "
+              << e.pressure_L2 << std::endl;
+    out << "steady state kept on a deforming mesh (1e-10): "
+        << (e.velocity_L2 < 1e-10 && e.pressure_L2 < 1e-10 && min_ratio < 0.95)
+        << std::endl;
+    MBSHELL_CHECK(e.velocity_L2 < 1e-10 && e.pressure_L2 < 1e-10,
+                  "steady state drifts");
+  }
+}

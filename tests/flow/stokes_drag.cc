@@ -1,0 +1,66 @@
+// Stokes drag: a fixed no-slip sphere in the stream U e_z at Re = 1e-3, the
+// exact Stokes solution imposed on the outer sphere (so that the truncation
+// does not enter): the viscous force 4 pi mu U R and the pressure force
+// 2 pi mu U R within 1 % (they come from the weak residual and the pressure
+// integral, doc/flow.md).
+
+#include <deal.II/base/mpi.h>
+
+#include <mbshell/flow/analytic_solutions.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "../tests.h"
+
+using namespace mbshell;
+using namespace dealii;
+
+namespace
+{
+  class AtRest : public time::BoundaryMotion
+  {
+  public:
+    Tensor<1, 2>
+    displacement(const Point<2> &, const double) const override
+    {
+      return Tensor<1, 2>();
+    }
+  };
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  std::ofstream                    out("output");
+  flow::ExteriorMeshParameters     mesh;
+  mesh.outer_radius    = 10.;
+  mesh.first_cell      = 0.05;
+  mesh.growth          = 1.2;
+  mesh.interface_faces = 16;
+  flow::FlowParameters fp;
+  fp.Re = 1e-3;
+  time::StepControl sc;
+  sc.adaptive = false;
+  sc.initial = sc.maximum      = 1.;
+  const double               U = 1.;
+  flow::StokesFlowPastSphere exact(U, fp.Re);
+  const AtRest               fixed;
+  time::PrescribedMotionFlow solver(
+    mesh, fp, sc, fixed, [](double) { return 0.; }, MPI_COMM_WORLD);
+  solver.set_far_field_velocity(&exact);
+  solver.set_initial_velocity(exact);
+  solver.run(3., [](const time::StepReport &) {});
+  const auto F =
+    solver.navier_stokes().interface_integrals(solver.last_step_data(),
+                                               solver.solution());
+  const double mu = 1. / fp.Re;
+  const double eV = F.F_V / (4. * M_PI * mu * U) - 1.;
+  const double eP = F.F_P / (2. * M_PI * mu * U) - 1.;
+  std::cout << "F_V / (4 pi mu U R) - 1 = " << eV
+            << ", F_P / (2 pi mu U R) - 1 = " << eP << std::endl;
+  out << "F_V and F_P within 1 % of Stokes: "
+      << (std::abs(eV) < 0.01 && std::abs(eP) < 0.01) << std::endl;
+  MBSHELL_CHECK(std::abs(eV) < 0.01 && std::abs(eP) < 0.01, "drag");
+}
