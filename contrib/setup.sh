@@ -5,7 +5,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}
 type=${2:-Release}
-packages="libdeal.ii-dev numdiff cmake g++ make ccache python3-matplotlib python3-numpy"
+packages="libdeal.ii-dev openmpi-bin numdiff cmake g++ make ccache python3-matplotlib python3-numpy"
 missing=""
 for p in $packages; do
   dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"

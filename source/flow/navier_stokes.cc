@@ -90,6 +90,9 @@ namespace mbshell
       DoFRenumbering::component_wise(dofs);
       owned = dofs.locally_owned_dofs();
       DoFTools::extract_locally_relevant_dofs(dofs, relevant);
+      velocity_dofs = DoFTools::extract_dofs(
+        dofs, fe.component_mask(FEValuesExtractors::Vector(0)));
+      velocity_dofs = velocity_dofs & owned;
       FlowStepData none;
       make_constraints(none);
       DynamicSparsityPattern dsp(relevant);

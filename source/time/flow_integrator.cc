@@ -170,14 +170,28 @@ namespace mbshell
           return false;
         }
       report.error = 0.;
-      if (previous.size() == 3)
+      if (previous.size() == 3 && d.size() == 3)
         {
-          Vector difference(predicted);
-          difference         = solution;
-          const double scale = std::max(difference.linfty_norm(), 1e-3);
-          difference -= predicted;
-          report.error =
-            StepControl::local_error(difference.linfty_norm()) / scale;
+          // Local error from the boundary motion: the interface velocity,
+          // and with it the flow, is slaved to the BDF derivative of the
+          // positions, so the predictor-corrector difference of the velocity
+          // does not vanish as the step shrinks after a step change; the
+          // positions are the differential variables (doc/flow.md).
+          std::vector<const Vector *> positions;
+          for (unsigned int i = 0; i < std::min<std::size_t>(3, d.size()); ++i)
+            positions.push_back(&d[i]);
+          Vector d_predicted(mesh->new_vector());
+          combine(history.predictor(t1, positions.size() - 1),
+                  positions,
+                  d_predicted);
+          double max_difference = 0.;
+          for (const auto i : d_predicted.locally_owned_elements())
+            max_difference =
+              std::max(max_difference,
+                       std::abs(mesh->displacement()[i] - d_predicted[i]));
+          // In units of R0.
+          report.error = StepControl::local_error(
+            Utilities::MPI::max(max_difference, tria->get_communicator()));
           if (control.adaptive && report.error > control.tolerance)
             {
               mesh->set_displacement(d.front());

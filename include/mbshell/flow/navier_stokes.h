@@ -100,6 +100,13 @@ namespace mbshell
       {
         return dofs;
       }
+      /// The locally owned velocity dofs (the differential variables: the
+      /// time-step error is measured on them only).
+      const dealii::IndexSet &
+      owned_velocity_dofs() const
+      {
+        return velocity_dofs;
+      }
       /// Ghosted vector of the solution layout.
       dealii::TrilinosWrappers::MPI::Vector
       new_vector() const;
@@ -159,7 +166,7 @@ namespace mbshell
       const FlowParameters                                   prm;
       dealii::FESystem<2>                                    fe;
       dealii::DoFHandler<2>                                  dofs;
-      dealii::IndexSet                                       owned, relevant;
+      dealii::IndexSet                       owned, relevant, velocity_dofs;
       dealii::AffineConstraints<double>      boundary_values, homogeneous;
       dealii::TrilinosWrappers::SparseMatrix jacobian;
       dealii::SolverControl                  direct_control;

@@ -1,0 +1,103 @@
+// MPI: the pulsating sphere (a = 0.3, adaptive BDF2) on all ranks against
+// the same run on rank 0 alone (MPI_COMM_SELF): the same steps and the same
+// interface pressure, volume and velocity error to solver tolerance. Also
+// the GMRES solver (lagged factorisation as preconditioner) against the
+// direct one on all ranks.
+
+#include <deal.II/base/mpi.h>
+
+#include <mbshell/flow/analytic_solutions.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include "../tests.h"
+
+using namespace mbshell;
+using namespace dealii;
+
+namespace
+{
+  struct Summary
+  {
+    unsigned int steps = 0, linear_iterations = 0;
+    double       pressure = 0., volume = 0., velocity_error = 0.;
+  };
+
+  Summary
+  run(MPI_Comm comm, const std::string &linear_solver)
+  {
+    flow::ExteriorMeshParameters mesh;
+    mesh.outer_radius    = 5.;
+    mesh.first_cell      = 0.1;
+    mesh.growth          = 1.3;
+    mesh.interface_faces = 8;
+    mesh.refinements     = 1;
+    flow::FlowParameters fp;
+    fp.Re            = 10.;
+    fp.far_field     = "potential correction";
+    fp.linear_solver = linear_solver;
+    time::StepControl sc;
+    sc.adaptive  = true;
+    sc.tolerance = 1e-4;
+    sc.initial   = 1e-3;
+    sc.maximum   = 0.2;
+    const flow::PulsatingSphere motion(0.3);
+    time::PrescribedMotionFlow  solver(
+      mesh, fp, sc, motion, [](double) { return 0.; }, comm);
+    solver.set_initial_velocity(flow::PulsatingSphereSolution(
+      motion, fp.Re, mesh.outer_radius, 0., fp.far_field, 0.));
+    Summary s;
+    solver.run(1., [&](const time::StepReport &r) {
+      ++s.steps;
+      s.linear_iterations += r.linear_iterations;
+      s.volume = r.volume;
+    });
+    s.pressure =
+      solver.navier_stokes().mean_interface_pressure(solver.solution());
+    s.velocity_error =
+      solver.navier_stokes()
+        .errors(
+          solver.solution(),
+          flow::PulsatingSphereSolution(
+            motion, fp.Re, mesh.outer_radius, 0., fp.far_field, solver.time()))
+        .velocity_L2;
+    return s;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const unsigned int rank  = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+  const unsigned int ranks = Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+  const Summary      all   = run(MPI_COMM_WORLD, "direct");
+  const Summary      gmres = run(MPI_COMM_WORLD, "gmres");
+  if (rank == 0)
+    {
+      const Summary one = run(MPI_COMM_SELF, "direct");
+      std::ofstream out("output");
+      std::cout << ranks << " ranks: " << all.steps
+                << " steps, p = " << all.pressure << ", V = " << all.volume
+                << ", u error " << all.velocity_error
+                << "\n1 rank: " << one.steps << " steps, p = " << one.pressure
+                << ", V = " << one.volume << ", u error " << one.velocity_error
+                << "\ngmres: " << gmres.steps << " steps, "
+                << gmres.linear_iterations
+                << " linear iterations, p = " << gmres.pressure << std::endl;
+      const bool same =
+        all.steps == one.steps &&
+        std::abs(all.pressure - one.pressure) < 1e-8 &&
+        std::abs(all.volume - one.volume) < 1e-10 &&
+        std::abs(all.velocity_error - one.velocity_error) < 1e-10;
+      const bool gmres_same = std::abs(gmres.pressure - all.pressure) < 1e-7;
+      out << "ranks > 1: " << (ranks > 1) << std::endl
+          << "same as one rank: " << same << std::endl
+          << "gmres same as direct: " << gmres_same << std::endl
+          << "velocity error below 1e-3: " << (all.velocity_error < 1e-3)
+          << std::endl;
+      MBSHELL_CHECK(same && gmres_same && all.velocity_error < 1e-3, "MPI");
+    }
+}
