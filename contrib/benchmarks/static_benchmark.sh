@@ -9,8 +9,8 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$here/build-benchmark}
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DMBSHELL_BENCHMARKS=ON > /dev/null
-cmake --build "$build" -j2 --target mbshell-static static-kernels > /dev/null
-"$build/static-kernels"
+cmake --build "$build" -j2 --target mbshell-static static_kernels > /dev/null
+"$build/static_kernels"
 echo
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

@@ -1,5 +1,6 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/timer.h>
 #include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
@@ -357,7 +358,9 @@ namespace mbshell
     } // namespace
 
     unsigned int
-    AxisymmetricNavierStokes::linear_solve(Vector &du, const Vector &rhs)
+    AxisymmetricNavierStokes::linear_solve(Vector &      du,
+                                           const Vector &rhs,
+                                           const double  current_a0)
     {
       auto refactorise = [&]() {
         factorisation = std::make_unique<TrilinosWrappers::SolverDirect>(
@@ -365,6 +368,7 @@ namespace mbshell
           TrilinosWrappers::SolverDirect::AdditionalData(false,
                                                          prm.direct_solver));
         factorisation->initialize(jacobian);
+        factorised_a0 = current_a0;
       };
       if (prm.linear_solver == "direct" || !factorisation)
         {
@@ -395,6 +399,9 @@ namespace mbshell
     AxisymmetricNavierStokes::solve(const FlowStepData &data, Vector &solution)
     {
       make_constraints(data);
+      const double a0 = data.bdf.empty() ? 0. : data.bdf[0];
+      if (factorisation && std::abs(a0 - factorised_a0) > 0.25 * std::abs(a0))
+        factorisation.reset();
       Vector u(owned, comm), du(owned, comm), rhs(owned, comm);
       add_owned(1., solution, u);
       boundary_values.distribute(u);
@@ -402,11 +409,23 @@ namespace mbshell
       NewtonReport report;
       for (unsigned int it = 0; it < prm.max_newton; ++it)
         {
-          assemble(data, solution, true, homogeneous, rhs);
+          {
+            std::unique_ptr<TimerOutput::Scope> scope;
+            if (timer)
+              scope =
+                std::make_unique<TimerOutput::Scope>(*timer, "flow assembly");
+            assemble(data, solution, true, homogeneous, rhs);
+          }
           report.residual = rhs.linfty_norm();
           if (!std::isfinite(report.residual))
             return report;
-          report.linear_iterations += linear_solve(du, rhs);
+          {
+            std::unique_ptr<TimerOutput::Scope> scope;
+            if (timer)
+              scope = std::make_unique<TimerOutput::Scope>(*timer,
+                                                           "flow linear solve");
+            report.linear_iterations += linear_solve(du, rhs, a0);
+          }
           homogeneous.distribute(du);
           u += du;
           solution          = u;

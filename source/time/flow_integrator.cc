@@ -96,8 +96,13 @@ namespace mbshell
     {
       const double t1 = history.current() + dt;
       report.error    = 0.;
-      mesh->update(DisplacementAt(motion, t1), motion.shift(t1));
-      report.min_jacobian_ratio = mesh->min_jacobian_ratio();
+      {
+        std::unique_ptr<TimerOutput::Scope> scope;
+        if (timer)
+          scope = std::make_unique<TimerOutput::Scope>(*timer, "mesh motion");
+        mesh->update(DisplacementAt(motion, t1), motion.shift(t1));
+        report.min_jacobian_ratio = mesh->min_jacobian_ratio();
+      }
       if (report.min_jacobian_ratio < minimum_jacobian_ratio_allowed())
         {
           std::ostringstream msg;

@@ -21,7 +21,8 @@
 namespace dealii
 {
   class ParameterHandler;
-}
+  class TimerOutput;
+} // namespace dealii
 
 namespace mbshell
 {
@@ -140,6 +141,13 @@ namespace mbshell
       mean_interface_pressure(
         const dealii::TrilinosWrappers::MPI::Vector &solution) const;
 
+      /// Time assembly and linear solves in these sections (if set).
+      void
+      set_timer(dealii::TimerOutput *t)
+      {
+        timer = t;
+      }
+
       const FlowParameters &
       parameters() const
       {
@@ -156,9 +164,11 @@ namespace mbshell
                const bool                                   with_jacobian,
                const dealii::AffineConstraints<double>     &c,
                dealii::TrilinosWrappers::MPI::Vector       &rhs);
+      /// Solve J du = rhs; a0 is the BDF coefficient J was assembled with.
       unsigned int
       linear_solve(dealii::TrilinosWrappers::MPI::Vector       &du,
-                   const dealii::TrilinosWrappers::MPI::Vector &rhs);
+                   const dealii::TrilinosWrappers::MPI::Vector &rhs,
+                   const double                                 a0);
 
       const dealii::parallel::distributed::Triangulation<2> &tria;
       MPI_Comm                                               comm;
@@ -171,6 +181,10 @@ namespace mbshell
       dealii::TrilinosWrappers::SparseMatrix jacobian;
       dealii::SolverControl                  direct_control;
       std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> factorisation;
+      dealii::TimerOutput                                    *timer = nullptr;
+      /// The BDF coefficient of the factorised Jacobian: a lagged
+      /// factorisation is dropped when the step (a0 ~ 1/dt) changes much.
+      double factorised_a0 = 0.;
     };
   } // namespace flow
 } // namespace mbshell

@@ -3,6 +3,7 @@
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/tensor.h>
+#include <deal.II/base/timer.h>
 
 #include <mbshell/flow/exterior_mesh.h>
 #include <mbshell/flow/mesh_motion.h>
@@ -75,6 +76,15 @@ namespace mbshell
         far_field_velocity = u_far;
       }
 
+      /// Time the parts of a step (mesh motion, flow assembly, flow linear
+      /// solve) in this TimerOutput.
+      void
+      set_timer(dealii::TimerOutput *t)
+      {
+        timer = t;
+        ns->set_timer(t);
+      }
+
       /// Advance to t_end.
       void
       run(const double                                   t_end,
@@ -135,6 +145,7 @@ namespace mbshell
       flow::FlowStepData                    step_data;
       double                                dt_next;
       dealii::Function<2>                  *far_field_velocity = nullptr;
+      dealii::TimerOutput                  *timer              = nullptr;
     };
   } // namespace time
 } // namespace mbshell

@@ -1,0 +1,97 @@
+// Flow benchmark (not a test): the pulsating sphere R = 1 + 0.3 sin t,
+// Re = 10, R_inf = 5, over one period, for several meshes, step tolerances
+// and both linear solvers: wall time against the velocity error (x-weighted
+// L2 against the exact truncated solution at t = 2 pi), the number of steps,
+// the cost per step and per Newton iteration against the number of unknowns,
+// and where the time goes. Run by contrib/benchmarks/flow_benchmark.sh.
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/table_handler.h>
+#include <deal.II/base/timer.h>
+
+#include <mbshell/flow/analytic_solutions.h>
+
+#include <iostream>
+#include <sstream>
+
+using namespace dealii;
+using namespace mbshell;
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  TableHandler                     table;
+  std::ostringstream               breakdown;
+  for (const std::string solver_type : {"direct", "gmres"})
+    for (const unsigned int refinements : {0u, 1u, 2u, 3u})
+      for (const double tolerance : {1e-3, 1e-4, 1e-5})
+        {
+          if (refinements == 3 && tolerance != 1e-5)
+            continue;
+          flow::ExteriorMeshParameters mesh;
+          mesh.outer_radius    = 5.;
+          mesh.first_cell      = 0.1;
+          mesh.growth          = 1.3;
+          mesh.interface_faces = 8;
+          mesh.refinements     = refinements;
+          flow::FlowParameters fp;
+          fp.Re            = 10.;
+          fp.far_field     = "traction";
+          fp.linear_solver = solver_type;
+          time::StepControl sc;
+          sc.tolerance = tolerance;
+          sc.initial   = 1e-3;
+          sc.maximum   = 0.5;
+          const flow::PulsatingSphere motion(0.3);
+          Timer                       wall;
+          TimerOutput                 timer(MPI_COMM_WORLD,
+                            breakdown,
+                            TimerOutput::never,
+                            TimerOutput::wall_times);
+          time::PrescribedMotionFlow  solver(
+            mesh, fp, sc, motion, [](double) { return 0.; }, MPI_COMM_WORLD);
+          solver.set_timer(&timer);
+          solver.set_initial_velocity(flow::PulsatingSphereSolution(
+            motion, fp.Re, mesh.outer_radius, 0., "traction", 0.));
+          unsigned int steps = 0, newton = 0, linear = 0;
+          solver.run(2. * M_PI, [&](const time::StepReport &r) {
+            ++steps;
+            newton += r.newton_iterations;
+            linear += r.linear_iterations;
+          });
+          const double seconds = wall.wall_time();
+          const auto   e       = solver.navier_stokes().errors(
+            solver.solution(),
+            flow::PulsatingSphereSolution(
+              motion, fp.Re, mesh.outer_radius, 0., "traction", solver.time()));
+          table.add_value("solver", solver_type);
+          table.add_value("refinements", refinements);
+          table.add_value("unknowns",
+                          solver.navier_stokes().dof_handler().n_dofs());
+          table.add_value("tolerance", tolerance);
+          table.add_value("steps", steps);
+          table.add_value("Newton its", newton);
+          table.add_value("linear its", linear);
+          table.add_value("u error", e.velocity_L2);
+          table.add_value("p error", e.pressure_L2);
+          table.add_value("wall s", seconds);
+          table.add_value("ms per step", 1e3 * seconds / steps);
+          table.add_value("ms per Newton it", 1e3 * seconds / newton);
+          if (refinements == 3)
+            {
+              breakdown << "\n"
+                        << solver_type << ", 3 refinements, tolerance "
+                        << tolerance << ":\n";
+              timer.print_summary();
+            }
+        }
+  for (const std::string c : {"u error", "p error"})
+    table.set_scientific(c, true);
+  for (const std::string c : {"wall s", "ms per step", "ms per Newton it"})
+    table.set_precision(c, 1);
+  table.set_scientific("tolerance", true);
+  table.set_precision("tolerance", 0);
+  table.write_text(std::cout, TableHandler::org_mode_table);
+  std::cout << breakdown.str() << std::endl;
+}
