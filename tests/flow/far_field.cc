@@ -15,6 +15,7 @@
 #include <fstream>
 
 #include "../tests.h"
+#include "flow_tests.h"
 
 using namespace mbshell;
 using namespace dealii;
@@ -24,19 +25,11 @@ namespace
   double
   interface_pressure_error(const double R_inf, const std::string &condition)
   {
-    flow::ExteriorMeshParameters mesh;
-    mesh.outer_radius    = R_inf;
-    mesh.first_cell      = 0.1;
-    mesh.growth          = 1.3;
-    mesh.interface_faces = 8;
-    mesh.refinements     = 1;
+    const auto           mesh = polar_mesh(R_inf, 0.1, 1.3, 8, 1);
     flow::FlowParameters fp;
-    fp.Re        = 10.;
-    fp.far_field = condition;
-    time::StepControl sc;
-    sc.adaptive = false;
-    sc.initial = sc.maximum = 0.01;
-    sc.minimum              = 1e-5;
+    fp.Re                          = 10.;
+    fp.far_field                   = condition;
+    const time::StepControl     sc = fixed_steps(0.01);
     const flow::PulsatingSphere motion(0.1);
     time::PrescribedMotionFlow  solver(
       mesh, fp, sc, motion, [](double) { return 0.; }, MPI_COMM_WORLD);

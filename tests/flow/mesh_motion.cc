@@ -17,6 +17,7 @@
 #include <fstream>
 
 #include "../tests.h"
+#include "flow_tests.h"
 
 using namespace mbshell;
 using namespace dealii;
@@ -92,24 +93,9 @@ namespace
   flow::ExteriorMeshParameters
   mesh_parameters()
   {
-    flow::ExteriorMeshParameters m;
-    m.outer_radius    = 10.;
-    m.first_cell      = 0.05;
-    m.growth          = 1.2;
-    m.interface_faces = 16;
-    m.refinements     = 0;
-    return m;
+    return polar_mesh(10., 0.05, 1.2, 16, 0);
   }
 
-  time::StepControl
-  fixed_steps(const double dt)
-  {
-    time::StepControl sc;
-    sc.adaptive = false;
-    sc.initial = sc.maximum = dt;
-    sc.minimum              = 1e-3 * dt;
-    return sc;
-  }
 } // namespace
 
 int

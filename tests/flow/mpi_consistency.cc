@@ -13,6 +13,7 @@
 #include <iostream>
 
 #include "../tests.h"
+#include "flow_tests.h"
 
 using namespace mbshell;
 using namespace dealii;
@@ -28,12 +29,7 @@ namespace
   Summary
   run(MPI_Comm comm, const std::string &linear_solver)
   {
-    flow::ExteriorMeshParameters mesh;
-    mesh.outer_radius    = 5.;
-    mesh.first_cell      = 0.1;
-    mesh.growth          = 1.3;
-    mesh.interface_faces = 8;
-    mesh.refinements     = 1;
+    const auto           mesh = polar_mesh(5., 0.1, 1.3, 8, 1);
     flow::FlowParameters fp;
     fp.Re            = 10.;
     fp.far_field     = "potential correction";

@@ -15,6 +15,7 @@
 #include <iomanip>
 
 #include "../tests.h"
+#include "flow_tests.h"
 
 using namespace mbshell;
 using namespace dealii;
@@ -34,20 +35,11 @@ namespace
       const double       dt,
       const double       t_end)
   {
-    flow::ExteriorMeshParameters mesh;
-    mesh.outer_radius    = 5.;
-    mesh.first_cell      = 0.1;
-    mesh.growth          = 1.3;
-    mesh.interface_faces = 8;
-    mesh.refinements     = refinements;
+    const auto           mesh = polar_mesh(5., 0.1, 1.3, 8, refinements);
     flow::FlowParameters fp;
-    fp.Re        = 10.;
-    fp.far_field = "traction";
-    time::StepControl sc;
-    sc.adaptive = false;
-    sc.initial  = dt;
-    sc.maximum  = dt;
-    sc.minimum  = 1e-3 * dt;
+    fp.Re                          = 10.;
+    fp.far_field                   = "traction";
+    const time::StepControl     sc = fixed_steps(dt);
     const flow::PulsatingSphere motion(amplitude);
     time::PrescribedMotionFlow  solver(
       mesh, fp, sc, motion, [](double) { return 0.; }, MPI_COMM_WORLD);

@@ -12,6 +12,7 @@
 #include <fstream>
 
 #include "../tests.h"
+#include "flow_tests.h"
 
 using namespace mbshell;
 using namespace dealii;
@@ -34,17 +35,11 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                    out("output");
-  flow::ExteriorMeshParameters     mesh;
-  mesh.outer_radius    = 10.;
-  mesh.first_cell      = 0.05;
-  mesh.growth          = 1.2;
-  mesh.interface_faces = 16;
-  flow::FlowParameters fp;
-  fp.Re = 1e-3;
-  time::StepControl sc;
-  sc.adaptive = false;
-  sc.initial = sc.maximum      = 1.;
-  const double               U = 1.;
+  const auto                       mesh = polar_mesh(10., 0.05, 1.2, 16, 0);
+  flow::FlowParameters             fp;
+  fp.Re                         = 1e-3;
+  const time::StepControl    sc = fixed_steps(1.);
+  const double               U  = 1.;
   flow::StokesFlowPastSphere exact(U, fp.Re);
   const AtRest               fixed;
   time::PrescribedMotionFlow solver(

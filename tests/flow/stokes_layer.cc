@@ -16,6 +16,7 @@
 #include <fstream>
 
 #include "../tests.h"
+#include "flow_tests.h"
 
 using namespace mbshell;
 using namespace dealii;
@@ -45,18 +46,11 @@ namespace
   std::array<double, 2>
   fitted_force(const double first_cell, const double growth)
   {
-    flow::ExteriorMeshParameters mesh;
-    mesh.outer_radius    = 15.;
-    mesh.first_cell      = first_cell;
-    mesh.growth          = growth;
-    mesh.interface_faces = 16;
+    const auto           mesh = polar_mesh(15., first_cell, growth, 16, 0);
     flow::FlowParameters fp;
-    fp.Re        = 200.;
-    fp.far_field = "traction";
-    time::StepControl sc;
-    sc.adaptive = false;
-    sc.initial = sc.maximum = 2. * M_PI / 100.;
-    sc.minimum              = 1e-6;
+    fp.Re                         = 200.;
+    fp.far_field                  = "traction";
+    const time::StepControl    sc = fixed_steps(2. * M_PI / 100.);
     const Oscillation          motion;
     time::PrescribedMotionFlow solver(
       mesh, fp, sc, motion, [](double) { return 0.; }, MPI_COMM_WORLD);
