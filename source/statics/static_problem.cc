@@ -3,6 +3,7 @@
 #include <mbshell/statics/static_problem.h>
 
 #include <cmath>
+#include <limits>
 
 namespace mbshell
 {
@@ -69,6 +70,16 @@ namespace mbshell
       const double V    = shell_model.volume(q);
       const double P_G  = gas_pressure(V);
       const double load = far_field_pressure(eps) - P_G;
+      if (!std::isfinite(load))
+        {
+          // An inverted or degenerate trial shape (V <= 0 or not finite):
+          // hand back a non-finite residual, which Newton and the
+          // continuation corrector reject (a smaller step follows), instead
+          // of tripping deal.II's finiteness checks in a Debug build.
+          for (auto &r : R)
+            r = std::numeric_limits<double>::quiet_NaN();
+          return;
+        }
       R.add(load, dV);
       if (J)
         {
