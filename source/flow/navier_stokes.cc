@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace mbshell
 {
@@ -162,37 +163,59 @@ namespace mbshell
           }
       if (data.far_field_velocity)
         {
+          std::map<types::global_dof_index, double> values;
           VectorTools::interpolate_boundary_values(mesh.mapping(),
                                                    dofs,
-                                                   boundary::far_field,
-                                                   *data.far_field_velocity,
-                                                   boundary_values,
+                                                   {{boundary::far_field,
+                                                     data.far_field_velocity}},
+                                                   values,
                                                    fe.component_mask(velocity));
-          VectorTools::interpolate_boundary_values(mesh.mapping(),
-                                                   dofs,
-                                                   boundary::far_field,
-                                                   Functions::ZeroFunction<2>(
-                                                     3),
-                                                   homogeneous,
-                                                   fe.component_mask(velocity));
-          // With the velocity given on the whole boundary the pressure is
-          // fixed only up to a constant: pin one far-field pressure dof
-          // (forces do not depend on the constant).
-          const FEValuesExtractors::Scalar pressure(2);
-          const IndexSet                   p_far =
-            DoFTools::extract_boundary_dofs(dofs,
-                                            fe.component_mask(pressure),
-                                            {boundary::far_field});
-          const types::global_dof_index pinned = Utilities::MPI::min(
-            p_far.n_elements() > 0 ?
-              *p_far.begin() :
-              std::numeric_limits<types::global_dof_index>::max(),
-            comm);
-          if (relevant.is_element(pinned))
-            for (AffineConstraints<double> *c :
-                 {&boundary_values, &homogeneous})
-              if (!c->is_constrained(pinned))
-                c->add_line(pinned);
+          // Inflow only: keep the nodes where the given velocity enters the
+          // domain (u.X < 0 on the outer sphere centred at the origin); the
+          // rest of the outer sphere keeps the traction condition.
+          std::map<types::global_dof_index, Point<2>> points;
+          if (data.far_field_inflow_only)
+            DoFTools::map_dofs_to_support_points(mesh.mapping(), dofs, points);
+          for (const auto &[dof, value] : values)
+            {
+              if (data.far_field_inflow_only)
+                {
+                  const Point<2> &X = points.at(dof);
+                  if (data.far_field_velocity->value(X, 0) * X[0] +
+                        data.far_field_velocity->value(X, 1) * X[1] >=
+                      0.)
+                    continue;
+                }
+              for (AffineConstraints<double> *c :
+                   {&boundary_values, &homogeneous})
+                if (!c->is_constrained(dof))
+                  {
+                    c->add_line(dof);
+                    c->set_inhomogeneity(dof,
+                                         c == &boundary_values ? value : 0.);
+                  }
+            }
+          if (!data.far_field_inflow_only)
+            {
+              // With the velocity given on the whole boundary the pressure
+              // is fixed only up to a constant: pin one far-field pressure
+              // dof (forces do not depend on the constant).
+              const FEValuesExtractors::Scalar pressure(2);
+              const IndexSet                   p_far =
+                DoFTools::extract_boundary_dofs(dofs,
+                                                fe.component_mask(pressure),
+                                                {boundary::far_field});
+              const types::global_dof_index pinned = Utilities::MPI::min(
+                p_far.n_elements() > 0 ?
+                  *p_far.begin() :
+                  std::numeric_limits<types::global_dof_index>::max(),
+                comm);
+              if (relevant.is_element(pinned))
+                for (AffineConstraints<double> *c :
+                     {&boundary_values, &homogeneous})
+                  if (!c->is_constrained(pinned))
+                    c->add_line(pinned);
+            }
         }
       // Axis: no radial velocity (u_z and the pressure are free).
       for (AffineConstraints<double> *c : {&boundary_values, &homogeneous})
@@ -318,7 +341,7 @@ namespace mbshell
             for (const unsigned int f : cell->face_indices())
               if (cell->face(f)->at_boundary() &&
                   cell->face(f)->boundary_id() == boundary::far_field &&
-                  !data.far_field_velocity)
+                  (!data.far_field_velocity || data.far_field_inflow_only))
                 {
                   face_fev.reinit(cell, f);
                   for (const unsigned int q :
@@ -358,7 +381,7 @@ namespace mbshell
     } // namespace
 
     unsigned int
-    AxisymmetricNavierStokes::linear_solve(Vector &      du,
+    AxisymmetricNavierStokes::linear_solve(Vector       &du,
                                            const Vector &rhs,
                                            const double  current_a0)
     {

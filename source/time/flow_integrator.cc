@@ -155,7 +155,8 @@ namespace mbshell
       step_data.far_field_pressure = P_far;
       if (far_field_velocity)
         far_field_velocity->set_time(t1);
-      step_data.far_field_velocity = far_field_velocity;
+      step_data.far_field_velocity    = far_field_velocity;
+      step_data.far_field_inflow_only = far_field_inflow_only;
 
       // Newton from the extrapolated solution.
       std::vector<const Vector *> previous;

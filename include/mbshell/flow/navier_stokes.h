@@ -57,6 +57,9 @@ namespace mbshell
       /// If set: the velocity (u_x, u_z, unused p) prescribed on the outer
       /// sphere instead of the traction (verification problems).
       const dealii::Function<2> *far_field_velocity = nullptr;
+      /// With far_field_velocity: impose it only where it flows in; the
+      /// outflow part keeps the traction condition.
+      bool far_field_inflow_only = false;
     };
 
     struct NewtonReport

@@ -71,9 +71,11 @@ namespace mbshell
       /// Prescribe the velocity on the outer sphere (its time is set to each
       /// step's) instead of the traction condition; nullptr to undo.
       void
-      set_far_field_velocity(dealii::Function<2> *u_far)
+      set_far_field_velocity(dealii::Function<2> *u_far,
+                             const bool           inflow_only = false)
       {
-        far_field_velocity = u_far;
+        far_field_velocity    = u_far;
+        far_field_inflow_only = inflow_only;
       }
 
       /// Time the parts of a step (mesh motion, flow assembly, flow linear
@@ -144,8 +146,9 @@ namespace mbshell
       dealii::TrilinosWrappers::MPI::Vector mesh_velocity;
       flow::FlowStepData                    step_data;
       double                                dt_next;
-      dealii::Function<2>                  *far_field_velocity = nullptr;
-      dealii::TimerOutput                  *timer              = nullptr;
+      dealii::Function<2>                  *far_field_velocity    = nullptr;
+      dealii::TimerOutput                  *timer                 = nullptr;
+      bool                                  far_field_inflow_only = false;
     };
   } // namespace time
 } // namespace mbshell
