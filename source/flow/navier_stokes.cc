@@ -12,6 +12,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <mbshell/core/exceptions.h>
+#include <mbshell/flow/block_preconditioner.h>
 #include <mbshell/flow/exterior_mesh.h>
 #include <mbshell/flow/navier_stokes.h>
 #include <mbshell/flow/vector_helpers.h>
@@ -38,12 +39,15 @@ namespace mbshell
         Patterns::Selection("traction|potential correction"),
         "Traction -P_inf n on the outer sphere, or with the "
         "potential-flow correction P_inf + dQ/dt/(4 pi R_inf).");
-      prm.declare_entry("Linear solver",
-                        d.linear_solver,
-                        Patterns::Selection("direct|gmres"),
-                        "direct: factorise every Newton iteration; gmres: "
-                        "GMRES preconditioned by a lagged factorisation, "
-                        "refactorised when GMRES needs too many iterations.");
+      prm.declare_entry(
+        "Linear solver",
+        d.linear_solver,
+        Patterns::Selection("direct|gmres|block"),
+        "direct: factorise every Newton iteration; gmres: "
+        "GMRES preconditioned by a lagged factorisation, "
+        "refactorised when GMRES needs too many iterations; "
+        "block: GMRES with the block-triangular preconditioner "
+        "(AMG velocity block, Cahouet-Chabard Schur complement).");
       prm.declare_entry("Direct solver",
                         d.direct_solver,
                         Patterns::Selection("Amesos_Klu|Amesos_Mumps"),
@@ -101,6 +105,50 @@ namespace mbshell
       DoFTools::make_sparsity_pattern(dofs, dsp, homogeneous, false);
       SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, relevant);
       jacobian.reinit(owned, owned, dsp, comm);
+      if (prm.linear_solver == "block")
+        {
+          const std::vector<types::global_dof_index> per_component =
+            DoFTools::count_dofs_per_fe_component(dofs);
+          n_velocity                = per_component[0] + per_component[1];
+          const IndexSet owned_u    = owned.get_view(0, n_velocity);
+          const IndexSet relevant_u = relevant.get_view(0, n_velocity);
+          const IndexSet owned_p    = owned.get_view(n_velocity, dofs.n_dofs());
+          const IndexSet relevant_p =
+            relevant.get_view(n_velocity, dofs.n_dofs());
+          DynamicSparsityPattern dsp_u(relevant_u), dsp_p(relevant_p);
+          std::vector<types::global_dof_index> indices(fe.dofs_per_cell),
+            u_indices, p_indices;
+          for (const auto &cell : dofs.active_cell_iterators())
+            if (cell->is_locally_owned())
+              {
+                cell->get_dof_indices(indices);
+                u_indices.clear();
+                p_indices.clear();
+                for (unsigned int i = 0; i < fe.dofs_per_cell; ++i)
+                  (fe.system_to_component_index(i).first < 2 ? u_indices :
+                                                               p_indices)
+                    .push_back(indices[i]);
+                homogeneous.add_entries_local_to_global(u_indices,
+                                                        dsp_u,
+                                                        false);
+                for (auto &i : p_indices)
+                  i -= n_velocity;
+                for (const auto i : p_indices)
+                  for (const auto j : p_indices)
+                    dsp_p.add(i, j);
+              }
+          SparsityTools::distribute_sparsity_pattern(dsp_u,
+                                                     owned_u,
+                                                     comm,
+                                                     relevant_u);
+          SparsityTools::distribute_sparsity_pattern(dsp_p,
+                                                     owned_p,
+                                                     comm,
+                                                     relevant_p);
+          velocity_block.reinit(owned_u, owned_u, dsp_u, comm);
+          pressure_mass.reinit(owned_p, owned_p, dsp_p, comm);
+          pressure_laplace.reinit(owned_p, owned_p, dsp_p, comm);
+        }
     }
 
     Vector
@@ -232,6 +280,52 @@ namespace mbshell
     }
 
     void
+    AxisymmetricNavierStokes::add_block_matrices(
+      const FEValues<2>                          &fev,
+      const FullMatrix<double>                   &A,
+      const std::vector<types::global_dof_index> &indices)
+    {
+      const unsigned int                   n = fe.dofs_per_cell;
+      std::vector<unsigned int>            u_local, p_local;
+      std::vector<types::global_dof_index> u_global, p_global;
+      for (unsigned int i = 0; i < n; ++i)
+        if (fe.system_to_component_index(i).first < 2)
+          {
+            u_local.push_back(i);
+            u_global.push_back(indices[i]);
+          }
+        else
+          {
+            p_local.push_back(i);
+            p_global.push_back(indices[i] - n_velocity);
+          }
+      FullMatrix<double> A_uu(u_local.size(), u_local.size());
+      for (unsigned int i = 0; i < u_local.size(); ++i)
+        for (unsigned int j = 0; j < u_local.size(); ++j)
+          A_uu(i, j) = A(u_local[i], u_local[j]);
+      homogeneous.distribute_local_to_global(A_uu, u_global, velocity_block);
+      const FEValuesExtractors::Scalar pressure(2);
+      FullMatrix<double>               M(p_local.size(), p_local.size()),
+        K(p_local.size(), p_local.size());
+      for (const unsigned int q : fev.quadrature_point_indices())
+        {
+          const double w = fev.quadrature_point(q)[0] * fev.JxW(q);
+          for (unsigned int i = 0; i < p_local.size(); ++i)
+            for (unsigned int j = 0; j < p_local.size(); ++j)
+              {
+                M(i, j) += w * fev[pressure].value(p_local[i], q) *
+                           fev[pressure].value(p_local[j], q);
+                K(i, j) += w * (fev[pressure].gradient(p_local[i], q) *
+                                fev[pressure].gradient(p_local[j], q));
+              }
+        }
+      // Regularised: the pure Neumann Laplacian is singular.
+      K.add(1e-3, M);
+      pressure_mass.add(p_global, M);
+      pressure_laplace.add(p_global, K);
+    }
+
+    void
     AxisymmetricNavierStokes::assemble(const FlowStepData &data,
                                        const Vector       &u,
                                        const bool          with_jacobian,
@@ -271,6 +365,9 @@ namespace mbshell
 
       if (with_jacobian)
         jacobian = 0.;
+      if (with_jacobian && n_velocity > 0)
+        for (auto *m : {&velocity_block, &pressure_mass, &pressure_laplace})
+          *m = 0.;
       rhs = 0.;
       for (const auto &cell : dofs.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -356,6 +453,8 @@ namespace mbshell
                     }
                 }
             cell->get_dof_indices(indices);
+            if (with_jacobian && n_velocity > 0)
+              add_block_matrices(fev, A, indices);
             if (with_jacobian)
               c.distribute_local_to_global(A, b, indices, jacobian, rhs);
             else
@@ -363,6 +462,9 @@ namespace mbshell
           }
       if (with_jacobian)
         jacobian.compress(VectorOperation::add);
+      if (with_jacobian && n_velocity > 0)
+        for (auto *m : {&velocity_block, &pressure_mass, &pressure_laplace})
+          m->compress(VectorOperation::add);
       rhs.compress(VectorOperation::add);
     }
 
@@ -393,6 +495,36 @@ namespace mbshell
         factorisation->initialize(jacobian);
         factorised_a0 = current_a0;
       };
+      if (prm.linear_solver == "block")
+        {
+          const BlockSchurPreconditioner preconditioner(jacobian,
+                                                        velocity_block,
+                                                        pressure_mass,
+                                                        pressure_laplace,
+                                                        n_velocity,
+                                                        2. / prm.Re,
+                                                        current_a0);
+          // Inexact Newton: 1e-8 relative is enough for the Newton update
+          // tolerance.
+          SolverControl control(std::max(prm.max_gmres, 300u),
+                                1e-8 * rhs.l2_norm());
+          SolverGMRES<Vector>::AdditionalData gmres_data(100);
+          SolverGMRES<Vector>                 gmres(control, gmres_data);
+          du = 0.;
+          try
+            {
+              gmres.solve(jacobian, du, rhs, preconditioner);
+              return control.last_step();
+            }
+          catch (const SolverControl::NoConvergence &)
+            {
+              // The preconditioner is not robust yet (doc/flow.md): fall
+              // back to a factorisation rather than fail the step.
+              refactorise();
+              factorisation->solve(du, rhs);
+              return control.last_step() + 1;
+            }
+        }
       if (prm.linear_solver == "direct" || !factorisation)
         {
           refactorise();

@@ -2,7 +2,7 @@
 // the same run on rank 0 alone (MPI_COMM_SELF): the same steps and the same
 // interface pressure, volume and velocity error to solver tolerance. Also
 // the GMRES solver (lagged factorisation as preconditioner) against the
-// direct one on all ranks.
+// direct one on all ranks, and GMRES with the block preconditioner.
 
 #include <deal.II/base/mpi.h>
 
@@ -71,6 +71,7 @@ main(int argc, char **argv)
   const unsigned int ranks = Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
   const Summary      all   = run(MPI_COMM_WORLD, "direct");
   const Summary      gmres = run(MPI_COMM_WORLD, "gmres");
+  const Summary      block = run(MPI_COMM_WORLD, "block");
   if (rank == 0)
     {
       const Summary one = run(MPI_COMM_SELF, "direct");
@@ -88,10 +89,15 @@ main(int argc, char **argv)
         std::abs(all.pressure - one.pressure) < 1e-8 &&
         std::abs(all.volume - one.volume) < 1e-10 &&
         std::abs(all.velocity_error - one.velocity_error) < 1e-10;
-      const bool gmres_same = std::abs(gmres.pressure - all.pressure) < 1e-7;
+      const bool gmres_same = std::abs(gmres.pressure - all.pressure) < 1e-7 &&
+                              std::abs(block.pressure - all.pressure) < 1e-7;
+      std::cout << "block: " << block.steps << " steps, "
+                << block.linear_iterations
+                << " linear iterations, p = " << block.pressure << std::endl;
       out << "ranks > 1: " << (ranks > 1) << std::endl
           << "same as one rank: " << same << std::endl
-          << "gmres same as direct: " << gmres_same << std::endl
+          << "gmres and block-preconditioned gmres same as direct: "
+          << gmres_same << std::endl
           << "velocity error below 1e-3: " << (all.velocity_error < 1e-3)
           << std::endl;
       MBSHELL_CHECK(same && gmres_same && all.velocity_error < 1e-3, "MPI");

@@ -6,7 +6,9 @@
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
@@ -32,7 +34,7 @@ namespace mbshell
     {
       double       Re               = 100.;
       std::string  far_field        = "potential correction"; // | traction
-      std::string  linear_solver    = "direct";               // | gmres
+      std::string  linear_solver    = "direct";               // | gmres | block
       std::string  direct_solver    = "Amesos_Klu";           // | Amesos_Mumps
       double       newton_tolerance = 1e-9; // max-norm of the update
       unsigned int max_newton       = 12;
@@ -167,6 +169,13 @@ namespace mbshell
                const bool                                   with_jacobian,
                const dealii::AffineConstraints<double>     &c,
                dealii::TrilinosWrappers::MPI::Vector       &rhs);
+      /// The velocity block and the pressure mass/Laplace matrices of one
+      /// cell, for the block preconditioner.
+      void
+      add_block_matrices(
+        const dealii::FEValues<2>                          &fev,
+        const dealii::FullMatrix<double>                   &A,
+        const std::vector<dealii::types::global_dof_index> &indices);
       /// Solve J du = rhs; a0 is the BDF coefficient J was assembled with.
       unsigned int
       linear_solve(dealii::TrilinosWrappers::MPI::Vector       &du,
@@ -182,7 +191,13 @@ namespace mbshell
       dealii::IndexSet                       owned, relevant, velocity_dofs;
       dealii::AffineConstraints<double>      boundary_values, homogeneous;
       dealii::TrilinosWrappers::SparseMatrix jacobian;
-      dealii::SolverControl                  direct_control;
+      /// For the block preconditioner: the velocity block, the x-weighted
+      /// pressure mass and Laplace matrices (pressure indices shifted by
+      /// the number of velocity dofs).
+      unsigned int                           n_velocity = 0;
+      dealii::TrilinosWrappers::SparseMatrix velocity_block, pressure_mass,
+        pressure_laplace;
+      dealii::SolverControl                                   direct_control;
       std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> factorisation;
       dealii::TimerOutput                                    *timer = nullptr;
       /// The BDF coefficient of the factorised Jacobian: a lagged
