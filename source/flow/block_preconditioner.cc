@@ -14,7 +14,8 @@ namespace mbshell
       const TrilinosWrappers::SparseMatrix &K_p,
       const unsigned int                    n_velocity,
       const double                          nu,
-      const double                          a0)
+      const double                          a0,
+      const std::vector<std::vector<bool>> &velocity_modes)
       : J(J)
       , n_u(n_velocity)
       , nu(nu)
@@ -27,6 +28,7 @@ namespace mbshell
       velocity.higher_order_elements = true;
       velocity.smoother_sweeps       = 2;
       velocity.aggregation_threshold = 0.02;
+      velocity.constant_modes        = velocity_modes;
       amg_A.initialize(A, velocity);
       TrilinosWrappers::PreconditionAMG::AdditionalData pressure;
       pressure.elliptic = true;

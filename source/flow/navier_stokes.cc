@@ -148,6 +148,31 @@ namespace mbshell
           velocity_block.reinit(owned_u, owned_u, dsp_u, comm);
           pressure_mass.reinit(owned_p, owned_p, dsp_p, comm);
           pressure_laplace.reinit(owned_p, owned_p, dsp_p, comm);
+          // Cahouet-Chabard: the pressure Laplacian carries Dirichlet
+          // conditions where the momentum equation has a traction one.
+          pressure_laplace_constraints.reinit(relevant_p);
+          const IndexSet p_far =
+            DoFTools::extract_boundary_dofs(dofs,
+                                            fe.component_mask(
+                                              FEValuesExtractors::Scalar(2)),
+                                            {boundary::far_field});
+          for (const auto i : p_far)
+            if (relevant.is_element(i))
+              pressure_laplace_constraints.add_line(i - n_velocity);
+          pressure_laplace_constraints.close();
+          // Near null space of the velocity block: one constant per
+          // component, over the locally owned velocity rows in order.
+          velocity_modes.assign(2, std::vector<bool>(owned_u.n_elements()));
+          for (unsigned int c = 0; c < 2; ++c)
+            {
+              std::vector<bool> mask(3, false);
+              mask[c] = true;
+              const IndexSet component =
+                DoFTools::extract_dofs(dofs, ComponentMask(mask));
+              unsigned int k = 0;
+              for (const auto i : owned_u)
+                velocity_modes[c][k++] = component.is_element(i);
+            }
         }
     }
 
@@ -319,10 +344,13 @@ namespace mbshell
                                 fev[pressure].gradient(p_local[j], q));
               }
         }
-      // Regularised: the pure Neumann Laplacian is singular.
-      K.add(1e-3, M);
+      // A small mass shift keeps K_p regular when the far field carries a
+      // velocity condition (no Dirichlet pressure dofs).
+      K.add(1e-6, M);
       pressure_mass.add(p_global, M);
-      pressure_laplace.add(p_global, K);
+      pressure_laplace_constraints.distribute_local_to_global(K,
+                                                              p_global,
+                                                              pressure_laplace);
     }
 
     void
@@ -503,7 +531,8 @@ namespace mbshell
                                                         pressure_laplace,
                                                         n_velocity,
                                                         2. / prm.Re,
-                                                        current_a0);
+                                                        current_a0,
+                                                        velocity_modes);
           // Inexact Newton: 1e-8 relative is enough for the Newton update
           // tolerance.
           SolverControl control(std::max(prm.max_gmres, 300u),

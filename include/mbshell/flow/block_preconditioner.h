@@ -6,6 +6,8 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <vector>
+
 namespace mbshell
 {
   namespace flow
@@ -18,6 +20,9 @@ namespace mbshell
      * (M_p, K_p the x-weighted pressure mass and Laplace matrices; K_p is
      * regularised by a small multiple of M_p), one AMG V-cycle for A and for
      * K_p, the lumped diagonal of M_p. B^T y_p is taken from J itself.
+     * The AMG of the velocity block is given its near null space (a
+     * constant per velocity component): without it ML treats the vector
+     * field as one scalar and GMRES needs several times more iterations.
      */
     class BlockSchurPreconditioner
     {
@@ -29,7 +34,8 @@ namespace mbshell
         const dealii::TrilinosWrappers::SparseMatrix &K_p,
         const unsigned int                            n_velocity,
         const double                                  nu,
-        const double                                  a0);
+        const double                                  a0,
+        const std::vector<std::vector<bool>>         &velocity_modes);
 
       void
       vmult(dealii::TrilinosWrappers::MPI::Vector       &dst,

@@ -197,7 +197,11 @@ namespace mbshell
       unsigned int                           n_velocity = 0;
       dealii::TrilinosWrappers::SparseMatrix velocity_block, pressure_mass,
         pressure_laplace;
-      dealii::SolverControl                                   direct_control;
+      /// Zero Dirichlet values of the pressure Laplacian on the traction
+      /// (far-field) boundary, in shifted pressure indices.
+      dealii::AffineConstraints<double> pressure_laplace_constraints;
+      std::vector<std::vector<bool>>    velocity_modes;
+      dealii::SolverControl             direct_control;
       std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> factorisation;
       dealii::TimerOutput                                    *timer = nullptr;
       /// The BDF coefficient of the factorised Jacobian: a lagged
