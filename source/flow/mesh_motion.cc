@@ -6,6 +6,7 @@
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <mbshell/flow/boundary_faces.h>
 #include <mbshell/flow/exterior_mesh.h>
 #include <mbshell/flow/mesh_motion.h>
 #include <mbshell/flow/vector_helpers.h>
@@ -193,19 +194,15 @@ namespace mbshell
                           update_quadrature_points | update_normal_vectors |
                             update_JxW_values);
       double          V = 0.;
-      for (const auto &cell : dofs.active_cell_iterators())
-        if (cell->is_locally_owned())
-          for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary() &&
-                cell->face(f)->boundary_id() == boundary::interface)
-              {
-                fev.reinit(cell, f);
-                for (const unsigned int q : fev.quadrature_point_indices())
-                  {
-                    const Point<2> &X = fev.quadrature_point(q);
-                    V -= X[0] * (X * fev.normal_vector(q)) * fev.JxW(q);
-                  }
-              }
+      for_each_boundary_face(
+        dofs, boundary::interface, [&](const auto &cell, const unsigned int f) {
+          fev.reinit(cell, f);
+          for (const unsigned int q : fev.quadrature_point_indices())
+            {
+              const Point<2> &X = fev.quadrature_point(q);
+              V -= X[0] * (X * fev.normal_vector(q)) * fev.JxW(q);
+            }
+        });
       return 2. * numbers::PI / 3. * Utilities::MPI::sum(V, comm);
     }
 

@@ -12,7 +12,9 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/timing.h>
 #include <mbshell/flow/block_preconditioner.h>
+#include <mbshell/flow/boundary_faces.h>
 #include <mbshell/flow/exterior_mesh.h>
 #include <mbshell/flow/navier_stokes.h>
 #include <mbshell/flow/vector_helpers.h>
@@ -96,6 +98,16 @@ namespace mbshell
       DoFRenumbering::component_wise(dofs);
       owned = dofs.locally_owned_dofs();
       DoFTools::extract_locally_relevant_dofs(dofs, relevant);
+      far_field_pressure_dofs =
+        DoFTools::extract_boundary_dofs(dofs,
+                                        fe.component_mask(
+                                          FEValuesExtractors::Scalar(2)),
+                                        {boundary::far_field});
+      pinned_pressure_dof = Utilities::MPI::min(
+        far_field_pressure_dofs.n_elements() > 0 ?
+          *far_field_pressure_dofs.begin() :
+          std::numeric_limits<types::global_dof_index>::max(),
+        comm);
       velocity_dofs = DoFTools::extract_dofs(
         dofs, fe.component_mask(FEValuesExtractors::Vector(0)));
       velocity_dofs = velocity_dofs & owned;
@@ -151,12 +163,7 @@ namespace mbshell
           // Cahouet-Chabard: the pressure Laplacian carries Dirichlet
           // conditions where the momentum equation has a traction one.
           pressure_laplace_constraints.reinit(relevant_p);
-          const IndexSet p_far =
-            DoFTools::extract_boundary_dofs(dofs,
-                                            fe.component_mask(
-                                              FEValuesExtractors::Scalar(2)),
-                                            {boundary::far_field});
-          for (const auto i : p_far)
+          for (const auto i : far_field_pressure_dofs)
             if (relevant.is_element(i))
               pressure_laplace_constraints.add_line(i - n_velocity);
           pressure_laplace_constraints.close();
@@ -273,21 +280,11 @@ namespace mbshell
               // With the velocity given on the whole boundary the pressure
               // is fixed only up to a constant: pin one far-field pressure
               // dof (forces do not depend on the constant).
-              const FEValuesExtractors::Scalar pressure(2);
-              const IndexSet                   p_far =
-                DoFTools::extract_boundary_dofs(dofs,
-                                                fe.component_mask(pressure),
-                                                {boundary::far_field});
-              const types::global_dof_index pinned = Utilities::MPI::min(
-                p_far.n_elements() > 0 ?
-                  *p_far.begin() :
-                  std::numeric_limits<types::global_dof_index>::max(),
-                comm);
-              if (relevant.is_element(pinned))
+              if (relevant.is_element(pinned_pressure_dof))
                 for (AffineConstraints<double> *c :
                      {&boundary_values, &homogeneous})
-                  if (!c->is_constrained(pinned))
-                    c->add_line(pinned);
+                  if (!c->is_constrained(pinned_pressure_dof))
+                    c->add_line(pinned_pressure_dof);
             }
         }
       // Axis: no radial velocity (u_z and the pressure are free).
@@ -594,20 +591,14 @@ namespace mbshell
       for (unsigned int it = 0; it < prm.max_newton; ++it)
         {
           {
-            std::unique_ptr<TimerOutput::Scope> scope;
-            if (timer)
-              scope =
-                std::make_unique<TimerOutput::Scope>(*timer, "flow assembly");
+            const auto scope = timed_section(timer, "flow assembly");
             assemble(data, solution, true, homogeneous, rhs);
           }
           report.residual = rhs.linfty_norm();
           if (!std::isfinite(report.residual))
             return report;
           {
-            std::unique_ptr<TimerOutput::Scope> scope;
-            if (timer)
-              scope = std::make_unique<TimerOutput::Scope>(*timer,
-                                                           "flow linear solve");
+            const auto scope = timed_section(timer, "flow linear solve");
             report.linear_iterations += linear_solve(du, rhs, a0);
           }
           homogeneous.distribute(du);
@@ -649,30 +640,25 @@ namespace mbshell
       std::vector<types::global_dof_index> indices(fe.dofs_per_cell);
       IndexSet                             z_dofs(dofs.n_dofs());
       double                               total = 0., F_P = 0., Q = 0.;
-      for (const auto &cell : dofs.active_cell_iterators())
-        if (cell->is_locally_owned())
-          for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary() &&
-                cell->face(f)->boundary_id() == boundary::interface)
-              {
-                cell->get_dof_indices(indices);
-                for (unsigned int i = 0; i < fe.dofs_per_cell; ++i)
-                  if (fe.system_to_component_index(i).first == 1 &&
-                      fe.has_support_on_face(i, f) &&
-                      owned.is_element(indices[i]))
-                    z_dofs.add_index(indices[i]);
-                face_fev.reinit(cell, f);
-                face_fev[velocity].get_function_values(solution, u_q);
-                face_fev[pressure].get_function_values(solution, p_q);
-                for (const unsigned int q : face_fev.quadrature_point_indices())
-                  {
-                    // The bubble's outward normal is minus the domain's.
-                    const Tensor<1, 2> n_b = -face_fev.normal_vector(q);
-                    const double       x   = face_fev.quadrature_point(q)[0];
-                    F_P -= x * p_q[q] * n_b[1] * face_fev.JxW(q);
-                    Q += x * (u_q[q] * n_b) * face_fev.JxW(q);
-                  }
-              }
+      for_each_boundary_face(
+        dofs, boundary::interface, [&](const auto &cell, const unsigned int f) {
+          cell->get_dof_indices(indices);
+          for (unsigned int i = 0; i < fe.dofs_per_cell; ++i)
+            if (fe.system_to_component_index(i).first == 1 &&
+                fe.has_support_on_face(i, f) && owned.is_element(indices[i]))
+              z_dofs.add_index(indices[i]);
+          face_fev.reinit(cell, f);
+          face_fev[velocity].get_function_values(solution, u_q);
+          face_fev[pressure].get_function_values(solution, p_q);
+          for (const unsigned int q : face_fev.quadrature_point_indices())
+            {
+              // The bubble's outward normal is minus the domain's.
+              const Tensor<1, 2> n_b = -face_fev.normal_vector(q);
+              const double       x   = face_fev.quadrature_point(q)[0];
+              F_P -= x * p_q[q] * n_b[1] * face_fev.JxW(q);
+              Q += x * (u_q[q] * n_b) * face_fev.JxW(q);
+            }
+        });
       for (const auto i : z_dofs)
         total += r[i]; // r = -R
       const double       two_pi = 2. * numbers::PI;
@@ -719,21 +705,17 @@ namespace mbshell
                                       std::pow(u_q[q][1] - e[1], 2));
                 r.pressure_L2 += w * std::pow(p_q[q] - e[2], 2);
               }
-            for (const unsigned int f : cell->face_indices())
-              if (cell->face(f)->at_boundary() &&
-                  cell->face(f)->boundary_id() == boundary::interface)
-                {
-                  face_fev.reinit(cell, f);
-                  face_fev[pressure].get_function_values(solution, pf_q);
-                  for (const unsigned int q :
-                       face_fev.quadrature_point_indices())
-                    r.interface_pressure_max =
-                      std::max(r.interface_pressure_max,
-                               std::abs(
-                                 pf_q[q] -
-                                 exact.value(face_fev.quadrature_point(q), 2)));
-                }
           }
+      for_each_boundary_face(
+        dofs, boundary::interface, [&](const auto &cell, const unsigned int f) {
+          face_fev.reinit(cell, f);
+          face_fev[pressure].get_function_values(solution, pf_q);
+          for (const unsigned int q : face_fev.quadrature_point_indices())
+            r.interface_pressure_max =
+              std::max(r.interface_pressure_max,
+                       std::abs(pf_q[q] -
+                                exact.value(face_fev.quadrature_point(q), 2)));
+        });
       r.velocity_L2 = std::sqrt(Utilities::MPI::sum(r.velocity_L2, comm));
       r.pressure_L2 = std::sqrt(Utilities::MPI::sum(r.pressure_L2, comm));
       r.interface_pressure_max =
@@ -754,22 +736,18 @@ namespace mbshell
       const FEValuesExtractors::Scalar pressure(2);
       std::vector<double>              p_q(face_quadrature.size());
       double                           integral = 0., area = 0.;
-      for (const auto &cell : dofs.active_cell_iterators())
-        if (cell->is_locally_owned())
-          for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary() &&
-                cell->face(f)->boundary_id() == boundary::interface)
-              {
-                face_fev.reinit(cell, f);
-                face_fev[pressure].get_function_values(solution, p_q);
-                for (const unsigned int q : face_fev.quadrature_point_indices())
-                  {
-                    const double w =
-                      face_fev.quadrature_point(q)[0] * face_fev.JxW(q);
-                    integral += w * p_q[q];
-                    area += w;
-                  }
-              }
+      for_each_boundary_face(
+        dofs, boundary::interface, [&](const auto &cell, const unsigned int f) {
+          face_fev.reinit(cell, f);
+          face_fev[pressure].get_function_values(solution, p_q);
+          for (const unsigned int q : face_fev.quadrature_point_indices())
+            {
+              const double w =
+                face_fev.quadrature_point(q)[0] * face_fev.JxW(q);
+              integral += w * p_q[q];
+              area += w;
+            }
+        });
       return Utilities::MPI::sum(integral, comm) /
              Utilities::MPI::sum(area, comm);
     }

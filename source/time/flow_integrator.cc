@@ -1,6 +1,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/timing.h>
 #include <mbshell/flow/vector_helpers.h>
 #include <mbshell/time/flow_integrator.h>
 
@@ -97,9 +98,7 @@ namespace mbshell
       const double t1 = history.current() + dt;
       report.error    = 0.;
       {
-        std::unique_ptr<TimerOutput::Scope> scope;
-        if (timer)
-          scope = std::make_unique<TimerOutput::Scope>(*timer, "mesh motion");
+        const auto scope = timed_section(timer, "mesh motion");
         mesh->update(DisplacementAt(motion, t1), motion.shift(t1));
         report.min_jacobian_ratio = mesh->min_jacobian_ratio();
       }

@@ -188,7 +188,11 @@ namespace mbshell
       const FlowParameters                                   prm;
       dealii::FESystem<2>                                    fe;
       dealii::DoFHandler<2>                                  dofs;
-      dealii::IndexSet                       owned, relevant, velocity_dofs;
+      dealii::IndexSet owned, relevant, velocity_dofs;
+      /// Pressure dofs on the outer sphere (owned cells), and the one
+      /// pinned when the velocity is prescribed on the whole boundary.
+      dealii::IndexSet                       far_field_pressure_dofs;
+      dealii::types::global_dof_index        pinned_pressure_dof = 0;
       dealii::AffineConstraints<double>      boundary_values, homogeneous;
       dealii::TrilinosWrappers::SparseMatrix jacobian;
       /// For the block preconditioner: the velocity block, the x-weighted
