@@ -1,0 +1,50 @@
+#ifndef mbshell_core_forcing_h
+#define mbshell_core_forcing_h
+
+#include <string>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace mbshell
+{
+  /**
+   * The far-field pressure signal of a dynamic run (model.md §7), in
+   * dimensionless time (unit 1/omega, so one forcing period is 2 pi):
+   * acoustic P_inf = P_st (1 + eps cos t) or a step P_inf = P_st (1 + eps),
+   * for t > 0, from the stress-free state at rest or from the static
+   * equilibrium at another overpressure eps_0.
+   */
+  struct Forcing
+  {
+    std::string type          = "acoustic";    // acoustic | step
+    double      amplitude     = 0.1;           // eps
+    std::string initial_state = "stress-free"; // stress-free | static
+    double      initial_eps   = 0.;            // eps_0 of a static start
+    double      periods       = 3.;            // duration in forcing periods
+
+    /// P_inf(t) for t > 0.
+    double
+    far_field_pressure(const double t, const double P_st) const;
+
+    /// The overpressure of the initial static equilibrium (0: stress-free).
+    double
+    initial_overpressure() const
+    {
+      return initial_state == "static" ? initial_eps : 0.;
+    }
+
+    /// The simulated duration in units of 1/omega.
+    double
+    end_time() const;
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+  };
+} // namespace mbshell
+
+#endif
