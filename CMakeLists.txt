@@ -18,7 +18,7 @@ add_library(mbshell SHARED ${MBSHELL_SOURCES})
 target_include_directories(mbshell PUBLIC ${CMAKE_SOURCE_DIR}/include)
 deal_ii_setup_target(mbshell)
 
-foreach(_program mbshell-static)
+foreach(_program mbshell-static mbshell-dynamics)
   add_executable(${_program} ${CMAKE_SOURCE_DIR}/source/programs/${_program}.cc)
   target_link_libraries(${_program} mbshell)
   deal_ii_setup_target(${_program})

@@ -13,7 +13,7 @@ namespace mbshell
   PhysicalParameters::declare_parameters(ParameterHandler &prm)
   {
     const PhysicalParameters d;
-    const auto positive = Patterns::Double(1e-300);
+    const auto               positive = Patterns::Double(1e-300);
     prm.enter_subsection("Case");
     prm.declare_entry("Equivalent radius R0 (um)",
                       Patterns::Tools::to_string(d.R0_um),
@@ -102,10 +102,11 @@ namespace mbshell
     We                 = (p.sigma > 0 ? tension / p.sigma : 1e300);
     G                  = p.chi / tension;
     K_B                = p.k_b / (tension * length * length);
-    Re_s  = (p.mu_s > 0 ? p.rho * omega * std::pow(length, 3) / p.mu_s : 1e300);
-    Re_sh = (p.mu_sh > 0 ? p.rho * omega * std::pow(length, 3) / p.mu_sh : 1e300);
-    P_st  = p.p_st / pressure;
-    gamma = p.gamma;
+    Re_s = (p.mu_s > 0 ? p.rho * omega * std::pow(length, 3) / p.mu_s : 1e300);
+    Re_sh =
+      (p.mu_sh > 0 ? p.rho * omega * std::pow(length, 3) / p.mu_sh : 1e300);
+    P_st       = p.p_st / pressure;
+    gamma      = p.gamma;
     softness_b = p.softness_b;
     poisson_nu = p.poisson_nu;
   }

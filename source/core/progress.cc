@@ -13,24 +13,24 @@ namespace mbshell
     , time_unit_us(time_unit_us)
     , test_mode(test_mode)
     , start(std::chrono::steady_clock::now())
-  {}
+  {
+  }
 
   void
   ProgressReport::line(const double t) const
   {
     const double fraction = t / t_end;
     const auto   flags    = out.flags();
-    out << std::fixed << std::setprecision(1) << std::setw(6)
-        << 100. * fraction << " %  t = " << std::setprecision(4)
-        << std::setw(9) << t << " (" << std::setw(9) << t * time_unit_us
-        << " us)";
+    out << std::fixed << std::setprecision(1) << std::setw(6) << 100. * fraction
+        << " %  t = " << std::setprecision(4) << std::setw(9) << t << " ("
+        << std::setw(9) << t * time_unit_us << " us)";
     if (!test_mode)
       {
-        const double wall =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                        start)
-            .count();
-        const double eta = fraction > 0. ? wall * (1. - fraction) / fraction : 0.;
+        const double wall = std::chrono::duration<double>(
+                              std::chrono::steady_clock::now() - start)
+                              .count();
+        const double eta =
+          fraction > 0. ? wall * (1. - fraction) / fraction : 0.;
         out << std::setprecision(1) << "  wall " << wall << " s  ETA " << eta
             << " s";
       }

@@ -5,6 +5,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 
+#include <mbshell/core/command_line.h>
 #include <mbshell/core/exceptions.h>
 #include <mbshell/core/physical_parameters.h>
 #include <mbshell/postprocess/shape_output.h>
@@ -214,21 +215,14 @@ main(int argc, char **argv)
     {
       ParameterHandler prm;
       declare(prm);
-      const std::string usage =
-        "usage: mbshell-static [--validate] FILE.prm | --print-parameters";
-      if (argc == 2 && std::string(argv[1]) == "--print-parameters")
-        {
-          prm.print_parameters(std::cout, ParameterHandler::PRM);
-          return 0;
-        }
-      const bool validate = (argc == 3 && std::string(argv[1]) == "--validate");
-      if (!(argc == 2 || validate))
-        {
-          std::cerr << usage << std::endl;
-          return 2;
-        }
-      const std::string file = argv[argc - 1];
-      prm.parse_input(file);
+      const CommandLine cl =
+        parse_command_line(argc, argv, "mbshell-static", prm);
+      if (cl.action == CommandLine::Action::done)
+        return 0;
+      if (cl.action == CommandLine::Action::usage)
+        return 2;
+      const bool validate     = (cl.action == CommandLine::Action::validate);
+      const std::string &file = cl.file;
       PhysicalParameters physical;
       physical.parse_parameters(prm);
       shell::ReferenceShapeParameters shape_prm;

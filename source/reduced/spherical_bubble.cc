@@ -16,7 +16,8 @@ namespace mbshell
       , Re(Re)
       , gamma(gamma)
       , P_G0(P_G0)
-    {}
+    {
+    }
 
     double
     SphericalBubble::gas_pressure(const double R) const
@@ -64,16 +65,16 @@ namespace mbshell
         }
       while (hi - lo > 1e-15 * hi)
         {
-          const double mid = 0.5 * (lo + hi);
+          const double mid                           = 0.5 * (lo + hi);
           (wall_pressure(mid, 0.) > P_inf ? lo : hi) = mid;
         }
       return 0.5 * (lo + hi);
     }
 
     RadialIntegrator::RadialIntegrator(const SphericalBubble &bubble,
-                                       const Forcing &        forcing,
+                                       const Forcing         &forcing,
                                        const double           P_st,
-                                       const RadialState &    initial,
+                                       const RadialState     &initial,
                                        const double           tolerance)
       : bubble(bubble)
       , forcing(forcing)
@@ -87,18 +88,18 @@ namespace mbshell
               1.,
               tolerance,
               1e-2 * tolerance)
-    {}
+    {
+    }
 
     double
     RadialIntegrator::step(const double t_max)
     {
-      using V = dealii::Vector<double>;
+      using V      = dealii::Vector<double>;
       const auto f = [this](const double t, const V &u) {
         V du(2);
         du[0] = u[1];
-        du[1] = bubble.acceleration(u[0],
-                                    u[1],
-                                    forcing.far_field_pressure(t, P_st));
+        du[1] =
+          bubble.acceleration(u[0], u[1], forcing.far_field_pressure(t, P_st));
         return du;
       };
       V u(2);

@@ -2,7 +2,8 @@
 file(GLOB _prm_files ${MBSHELL_SOURCE_DIR}/prm/*.prm)
 add_test(NAME programs/validate_prm
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_prm.sh
-          $<TARGET_FILE:mbshell-static> ${_prm_files})
+          $<TARGET_FILE:mbshell-static> $<TARGET_FILE:mbshell-dynamics>
+          ${_prm_files})
 add_test(NAME programs/bad_parameter
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_parameter.sh
           $<TARGET_FILE:mbshell-static> ${CMAKE_CURRENT_BINARY_DIR}/bad_parameter)
@@ -11,6 +12,11 @@ add_test(NAME programs/static_study_contract
           $<TARGET_FILE:mbshell-static>
           ${CMAKE_CURRENT_SOURCE_DIR}/static-quick.prm
           ${CMAKE_CURRENT_BINARY_DIR}/static_study_contract)
+add_test(NAME programs/dynamics_contract
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dynamics_contract.sh
+          $<TARGET_FILE:mbshell-dynamics>
+          ${MBSHELL_SOURCE_DIR}/prm/dynamics-sphere-demo.prm
+          ${CMAKE_CURRENT_BINARY_DIR}/dynamics_contract)
 set_tests_properties(programs/validate_prm programs/bad_parameter
-  PROPERTIES LABELS quick)
+  programs/dynamics_contract PROPERTIES LABELS quick)
 set_tests_properties(programs/static_study_contract PROPERTIES LABELS convergence)

@@ -1,5 +1,11 @@
 #!/bin/bash
-# Every shipped parameter file must pass --validate.
+# Every shipped parameter file must pass --validate of its program:
+# dynamics-*.prm belong to mbshell-dynamics, the others to mbshell-static.
 set -eu
-exe=$1; shift
-for f in "$@"; do "$exe" --validate "$f"; done
+static=$1; dynamics=$2; shift 2
+for f in "$@"; do
+  case "$(basename "$f")" in
+    dynamics-*) "$dynamics" --validate "$f" ;;
+    *) "$static" --validate "$f" ;;
+  esac
+done

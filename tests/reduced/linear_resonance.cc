@@ -35,7 +35,10 @@ namespace
     Forcing forcing;
     forcing.type      = "step";
     forcing.amplitude = eps;
-    reduced::RadialIntegrator integ(bubble, forcing, P_st, reduced::RadialState());
+    reduced::RadialIntegrator integ(bubble,
+                                    forcing,
+                                    P_st,
+                                    reduced::RadialState());
     const double R_eq = bubble.equilibrium_radius(P_st * (1. + eps));
     // Samples of x = R - R_eq over a few damped periods.
     const double        h = 1e-3;
@@ -94,7 +97,7 @@ main()
       auto         mat = shell::material_from_scales(sc);
       if (c.mu_s == 0.)
         mat.inv_Re_s = mat.inv_Re_sh = 0.;
-      const double P_G0 = sc.P_st + 2. / sc.We;
+      const double                   P_G0 = sc.P_st + 2. / sc.We;
       const reduced::SphericalBubble bubble(mat, sc.Re, sc.gamma, P_G0);
 
       const double omega0_formula =

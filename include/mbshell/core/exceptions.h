@@ -15,7 +15,8 @@ namespace mbshell
                  const std::string &allowed)
       : std::runtime_error("parameter '" + name + "' = '" + value +
                            "' is not allowed: " + allowed)
-    {}
+    {
+    }
   };
 
   /// A solver could not continue (Newton divergence, step too small, ...).
@@ -24,7 +25,8 @@ namespace mbshell
   public:
     explicit SolverFailure(const std::string &diagnosis)
       : std::runtime_error(diagnosis)
-    {}
+    {
+    }
   };
 } // namespace mbshell
 

@@ -24,7 +24,7 @@ namespace mbshell
     line(const double t) const;
 
   private:
-    std::ostream &                        out;
+    std::ostream                         &out;
     const double                          t_end;
     const double                          time_unit_us;
     const bool                            test_mode;

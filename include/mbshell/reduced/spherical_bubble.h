@@ -85,9 +85,9 @@ namespace mbshell
     {
     public:
       RadialIntegrator(const SphericalBubble &bubble,
-                       const Forcing &        forcing,
+                       const Forcing         &forcing,
                        const double           P_st,
-                       const RadialState &    initial,
+                       const RadialState     &initial,
                        const double           tolerance = 1e-11);
 
       /// One accepted step, not beyond t_max; returns the step size.

@@ -1,0 +1,62 @@
+#ifndef mbshell_postprocess_time_series_h
+#define mbshell_postprocess_time_series_h
+
+#include <deal.II/lac/vector.h>
+
+#include <mbshell/core/physical_parameters.h>
+#include <mbshell/shell/shell_model.h>
+
+#include <array>
+#include <fstream>
+#include <string>
+
+namespace mbshell
+{
+  namespace postprocess
+  {
+    /// One row of a dynamic run's time series (dimensionless values).
+    struct BubbleState
+    {
+      double                t         = 0.;
+      double                V_over_V0 = 1.;
+      double                P_G       = 0.;
+      double                R_eq      = 1.;
+      double                z_cm = 0.; // centroid displacement z_cm - z_cm(0)
+      std::array<double, 7> a{};       // Legendre modes a0..a6, a1 = z_cm
+      double                F_P        = 0.;
+      double                F_V        = 0.;
+      double                dt         = 0.;
+      unsigned int          newton_its = 0;
+      unsigned int          linear_its = 0;
+    };
+
+    /**
+     * The shape part of a row from the shell curve q: volume ratio,
+     * equivalent radius, centroid displacement from z_cm0 and the Legendre
+     * modes about the centroid (model.md §8).
+     */
+    BubbleState
+    shape_state(const shell::ShellModel      &model,
+                const dealii::Vector<double> &q,
+                const double                  z_cm0);
+
+    /**
+     * timeseries.csv: the column contract of mbshell-dynamics, header row
+     * first, SI columns named with their units.
+     */
+    class TimeSeriesWriter
+    {
+    public:
+      TimeSeriesWriter(const std::string &filename, const Scales &scales);
+
+      void
+      write(const BubbleState &s);
+
+    private:
+      std::ofstream out;
+      const Scales  scales;
+    };
+  } // namespace postprocess
+} // namespace mbshell
+
+#endif
