@@ -140,6 +140,82 @@ namespace mbshell
       return V;
     }
 
+    template <typename Number>
+    Number
+    ShellModel::element_dissipation(const unsigned int           e,
+                                    const std::array<Number, 8> &c,
+                                    const std::array<Number, 8> &cdot) const
+    {
+      using std::sqrt;
+      Number     Phi = 0.;
+      const auto h   = spline.element_length();
+      for (const ReferencePoint &r : ref_points[e])
+        {
+          const auto   p  = BSplineCurve::evaluate_local(c, r.t, h);
+          const auto   pd = BSplineCurve::evaluate_local(cdot, r.t, h);
+          const Number s2 = p.x_xi * p.x_xi + p.z_xi * p.z_xi;
+          // Rates of stretch lambda'/lambda.
+          const Number rate_s = (p.x_xi * pd.x_xi + p.z_xi * pd.z_xi) / s2;
+          const Number rate_p = pd.x / p.x;
+          // Per current area: D lambda_s lambda_p per reference area.
+          const Number area_ratio = sqrt(s2) / r.s0 * p.x / r.x0;
+          Phi = Phi + viscous_dissipation(mat, rate_s, rate_p) * area_ratio *
+                        (2. * numbers::PI * r.x0 * r.s0 * r.weight);
+        }
+      return Phi;
+    }
+
+    void
+    ShellModel::viscous_residual(const Vector<double> &q,
+                                 const Vector<double> &qdot,
+                                 Vector<double>       &R,
+                                 FullMatrix<double>   *J_q,
+                                 FullMatrix<double>   *J_qdot) const
+    {
+      const unsigned int n = n_dofs();
+      R.reinit(n);
+      if (J_q)
+        J_q->reinit(n, n);
+      if (J_qdot)
+        J_qdot->reinit(n, n);
+      if (mat.inv_Re_s == 0. && mat.inv_Re_sh == 0.)
+        return;
+      // Outer derivatives with respect to the rates give R; the inner ones,
+      // with respect to (c, cdot), give both Jacobians.
+      using InnerRate = Sacado::Fad::SFad<double, 16>;
+      using RateAD    = Sacado::Fad::SFad<InnerRate, 8>;
+      for (unsigned int e = 0; e < spline.n_elements(); ++e)
+        {
+          const auto            map = spline.local_map(e);
+          const auto            c   = spline.gather(q, e);
+          const auto            cd  = spline.gather(qdot, e);
+          std::array<RateAD, 8> ca, cda;
+          for (unsigned int i = 0; i < 8; ++i)
+            {
+              ca[i]  = RateAD(InnerRate(16, i, c[i]));
+              cda[i] = RateAD(8, i, InnerRate(16, 8 + i, cd[i]));
+            }
+          const RateAD Phi = element_dissipation<RateAD>(e, ca, cda);
+          for (unsigned int i = 0; i < 8; ++i)
+            {
+              if (map[i].sign == 0.)
+                continue;
+              const InnerRate &Ri = Phi.dx(i);
+              R[map[i].index] += map[i].sign * Ri.val();
+              for (unsigned int j = 0; j < 8; ++j)
+                {
+                  if (map[j].sign == 0.)
+                    continue;
+                  const double s = map[i].sign * map[j].sign;
+                  if (J_q)
+                    (*J_q)(map[i].index, map[j].index) += s * Ri.dx(j);
+                  if (J_qdot)
+                    (*J_qdot)(map[i].index, map[j].index) += s * Ri.dx(8 + j);
+                }
+            }
+        }
+    }
+
     double
     ShellModel::internal_energy(const Vector<double> &q) const
     {

@@ -41,6 +41,35 @@ fd_error(const statics::StaticProblem &problem,
   return err / scale;
 }
 
+/// Central differences of the viscous residual in q and in qdot.
+double
+viscous_fd_error(const shell::ShellModel &model,
+                 const Vector<double> &   q,
+                 const Vector<double> &   qdot)
+{
+  Vector<double>     R, Rp, Rm;
+  FullMatrix<double> Jq, Jv;
+  model.viscous_residual(q, qdot, R, &Jq, &Jv);
+  const double h = 1e-6;
+  double       err = 0., scale = 0.;
+  for (const bool rate : {false, true})
+    for (unsigned int j = 0; j < q.size(); ++j)
+      {
+        Vector<double> qp(q), qm(q), vp(qdot), vm(qdot);
+        (rate ? vp : qp)[j] += h;
+        (rate ? vm : qm)[j] -= h;
+        model.viscous_residual(qp, vp, Rp, nullptr, nullptr);
+        model.viscous_residual(qm, vm, Rm, nullptr, nullptr);
+        const FullMatrix<double> &J = rate ? Jv : Jq;
+        for (unsigned int i = 0; i < q.size(); ++i)
+          {
+            err = std::max(err, std::abs((Rp[i] - Rm[i]) / (2. * h) - J(i, j)));
+            scale = std::max(scale, std::abs(J(i, j)));
+          }
+      }
+  return err / scale;
+}
+
 int
 main()
 {
@@ -75,6 +104,23 @@ main()
   const double e1 = fd_error(sphere.problem, compressed, 1.0);
   const double e2 = fd_error(dimpled.problem, dimpled.shape.q, 0.5);
   const double e3 = fd_error(sphere.problem, deformed, 1.5);
+  // Viscous membrane: a deformed shape moving with a non-uniform velocity,
+  // and the uniform dilation of the sphere, whose viscous virtual work along
+  // q_ref is 8 pi R tau_v with tau_v = (2/Re_s) R'/R, i.e. 16 pi R'/Re_s.
+  Vector<double> velocity(deformed);
+  velocity.add(-1., sphere.shape.q);
+  velocity *= 3.;
+  const double e4 = viscous_fd_error(sphere.model, deformed, velocity);
+  Vector<double> Rv, rate(sphere.shape.q);
+  rate *= 0.7; // R' = 0.7 at R = 0.9
+  sphere.model.viscous_residual(compressed, rate, Rv, nullptr, nullptr);
+  const double dilation = std::abs(
+    (Rv * sphere.shape.q) / (16. * M_PI * 0.7 * sphere.material.inv_Re_s) - 1.);
+  out << "viscous membrane: FD error below 1e-6: " << (e4 < 1e-6)
+      << ", sphere dilation within 1e-5: " << (dilation < 1e-5) << std::endl;
+  std::cout << "viscous " << e4 << " dilation " << dilation << std::endl;
+  MBSHELL_CHECK(e4 < 1e-6 && dilation < 1e-5, "viscous membrane");
+
   out << "relative FD error below 1e-6:" << std::endl
       << "  perfect sphere (compressed): " << (e1 < 1e-6) << std::endl
       << "  dimpled shape:               " << (e2 < 1e-6) << std::endl

@@ -90,6 +90,21 @@ namespace mbshell
                         dealii::Vector<double> &      R,
                         dealii::FullMatrix<double> *  J) const;
 
+      /**
+       * Viscous membrane virtual work (model.md §3) at the shape q moving
+       * with velocity qdot: R_i = dPhi/dqdot_i, Phi the dissipation
+       * potential integrated over the reference surface (the viscous
+       * tensions are its derivatives with respect to the stretch rates).
+       * If J_q / J_qdot are not null they receive dR/dq and dR/dqdot.
+       * All outputs are overwritten; a shell without viscosity gives zeros.
+       */
+      void
+      viscous_residual(const dealii::Vector<double> &q,
+                       const dealii::Vector<double> &qdot,
+                       dealii::Vector<double> &      R,
+                       dealii::FullMatrix<double> *  J_q,
+                       dealii::FullMatrix<double> *  J_qdot) const;
+
       /// Enclosed volume V = pi int x^2 (-z_xi) dxi.
       double
       volume(const dealii::Vector<double> &q) const;
@@ -148,6 +163,12 @@ namespace mbshell
       Number
       element_energy(const unsigned int             e,
                      const std::array<Number, 8> &c) const;
+
+      template <typename Number>
+      Number
+      element_dissipation(const unsigned int           e,
+                          const std::array<Number, 8> &c,
+                          const std::array<Number, 8> &cdot) const;
 
       template <typename Number>
       Number
