@@ -86,18 +86,41 @@ namespace mbshell
     AxisymmetricNavierStokes::AxisymmetricNavierStokes(
       const parallel::distributed::Triangulation<2> &tria,
       const MeshMotion                              &mesh,
-      const FlowParameters                          &parameters)
+      const FlowParameters                          &parameters,
+      const InterfaceCoupling                       *coupling)
       : tria(tria)
       , comm(tria.get_communicator())
       , mesh(mesh)
       , prm(parameters)
+      , coupling(coupling)
       , fe(FE_Q<2>(2), 2, FE_Q<2>(1), 1)
       , dofs(tria)
     {
       dofs.distribute_dofs(fe);
       DoFRenumbering::component_wise(dofs);
-      owned = dofs.locally_owned_dofs();
-      DoFTools::extract_locally_relevant_dofs(dofs, relevant);
+      // The solution layout: the fluid dofs, then the coupling's unknowns
+      // (owned by the last rank, ghosted on all).
+      const types::global_dof_index n_fluid = dofs.n_dofs();
+      const unsigned int n_extra = coupling ? coupling->n_extra() : 0;
+      IndexSet           relevant_fluid;
+      DoFTools::extract_locally_relevant_dofs(dofs, relevant_fluid);
+      owned    = IndexSet(n_fluid + n_extra);
+      relevant = IndexSet(n_fluid + n_extra);
+      owned.add_indices(dofs.locally_owned_dofs());
+      relevant.add_indices(relevant_fluid);
+      if (coupling)
+        {
+          if (prm.linear_solver == "block")
+            throw BadParameter("Flow/Linear solver",
+                               prm.linear_solver,
+                               "direct or gmres for the coupled bubble (the "
+                               "block preconditioner has no shell block)");
+          owns_extra = Utilities::MPI::this_mpi_process(comm) ==
+                       Utilities::MPI::n_mpi_processes(comm) - 1;
+          if (owns_extra)
+            owned.add_range(n_fluid, n_fluid + n_extra);
+          relevant.add_range(n_fluid, n_fluid + n_extra);
+        }
       far_field_pressure_dofs =
         DoFTools::extract_boundary_dofs(dofs,
                                         fe.component_mask(
@@ -110,11 +133,21 @@ namespace mbshell
         comm);
       velocity_dofs = DoFTools::extract_dofs(
         dofs, fe.component_mask(FEValuesExtractors::Vector(0)));
-      velocity_dofs = velocity_dofs & owned;
+      velocity_dofs = velocity_dofs & dofs.locally_owned_dofs();
       FlowStepData none;
       make_constraints(none);
-      DynamicSparsityPattern dsp(relevant);
-      DoFTools::make_sparsity_pattern(dofs, dsp, homogeneous, false);
+      DynamicSparsityPattern               dsp(relevant);
+      std::vector<types::global_dof_index> cell_indices(fe.dofs_per_cell);
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_indices(cell_indices);
+            homogeneous.add_entries_local_to_global(cell_indices, dsp, false);
+          }
+      if (owns_extra) // the shell block is dense (the gas couples all dofs)
+        for (unsigned int i = 0; i < n_extra; ++i)
+          for (unsigned int j = 0; j < n_extra; ++j)
+            dsp.add(n_fluid + i, n_fluid + j);
       SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, relevant);
       jacobian.reinit(owned, owned, dsp, comm);
       if (prm.linear_solver == "block")
@@ -189,6 +222,116 @@ namespace mbshell
       return Vector(owned, relevant, comm);
     }
 
+    dealii::Vector<double>
+    AxisymmetricNavierStokes::extra_values(const Vector &v) const
+    {
+      dealii::Vector<double> Y(coupling ? coupling->n_extra() : 0);
+      for (unsigned int j = 0; j < Y.size(); ++j)
+        Y[j] = v[extra_offset() + j];
+      return Y;
+    }
+
+    Vector
+    AxisymmetricNavierStokes::fluid_part(const Vector &v) const
+    {
+      IndexSet relevant_fluid;
+      DoFTools::extract_locally_relevant_dofs(dofs, relevant_fluid);
+      Vector owned_fluid(dofs.locally_owned_dofs(), comm);
+      for (const auto i : owned_fluid.locally_owned_elements())
+        owned_fluid[i] = v[i];
+      owned_fluid.compress(VectorOperation::insert);
+      Vector ghosted(dofs.locally_owned_dofs(), relevant_fluid, comm);
+      ghosted = owned_fluid;
+      return ghosted;
+    }
+
+    void
+    AxisymmetricNavierStokes::set_extra_values(const dealii::Vector<double> &Y,
+                                               Vector &v) const
+    {
+      if (owns_extra)
+        for (unsigned int j = 0; j < Y.size(); ++j)
+          v[extra_offset() + j] = Y[j];
+      v.compress(VectorOperation::insert);
+    }
+
+    void
+    AxisymmetricNavierStokes::add_interface_constraint(
+      const FlowStepData                        &data,
+      const types::global_dof_index              dof,
+      const unsigned int                         component,
+      const DoFHandler<2>::active_cell_iterator &cell,
+      const Point<2>                            &unit_point)
+    {
+      // No slip with the shell: u = sum_j w_j dY_j/dt, the BDF derivative
+      // split into a0 Y (the constraint's entries) and the history (its
+      // inhomogeneity). Without step data (the sparsity pattern) a0 = 1.
+      auto it = interface_weights.find(dof);
+      if (it == interface_weights.end())
+        it = interface_weights
+               .emplace(dof,
+                        coupling->interface_weights(
+                          mesh.reference_mapping().transform_unit_to_real_cell(
+                            cell, unit_point),
+                          component))
+               .first;
+      const double a0      = data.bdf.empty() ? 1. : data.bdf[0];
+      double       history = 0.;
+      for (unsigned int k = 0; k < data.old.size(); ++k)
+        for (const auto &[j, w] : it->second)
+          history += data.bdf[k + 1] * w * (*data.old[k])[extra_offset() + j];
+      for (AffineConstraints<double> *c : {&boundary_values, &homogeneous})
+        if (!c->is_constrained(dof))
+          {
+            c->add_line(dof);
+            for (const auto &[j, w] : it->second)
+              c->add_entry(dof, extra_offset() + j, a0 * w);
+            c->set_inhomogeneity(dof, c == &boundary_values ? history : 0.);
+          }
+    }
+
+    void
+    AxisymmetricNavierStokes::add_extra_terms(const FlowStepData &data,
+                                              const Vector       &u,
+                                              const bool          with_jacobian,
+                                              Vector             &rhs)
+    {
+      if (!owns_extra)
+        return;
+      // The condensed interface rows are a0 G^T r (per radian); the shell's
+      // equations E (whole surface) join them as a0 E / (2 pi).
+      const unsigned int     m  = coupling->n_extra();
+      const auto             n0 = extra_offset();
+      const double           a0 = data.bdf[0];
+      dealii::Vector<double> Y  = extra_values(u), Ydot(m), E;
+      for (unsigned int j = 0; j < m; ++j)
+        {
+          Ydot[j] = a0 * Y[j];
+          for (unsigned int k = 0; k < data.old.size(); ++k)
+            Ydot[j] += data.bdf[k + 1] * (*data.old[k])[n0 + j];
+        }
+      FullMatrix<double> dE_dY, dE_dYdot;
+      coupling->extra_residual(Y,
+                               Ydot,
+                               E,
+                               with_jacobian ? &dE_dY : nullptr,
+                               with_jacobian ? &dE_dYdot : nullptr);
+      const double                         scale = a0 / (2. * numbers::PI);
+      std::vector<types::global_dof_index> columns(m);
+      std::vector<double>                  values(m);
+      for (unsigned int j = 0; j < m; ++j)
+        columns[j] = n0 + j;
+      for (unsigned int i = 0; i < m; ++i)
+        {
+          rhs[n0 + i] -= scale * E[i];
+          if (!with_jacobian)
+            continue;
+          for (unsigned int j = 0; j < m; ++j)
+            values[j] = scale * (dE_dY(i, j) + a0 * dE_dYdot(i, j));
+          jacobian.add(n0 + i, m, columns.data(), values.data());
+        }
+    }
+
     void
     AxisymmetricNavierStokes::make_constraints(const FlowStepData &data)
     {
@@ -221,7 +364,10 @@ namespace mbshell
                       continue;
                     const types::global_dof_index dof = flow_indices[i];
                     const auto id = cell->face(f)->boundary_id();
-                    if (id == boundary::interface)
+                    if (id == boundary::interface && coupling)
+                      add_interface_constraint(
+                        data, dof, component, cell, fe.unit_support_point(i));
+                    else if (id == boundary::interface)
                       {
                         const double w =
                           data.mesh_velocity ?
@@ -485,6 +631,9 @@ namespace mbshell
             else
               c.distribute_local_to_global(b, indices, rhs);
           }
+      // The coupling's own equations belong to the condensed system only.
+      if (coupling && &c == &homogeneous)
+        add_extra_terms(data, u, with_jacobian, rhs);
       if (with_jacobian)
         jacobian.compress(VectorOperation::add);
       if (with_jacobian && n_velocity > 0)

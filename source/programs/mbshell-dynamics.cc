@@ -12,16 +12,22 @@
 #include <mbshell/core/progress.h>
 #include <mbshell/flow/exterior_mesh.h>
 #include <mbshell/flow/navier_stokes.h>
+#include <mbshell/flow/shell_coupling.h>
+#include <mbshell/postprocess/flow_output.h>
 #include <mbshell/postprocess/shape_output.h>
 #include <mbshell/postprocess/time_series.h>
 #include <mbshell/reduced/spherical_bubble.h>
 #include <mbshell/shell/reference_shape.h>
 #include <mbshell/statics/static_scene.h>
 #include <mbshell/time/bdf.h>
+#include <mbshell/time/flow_integrator.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
+#include <sstream>
 
 using namespace dealii;
 using namespace mbshell;
@@ -201,6 +207,138 @@ namespace
               << " um" << std::endl;
     return 0;
   }
+  /// The shell's initial shape: stress-free, or the static equilibrium at
+  /// the initial overpressure (reached in small load steps).
+  Vector<double>
+  initial_shape(const statics::StaticScene &scene, const Forcing &forcing)
+  {
+    Vector<double> q(scene.shape.q);
+    const double   eps0 = forcing.initial_overpressure();
+    if (eps0 == 0.)
+      return q;
+    const unsigned int n =
+      std::max(1, static_cast<int>(std::ceil(std::abs(eps0) / 0.02)));
+    for (unsigned int k = 1; k <= n; ++k)
+      if (scene.problem.solve(q, eps0 * k / n, statics::NewtonSettings()) <= 0)
+        throw SolverFailure("no static equilibrium found on the way to the "
+                            "initial overpressure Forcing/Initial eps = " +
+                            std::to_string(eps0) +
+                            " (at eps = " + std::to_string(eps0 * k / n) + ")");
+    return q;
+  }
+
+  /// The coupled flow-shell solver.
+  int
+  run_coupled(const statics::StaticScene            &scene,
+              const shell::ReferenceShapeParameters &shape_prm,
+              const Scales                          &scales,
+              const Forcing                         &forcing,
+              const flow::ExteriorMeshParameters    &mesh_prm,
+              flow::FlowParameters                   flow_prm,
+              const time::StepControl               &steps,
+              const RunParameters                   &p)
+  {
+    const MPI_Comm comm = MPI_COMM_WORLD;
+    const bool     root = Utilities::MPI::this_mpi_process(comm) == 0;
+    const double   P_G0 = scene.shape.initial_gas_pressure(scales.P_st,
+                                                         1. / scales.We,
+                                                         scales.gamma);
+    const flow::ShellCoupling coupling(scene.model,
+                                       shape_prm,
+                                       P_G0,
+                                       scales.gamma);
+    const Vector<double>      q0 = initial_shape(scene, forcing);
+    const time::ShellMotion   motion(coupling, q0);
+    flow_prm.Re                     = scales.Re;
+    const double               P_st = scales.P_st;
+    time::PrescribedMotionFlow solver(
+      mesh_prm,
+      flow_prm,
+      steps,
+      motion,
+      [&forcing, P_st](const double t) {
+        return forcing.far_field_pressure(t, P_st);
+      },
+      comm,
+      &coupling);
+
+    const auto                                    &model = scene.model;
+    const double                                   z_cm0 = model.centroid_z(q0);
+    const double                                   um    = scales.length * 1e6;
+    const double                                   t_end = forcing.end_time();
+    std::unique_ptr<postprocess::TimeSeriesWriter> series;
+    if (root)
+      series = std::make_unique<postprocess::TimeSeriesWriter>(
+        p.output_directory + "/timeseries.csv", scales);
+    std::ostringstream   sink;
+    const ProgressReport progress(root ? std::cout : sink,
+                                  t_end,
+                                  scales.time * 1e6,
+                                  p.test_mode);
+    std::vector<std::pair<double, std::string>> shells, fields;
+    const double interval = 2. * M_PI * p.output_interval;
+    unsigned int n_output = 0;
+
+    auto record = [&](const time::StepReport *report) {
+      const auto              &ns = solver.navier_stokes();
+      const Vector<double>     q  = ns.extra_values(solver.solution());
+      postprocess::BubbleState s  = postprocess::shape_state(model, q, z_cm0);
+      s.t                         = solver.time();
+      s.P_G                       = coupling.gas_pressure(q);
+      if (report)
+        {
+          const auto forces =
+            ns.interface_integrals(solver.last_step_data(), solver.solution());
+          s.F_P        = forces.F_P;
+          s.F_V        = forces.F_V;
+          s.dt         = report->dt;
+          s.newton_its = report->newton_iterations;
+          s.linear_its = report->linear_iterations;
+        }
+      if (root)
+        series->write(s);
+      if (s.t >= n_output * interval - 1e-9 * interval || s.t >= t_end)
+        {
+          const double t_us = s.t * scales.time * 1e6;
+          fields.emplace_back(
+            t_us,
+            postprocess::write_flow_fields(ns,
+                                           solver.mesh_motion(),
+                                           solver.solution(),
+                                           p.output_directory,
+                                           n_output));
+          if (root)
+            {
+              const std::string base =
+                "shell-" + Utilities::int_to_string(n_output, 5);
+              postprocess::write_shape(model,
+                                       q,
+                                       um,
+                                       p.output_directory + "/" + base);
+              shells.emplace_back(t_us, base + ".vtu");
+              postprocess::write_pvd(p.output_directory + "/shell.pvd", shells);
+              postprocess::write_pvd(p.output_directory + "/flow.pvd", fields);
+            }
+          progress.line(s.t);
+          ++n_output;
+        }
+    };
+    record(nullptr);
+    unsigned int n_steps = 0, n_rejected = 0;
+    solver.run(t_end, [&](const time::StepReport &r) {
+      ++n_steps;
+      n_rejected += r.rejections;
+      record(&r);
+    });
+    if (root)
+      std::cout << "coupled solver: " << n_steps << " steps (" << n_rejected
+                << " rejected), final V/V0 = "
+                << model.volume(
+                     solver.navier_stokes().extra_values(solver.solution())) /
+                     model.reference_volume()
+                << std::endl;
+    return 0;
+  }
 } // namespace
 
 int
@@ -256,10 +394,8 @@ main(int argc, char **argv)
                 << forcing.periods << " periods" << std::endl;
       if (p.solver == "reduced")
         return run_reduced(scene, scales, physical, forcing, p);
-      throw SolverFailure(
-        "the coupled flow-shell solver is not available in this version; "
-        "only a spherical scene (Imperfection/Location = none, Model/Solver "
-        "= reduced) can be run");
+      return run_coupled(
+        scene, shape_prm, scales, forcing, mesh_prm, flow_prm, steps, p);
     }
   catch (const SolverFailure &e)
     {

@@ -95,8 +95,9 @@ namespace mbshell
     }
 
     Vector<double>
-    BSplineCurve::interpolate(const std::function<double(double)> &x_of_xi,
-                              const std::function<double(double)> &z_of_xi) const
+    BSplineCurve::interpolate(
+      const std::function<double(double)> &x_of_xi,
+      const std::function<double(double)> &z_of_xi) const
     {
       // Collocation at the knots: value = (c_{j-1} + 4 c_j + c_{j+1}) / 6,
       // with the reflected ghost coefficients folded into the matrix.

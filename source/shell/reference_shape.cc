@@ -40,12 +40,13 @@ namespace mbshell
                         Patterns::Tools::to_string(d.target_ratio),
                         Patterns::Double(0.5, 1.),
                         "Equivalent radius over reference sphere radius.");
-      prm.declare_entry("Pole grading",
-                        Patterns::Tools::to_string(d.pole_grading),
-                        Patterns::Double(0., 0.8),
-                        "c in theta(xi) = pi xi - (c/2) sin(2 pi xi): the shell "
-                        "elements are (1-c) pi/N long at the poles and "
-                        "(1+c) pi/N at the equator (0: uniform in theta).");
+      prm.declare_entry(
+        "Pole grading",
+        Patterns::Tools::to_string(d.pole_grading),
+        Patterns::Double(0., 0.8),
+        "c in theta(xi) = pi xi - (c/2) sin(2 pi xi): the shell "
+        "elements are (1-c) pi/N long at the poles and "
+        "(1+c) pi/N at the equator (0: uniform in theta).");
       prm.leave_subsection();
     }
 
@@ -54,6 +55,24 @@ namespace mbshell
     {
       return numbers::PI * xi -
              0.5 * pole_grading * std::sin(2. * numbers::PI * xi);
+    }
+
+    double
+    ReferenceShapeParameters::xi_of_theta(const double theta) const
+    {
+      // Newton: theta(xi) is monotone (its slope pi (1 - c cos 2 pi xi) is
+      // at least pi (1 - c) > 0).
+      double xi = theta / numbers::PI;
+      for (unsigned int it = 0; it < 50; ++it)
+        {
+          const double f = theta_of_xi(xi) - theta;
+          const double slope =
+            numbers::PI * (1. - pole_grading * std::cos(2. * numbers::PI * xi));
+          xi -= f / slope;
+          if (std::abs(f) < 1e-15)
+            break;
+        }
+      return std::min(std::max(xi, 0.), 1.);
     }
 
     void
@@ -82,10 +101,10 @@ namespace mbshell
     {
       /// Shape in units of R_sph before scaling; returns R0/R_sph.
       double
-      build_unscaled(const BSplineCurve &             curve,
+      build_unscaled(const BSplineCurve             &curve,
                      const ReferenceShapeParameters &p,
-                     const double                     theta0,
-                     Vector<double> &                 q)
+                     const double                    theta0,
+                     Vector<double>                 &q)
       {
         const double pi = numbers::PI;
         auto         w  = [&](const double theta) {
@@ -93,8 +112,8 @@ namespace mbshell
             return 0.;
           auto one = [&](const double th) {
             return p.profile == "gaussian" ?
-                     p.w0 * std::exp(-(th / theta0) * (th / theta0)) :
-                     p.w0 * std::exp(-th / theta0);
+                              p.w0 * std::exp(-(th / theta0) * (th / theta0)) :
+                              p.w0 * std::exp(-th / theta0);
           };
           return one(theta) + (p.location == "both" ? one(pi - theta) : 0.);
         };
@@ -113,11 +132,13 @@ namespace mbshell
     } // namespace
 
     ReferenceShape
-    make_reference_shape(const BSplineCurve &              curve,
+    make_reference_shape(const BSplineCurve             &curve,
                          const ReferenceShapeParameters &p)
     {
       if (p.location != "none" && p.location != "north" && p.location != "both")
-        throw BadParameter("Imperfection location", p.location, "none|north|both");
+        throw BadParameter("Imperfection location",
+                           p.location,
+                           "none|north|both");
       ReferenceShape s;
       s.theta0 = p.theta0;
       if (p.location != "none" && p.width_from == "target ratio")
@@ -131,9 +152,8 @@ namespace mbshell
             throw BadParameter("Target R0/R_sph",
                                std::to_string(p.target_ratio),
                                "a value between " + std::to_string(r_hi) +
-                                 " and " + std::to_string(r_lo) +
-                                 " for w0 = " + std::to_string(p.w0) +
-                                 " at this resolution");
+                                 " and " + std::to_string(r_lo) + " for w0 = " +
+                                 std::to_string(p.w0) + " at this resolution");
           for (unsigned int it = 0; it < 100 && hi - lo > 1e-13; ++it)
             {
               const double mid = 0.5 * (lo + hi);

@@ -16,11 +16,11 @@ namespace mbshell
       /// Generic projection of f(xi) on Legendre polynomials of cos theta.
       std::vector<double>
       legendre_projection(
-        const ShellModel &     model,
-        const Vector<double> & q,
-        const unsigned int     n_max,
-        const std::function<double(unsigned int, double, const CurvePoint<double> &)>
-          &f)
+        const ShellModel     &model,
+        const Vector<double> &q,
+        const unsigned int    n_max,
+        const std::function<
+          double(unsigned int, double, const CurvePoint<double> &)> &f)
       {
         const BSplineCurve &curve = model.curve();
         const double        zc    = model.centroid_z(q);
@@ -32,10 +32,10 @@ namespace mbshell
             const auto ce = curve.gather(q, e);
             for (unsigned int iq = 0; iq < gauss.size(); ++iq)
               {
-                const double t  = gauss.point(iq)[0];
-                const auto   p  = BSplineCurve::evaluate_local(ce, t, h);
-                const double dz = p.z - zc;
-                const double r2 = p.x * p.x + dz * dz;
+                const double t        = gauss.point(iq)[0];
+                const auto   p        = BSplineCurve::evaluate_local(ce, t, h);
+                const double dz       = p.z - zc;
+                const double r2       = p.x * p.x + dz * dz;
                 const double theta    = std::atan2(p.x, dz);
                 const double theta_xi = (dz * p.x_xi - p.x * p.z_xi) / r2;
                 const double mu       = std::cos(theta);
@@ -43,7 +43,8 @@ namespace mbshell
                 if (n_max > 0)
                   P[1] = mu;
                 for (unsigned int n = 2; n <= n_max; ++n)
-                  P[n] = ((2. * n - 1.) * mu * P[n - 1] - (n - 1.) * P[n - 2]) / n;
+                  P[n] =
+                    ((2. * n - 1.) * mu * P[n - 1] - (n - 1.) * P[n - 2]) / n;
                 const double w = f(e, t, p) * std::sin(theta) * theta_xi *
                                  gauss.weight(iq) * h;
                 for (unsigned int n = 0; n <= n_max; ++n)
@@ -55,19 +56,23 @@ namespace mbshell
     } // namespace
 
     std::vector<double>
-    shape_modes(const ShellModel &    model,
+    shape_modes(const ShellModel     &model,
                 const Vector<double> &q,
                 const unsigned int    n_max)
     {
       const double zc = model.centroid_z(q);
-      return legendre_projection(
-        model, q, n_max, [zc](unsigned int, double, const CurvePoint<double> &p) {
-          return std::hypot(p.x, p.z - zc);
-        });
+      return legendre_projection(model,
+                                 q,
+                                 n_max,
+                                 [zc](unsigned int,
+                                      double,
+                                      const CurvePoint<double> &p) {
+                                   return std::hypot(p.x, p.z - zc);
+                                 });
     }
 
     std::vector<double>
-    normal_displacement_modes(const ShellModel &    model,
+    normal_displacement_modes(const ShellModel     &model,
                               const Vector<double> &q,
                               const Vector<double> &dq,
                               const unsigned int    n_max)
@@ -79,7 +84,8 @@ namespace mbshell
         q,
         n_max,
         [&](unsigned int e, double t, const CurvePoint<double> &p) {
-          const auto   d = BSplineCurve::evaluate_local(curve.gather(dq, e), t, h);
+          const auto d =
+            BSplineCurve::evaluate_local(curve.gather(dq, e), t, h);
           const double s = std::hypot(p.x_xi, p.z_xi);
           // outward normal n = (-z_xi, x_xi) / s
           return (-p.z_xi * d.x + p.x_xi * d.z) / s;

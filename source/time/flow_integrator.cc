@@ -56,7 +56,8 @@ namespace mbshell
       const StepControl                   &step_control,
       const BoundaryMotion                &motion,
       const std::function<double(double)> &P_inf,
-      MPI_Comm                             comm)
+      MPI_Comm                             comm,
+      const flow::InterfaceCoupling       *coupling)
       : mesh_parameters(mesh_parameters)
       , control(step_control)
       , motion(motion)
@@ -70,11 +71,20 @@ namespace mbshell
                                                 flow_parameters.direct_solver);
       ns   = std::make_unique<flow::AxisymmetricNavierStokes>(*tria,
                                                             *mesh,
-                                                            flow_parameters);
+                                                            flow_parameters,
+                                                            coupling);
       mesh->update(DisplacementAt(motion, 0.), motion.shift(0.));
       d.push_back(mesh->displacement());
       volumes.push_back(mesh->enclosed_volume());
       u.push_back(ns->new_vector());
+      if (coupling)
+        {
+          AssertThrow(motion.follows_solution() && motion.shape(),
+                      ExcMessage("a coupled flow needs the shell's motion"));
+          Vector owned(ns->owned_dofs(), comm);
+          ns->set_extra_values(*motion.shape(), owned);
+          u.front() = owned;
+        }
       mesh_velocity = mesh->displacement();
       mesh_velocity = 0.;
     }
@@ -86,17 +96,23 @@ namespace mbshell
     {
       AssertThrow(u0.n_components == 3,
                   ExcMessage("initial solution needs (u_x, u_z, p)"));
-      Vector owned(ns->dof_handler().locally_owned_dofs(),
+      // Interpolate the fluid part; keep the coupling unknowns.
+      Vector fluid(ns->dof_handler().locally_owned_dofs(),
                    tria->get_communicator());
-      VectorTools::interpolate(mesh->mapping(), ns->dof_handler(), u0, owned);
+      VectorTools::interpolate(mesh->mapping(), ns->dof_handler(), u0, fluid);
+      Vector owned(ns->owned_dofs(), tria->get_communicator());
+      flow::add_owned(1., u.front(), owned);
+      for (const auto i : fluid.locally_owned_elements())
+        owned[i] = fluid[i];
+      owned.compress(VectorOperation::insert);
       u.front() = owned;
     }
 
-    bool
-    PrescribedMotionFlow::try_step(const double dt, StepReport &report)
+    void
+    PrescribedMotionFlow::update_geometry(const double               t1,
+                                          const std::vector<double> &a,
+                                          StepReport                &report)
     {
-      const double t1 = history.current() + dt;
-      report.error    = 0.;
       {
         const auto scope = timed_section(timer, "mesh motion");
         mesh->update(DisplacementAt(motion, t1), motion.shift(t1));
@@ -113,8 +129,7 @@ namespace mbshell
           mesh->set_displacement(d.front());
           throw SolverFailure(msg.str());
         }
-      const unsigned int        order = std::min<unsigned int>(2, u.size());
-      const std::vector<double> a     = history.bdf(t1, order);
+      const unsigned int order = a.size() - 1;
 
       // Mesh velocity by the same BDF formula as the flow.
       std::vector<const Vector *> levels{&mesh->displacement()};
@@ -156,23 +171,59 @@ namespace mbshell
         far_field_velocity->set_time(t1);
       step_data.far_field_velocity    = far_field_velocity;
       step_data.far_field_inflow_only = far_field_inflow_only;
+    }
+
+    bool
+    PrescribedMotionFlow::try_step(const double dt, StepReport &report)
+    {
+      const double              t1    = history.current() + dt;
+      const unsigned int        order = std::min<unsigned int>(2, u.size());
+      const std::vector<double> a     = history.bdf(t1, order);
+      report.error                    = 0.;
+      report.newton_iterations        = 0;
+      report.linear_iterations        = 0;
 
       // Newton from the extrapolated solution.
       std::vector<const Vector *> previous;
       for (unsigned int i = 0; i < std::min<std::size_t>(3, u.size()); ++i)
         previous.push_back(&u[i]);
-      Vector predicted(ns->dof_handler().locally_owned_dofs(),
-                       tria->get_communicator());
+      Vector predicted(ns->owned_dofs(), tria->get_communicator());
       combine(history.predictor(t1, previous.size() - 1), previous, predicted);
-      Vector solution                 = ns->new_vector();
-      solution                        = predicted;
-      const flow::NewtonReport newton = ns->solve(step_data, solution);
-      report.newton_iterations        = newton.iterations;
-      report.linear_iterations        = newton.linear_iterations;
-      if (!newton.converged)
+      Vector solution = ns->new_vector();
+      solution        = predicted;
+
+      // A coupled boundary: Newton on the mesh of the last shell iterate,
+      // then the mesh moved to the new shell, until the shell stops moving
+      // (staggered geometry, doc/coupling.md).
+      const bool coupled = motion.follows_solution();
+      if (coupled)
+        motion.set_shape(ns->extra_values(solution));
+      for (unsigned int outer = 0;; ++outer)
         {
-          mesh->set_displacement(d.front());
-          return false;
+          update_geometry(t1, a, report);
+          const flow::NewtonReport newton = ns->solve(step_data, solution);
+          report.newton_iterations += newton.iterations;
+          report.linear_iterations += newton.linear_iterations;
+          if (!newton.converged)
+            {
+              mesh->set_displacement(d.front());
+              return false;
+            }
+          if (!coupled)
+            break;
+          const dealii::Vector<double> Y      = ns->extra_values(solution);
+          double                       change = 0.;
+          for (unsigned int j = 0; j < Y.size(); ++j)
+            change = std::max(change, std::abs(Y[j] - (*motion.shape())[j]));
+          motion.set_shape(Y);
+          report.geometry_iterations = outer + 1;
+          if (change < geometry_tolerance())
+            break;
+          if (outer + 1 >= max_geometry_iterations)
+            {
+              mesh->set_displacement(d.front());
+              return false;
+            }
         }
       report.error = 0.;
       if (previous.size() == 3 && d.size() == 3)

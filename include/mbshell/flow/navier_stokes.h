@@ -14,8 +14,10 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <mbshell/flow/interface_coupling.h>
 #include <mbshell/flow/mesh_motion.h>
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -96,10 +98,38 @@ namespace mbshell
     class AxisymmetricNavierStokes
     {
     public:
+      /// With a coupling, its unknowns are appended after the fluid dofs
+      /// and the interface velocity follows them (no slip).
       AxisymmetricNavierStokes(
         const dealii::parallel::distributed::Triangulation<2> &tria,
         const MeshMotion                                      &mesh,
-        const FlowParameters                                  &parameters);
+        const FlowParameters                                  &parameters,
+        const InterfaceCoupling *coupling = nullptr);
+
+      /// Locally owned entries of the solution layout (fluid dofs, and the
+      /// coupling's unknowns on the last rank).
+      const dealii::IndexSet &
+      owned_dofs() const
+      {
+        return owned;
+      }
+      /// Index of the first coupling unknown (= number of fluid dofs).
+      dealii::types::global_dof_index
+      extra_offset() const
+      {
+        return dofs.n_dofs();
+      }
+      /// The coupling unknowns of a ghosted solution vector.
+      dealii::Vector<double>
+      extra_values(const dealii::TrilinosWrappers::MPI::Vector &v) const;
+      /// The fluid part of a solution vector in the DoFHandler's own layout
+      /// (ghosted), e.g. for DataOut.
+      dealii::TrilinosWrappers::MPI::Vector
+      fluid_part(const dealii::TrilinosWrappers::MPI::Vector &v) const;
+      /// Set the coupling unknowns of an owned vector (compresses it).
+      void
+      set_extra_values(const dealii::Vector<double>          &Y,
+                       dealii::TrilinosWrappers::MPI::Vector &v) const;
 
       const dealii::DoFHandler<2> &
       dof_handler() const
@@ -162,6 +192,21 @@ namespace mbshell
     private:
       void
       make_constraints(const FlowStepData &data);
+      /// No slip of the interface velocity dof with the coupling unknowns.
+      void
+      add_interface_constraint(
+        const FlowStepData                                &data,
+        const dealii::types::global_dof_index              dof,
+        const unsigned int                                 component,
+        const dealii::DoFHandler<2>::active_cell_iterator &cell,
+        const dealii::Point<2>                            &unit_point);
+      /// The coupling's equations, scaled as the condensed interface rows
+      /// (a0 / 2 pi), into the rows of the extra unknowns (owner rank).
+      void
+      add_extra_terms(const FlowStepData                          &data,
+                      const dealii::TrilinosWrappers::MPI::Vector &u,
+                      const bool                             with_jacobian,
+                      dealii::TrilinosWrappers::MPI::Vector &rhs);
       /// Residual (and Jacobian if asked) into rhs = -R, with constraints c.
       void
       assemble(const FlowStepData                          &data,
@@ -186,9 +231,16 @@ namespace mbshell
       MPI_Comm                                               comm;
       const MeshMotion                                      &mesh;
       const FlowParameters                                   prm;
+      const InterfaceCoupling                               *coupling;
       dealii::FESystem<2>                                    fe;
       dealii::DoFHandler<2>                                  dofs;
       dealii::IndexSet owned, relevant, velocity_dofs;
+      /// With a coupling: its weights at each locally relevant interface
+      /// velocity dof, and whether this rank owns the extra rows.
+      std::map<dealii::types::global_dof_index,
+               std::vector<std::pair<unsigned int, double>>>
+           interface_weights;
+      bool owns_extra = false;
       /// Pressure dofs on the outer sphere (owned cells), and the one
       /// pinned when the velocity is prescribed on the whole boundary.
       dealii::IndexSet                       far_field_pressure_dofs;

@@ -19,14 +19,14 @@ namespace mbshell
      * centroid, with the stretches and bending strains as point data).
      */
     void
-    write_shape(const shell::ShellModel &     model,
+    write_shape(const shell::ShellModel      &model,
                 const dealii::Vector<double> &q,
                 const double                  length_um,
-                const std::string &           basename);
+                const std::string            &basename);
 
     /// A ParaView collection of (parameter value, vtu file name).
     void
-    write_pvd(const std::string &                                 filename,
+    write_pvd(const std::string                                 &filename,
               const std::vector<std::pair<double, std::string>> &records);
   } // namespace postprocess
 } // namespace mbshell

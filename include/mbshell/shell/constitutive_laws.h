@@ -57,16 +57,16 @@ namespace mbshell
     membrane_tensions(const ShellMaterial &m,
                       const double         ls,
                       const double         lp,
-                      double &             tau_s,
-                      double &             tau_p)
+                      double              &tau_s,
+                      double              &tau_p)
     {
       const double b      = m.softness_b;
       const double dI1_ds = 2. * ls - 2. / (ls * ls * ls * lp * lp);
       const double dI2_ds = 2. * ls * lp * lp - 2. / (ls * ls * ls);
       const double dI1_dp = 2. * lp - 2. / (lp * lp * lp * ls * ls);
       const double dI2_dp = 2. * lp * ls * ls - 2. / (lp * lp * lp);
-      tau_s = (m.G / 6.) * ((1. - b) * dI1_ds + b * dI2_ds) / lp;
-      tau_p = (m.G / 6.) * ((1. - b) * dI1_dp + b * dI2_dp) / ls;
+      tau_s               = (m.G / 6.) * ((1. - b) * dI1_ds + b * dI2_ds) / lp;
+      tau_p               = (m.G / 6.) * ((1. - b) * dI1_dp + b * dI2_dp) / ls;
     }
 
     /// Bending energy per unit reference area.
@@ -85,10 +85,10 @@ namespace mbshell
     template <typename Number>
     void
     viscous_tensions(const ShellMaterial &m,
-                     const Number &       rate_s,
-                     const Number &       rate_p,
-                     Number &             tau_s,
-                     Number &             tau_p)
+                     const Number        &rate_s,
+                     const Number        &rate_p,
+                     Number              &tau_s,
+                     Number              &tau_p)
     {
       const double a = m.inv_Re_s + m.inv_Re_sh;
       const double c = m.inv_Re_s - m.inv_Re_sh;
@@ -106,8 +106,8 @@ namespace mbshell
     template <typename Number>
     Number
     viscous_dissipation(const ShellMaterial &m,
-                        const Number &       rate_s,
-                        const Number &       rate_p)
+                        const Number        &rate_s,
+                        const Number        &rate_p)
     {
       const double a = m.inv_Re_s + m.inv_Re_sh;
       const double c = m.inv_Re_s - m.inv_Re_sh;

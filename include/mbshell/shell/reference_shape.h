@@ -45,6 +45,10 @@ namespace mbshell
       double
       theta_of_xi(const double xi) const;
 
+      /// The material label at the polar angle theta (inverse of the above).
+      double
+      xi_of_theta(const double theta) const;
+
       static void
       declare_parameters(dealii::ParameterHandler &prm);
       void
@@ -53,10 +57,10 @@ namespace mbshell
 
     struct ReferenceShape
     {
-      dealii::Vector<double> q;        // dofs, lengths in units of R0
-      double                 R_sph;    // reference sphere radius / R0
-      double                 theta0;   // dimple width used
-      double                 ratio;    // R0 / R_sph achieved
+      dealii::Vector<double> q;      // dofs, lengths in units of R0
+      double                 R_sph;  // reference sphere radius / R0
+      double                 theta0; // dimple width used
+      double                 ratio;  // R0 / R_sph achieved
 
       /// Initial gas pressure from mass balance with the reference sphere,
       /// P_G0 V0^gamma = (P_st + 2/(We R_sph)) V_sph^gamma.
@@ -67,7 +71,7 @@ namespace mbshell
     };
 
     ReferenceShape
-    make_reference_shape(const BSplineCurve &              curve,
+    make_reference_shape(const BSplineCurve             &curve,
                          const ReferenceShapeParameters &p);
   } // namespace shell
 } // namespace mbshell

@@ -19,7 +19,7 @@ namespace mbshell
      * shape modes a_n.
      */
     std::vector<double>
-    shape_modes(const ShellModel &            model,
+    shape_modes(const ShellModel             &model,
                 const dealii::Vector<double> &q,
                 const unsigned int            n_max);
 
@@ -28,7 +28,7 @@ namespace mbshell
      * (e.g. an eigenvector) on the shape q.
      */
     std::vector<double>
-    normal_displacement_modes(const ShellModel &            model,
+    normal_displacement_modes(const ShellModel             &model,
                               const dealii::Vector<double> &q,
                               const dealii::Vector<double> &dq,
                               const unsigned int            n_max);

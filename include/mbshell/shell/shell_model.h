@@ -16,12 +16,12 @@ namespace mbshell
     /// Reference (stress-free) geometry at one quadrature point.
     struct ReferencePoint
     {
-      double t;       // local element coordinate
-      double weight;  // quadrature weight times element length (d xi)
-      double x0;      // distance from the axis
-      double s0;      // arclength metric |dX0/dxi|
-      double k_s0;    // meridional curvature
-      double k_p0;    // azimuthal curvature
+      double t;      // local element coordinate
+      double weight; // quadrature weight times element length (d xi)
+      double x0;     // distance from the axis
+      double s0;     // arclength metric |dX0/dxi|
+      double k_s0;   // meridional curvature
+      double k_p0;   // azimuthal curvature
     };
 
     /// Kinematics at a point of the current curve relative to the reference.
@@ -51,8 +51,8 @@ namespace mbshell
     class ShellModel
     {
     public:
-      ShellModel(const BSplineCurve &          curve,
-                 const ShellMaterial &         material,
+      ShellModel(const BSplineCurve           &curve,
+                 const ShellMaterial          &material,
                  const dealii::Vector<double> &reference,
                  const unsigned int            n_quadrature_points = 5);
 
@@ -87,8 +87,8 @@ namespace mbshell
        */
       void
       internal_residual(const dealii::Vector<double> &q,
-                        dealii::Vector<double> &      R,
-                        dealii::FullMatrix<double> *  J) const;
+                        dealii::Vector<double>       &R,
+                        dealii::FullMatrix<double>   *J) const;
 
       /**
        * Viscous membrane virtual work (model.md §3) at the shape q moving
@@ -101,9 +101,9 @@ namespace mbshell
       void
       viscous_residual(const dealii::Vector<double> &q,
                        const dealii::Vector<double> &qdot,
-                       dealii::Vector<double> &      R,
-                       dealii::FullMatrix<double> *  J_q,
-                       dealii::FullMatrix<double> *  J_qdot) const;
+                       dealii::Vector<double>       &R,
+                       dealii::FullMatrix<double>   *J_q,
+                       dealii::FullMatrix<double>   *J_qdot) const;
 
       /// Enclosed volume V = pi int x^2 (-z_xi) dxi.
       double
@@ -112,8 +112,8 @@ namespace mbshell
       /// dV/dq (overwritten) and, if d2V is not null, the Hessian.
       void
       volume_derivatives(const dealii::Vector<double> &q,
-                         dealii::Vector<double> &      dV,
-                         dealii::FullMatrix<double> *  d2V) const;
+                         dealii::Vector<double>       &dV,
+                         dealii::FullMatrix<double>   *d2V) const;
 
       double
       area(const dealii::Vector<double> &q) const;
@@ -161,7 +161,7 @@ namespace mbshell
     private:
       template <typename Number>
       Number
-      element_energy(const unsigned int             e,
+      element_energy(const unsigned int           e,
                      const std::array<Number, 8> &c) const;
 
       template <typename Number>
@@ -172,7 +172,8 @@ namespace mbshell
 
       template <typename Number>
       Number
-      element_volume(const unsigned int e, const std::array<Number, 8> &c) const;
+      element_volume(const unsigned int           e,
+                     const std::array<Number, 8> &c) const;
 
       BSplineCurve                             spline;
       ShellMaterial                            mat;

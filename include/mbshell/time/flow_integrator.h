@@ -8,6 +8,7 @@
 #include <mbshell/flow/exterior_mesh.h>
 #include <mbshell/flow/mesh_motion.h>
 #include <mbshell/flow/navier_stokes.h>
+#include <mbshell/flow/shell_coupling.h>
 #include <mbshell/time/bdf.h>
 
 #include <functional>
@@ -33,6 +34,72 @@ namespace mbshell
       {
         return 0.;
       }
+      /// A boundary that is part of the solution (the coupled shell) takes
+      /// its position from the newest coupling unknowns; a prescribed motion
+      /// does not.
+      virtual bool
+      follows_solution() const
+      {
+        return false;
+      }
+      virtual void
+      set_shape(const dealii::Vector<double> & /*Y*/) const
+      {
+      }
+      /// The coupling unknowns the boundary currently follows.
+      virtual const dealii::Vector<double> *
+      shape() const
+      {
+        return nullptr;
+      }
+    };
+
+    /**
+     * The boundary of the coupled bubble: the shell curve of the newest
+     * iterate (the reference mesh's interface node at angle theta sits at
+     * the material point xi(theta)), and the mesh translated with the
+     * volume centroid so that the bubble can swim many radii.
+     */
+    class ShellMotion : public BoundaryMotion
+    {
+    public:
+      ShellMotion(const flow::ShellCoupling    &coupling,
+                  const dealii::Vector<double> &q0)
+        : coupling(coupling)
+        , q(q0)
+        , z0(coupling.shell().centroid_z(q0))
+      {
+      }
+      dealii::Tensor<1, 2>
+      displacement(const dealii::Point<2> &X, const double) const override
+      {
+        return coupling.interface_displacement(q, X);
+      }
+      double
+      shift(const double) const override
+      {
+        return coupling.shell().centroid_z(q) - z0;
+      }
+      bool
+      follows_solution() const override
+      {
+        return true;
+      }
+      void
+      set_shape(const dealii::Vector<double> &Y) const override
+      {
+        q = Y;
+      }
+      const dealii::Vector<double> *
+      shape() const override
+      {
+        return &q;
+      }
+
+    private:
+      const flow::ShellCoupling     &coupling;
+      mutable dealii::Vector<double> q; // the iterate, set by the integrator
+      const double                   z0;
     };
 
     /// One accepted step, for observers.
@@ -41,6 +108,7 @@ namespace mbshell
       double       t = 0., dt = 0., error = 0.;
       unsigned int newton_iterations = 0, linear_iterations = 0, rejections = 0;
       double min_jacobian_ratio = 1., volume = 0., far_field_pressure = 0.;
+      unsigned int geometry_iterations = 0; // staggered mesh updates (coupled)
     };
 
     /**
@@ -61,7 +129,8 @@ namespace mbshell
                            const StepControl                   &step_control,
                            const BoundaryMotion                &motion,
                            const std::function<double(double)> &P_inf,
-                           MPI_Comm                             comm);
+                           MPI_Comm                             comm,
+                           const flow::InterfaceCoupling *coupling = nullptr);
       ~PrescribedMotionFlow();
 
       /// Initial velocity (components u_x, u_z; the pressure is ignored).
@@ -129,9 +198,25 @@ namespace mbshell
         return 0.05;
       }
 
+      /// The staggered geometry iteration of a coupled step stops when the
+      /// shell coefficients change by less than this (units of R0).
+      double
+      geometry_tolerance() const
+      {
+        return std::max(1e-10, 1e-3 * control.tolerance);
+      }
+
     private:
       bool
       try_step(const double dt, StepReport &report);
+      /// Mesh at t1 from the boundary, mesh velocity, far-field pressure and
+      /// the step data for the BDF weights a.
+      void
+      update_geometry(const double               t1,
+                      const std::vector<double> &a,
+                      StepReport                &report);
+
+      static constexpr unsigned int max_geometry_iterations = 10;
 
       const flow::ExteriorMeshParameters  mesh_parameters;
       const StepControl                   control;

@@ -1,0 +1,77 @@
+#ifndef mbshell_flow_shell_coupling_h
+#define mbshell_flow_shell_coupling_h
+
+#include <deal.II/base/tensor.h>
+
+#include <mbshell/flow/interface_coupling.h>
+#include <mbshell/shell/reference_shape.h>
+#include <mbshell/shell/shell_model.h>
+
+namespace mbshell
+{
+  namespace flow
+  {
+    /**
+     * The B-spline shell and its gas core as the coupling unknowns of the
+     * flow (doc/coupling.md). The fluid interface node at polar angle theta
+     * of the reference mesh (the unit sphere) is the material point
+     * xi(theta) of the shell, the inverse of the labelling of the reference
+     * shape; its velocity is the shell's, sum_j B_j(xi) dq_j/dt. The
+     * shell's equations are the static code's virtual work (membrane,
+     * bending, surface tension: ShellModel::internal_residual) plus the
+     * viscous membrane (ShellModel::viscous_residual) minus the gas load
+     * P_G dV/dq, P_G = P_G0 (V0/V)^gamma.
+     */
+    class ShellCoupling : public InterfaceCoupling
+    {
+    public:
+      ShellCoupling(const shell::ShellModel               &model,
+                    const shell::ReferenceShapeParameters &labels,
+                    const double                           P_G0,
+                    const double                           gamma);
+
+      unsigned int
+      n_extra() const override
+      {
+        return model.n_dofs();
+      }
+
+      std::vector<std::pair<unsigned int, double>>
+      interface_weights(const dealii::Point<2> &X,
+                        const unsigned int      component) const override;
+
+      void
+      extra_residual(const dealii::Vector<double> &q,
+                     const dealii::Vector<double> &qdot,
+                     dealii::Vector<double>       &E,
+                     dealii::FullMatrix<double>   *dE_dq,
+                     dealii::FullMatrix<double>   *dE_dqdot) const override;
+
+      /// Displacement of the interface node with reference position X
+      /// (unit sphere) when the shell is at q.
+      dealii::Tensor<1, 2>
+      interface_displacement(const dealii::Vector<double> &q,
+                             const dealii::Point<2>       &X) const;
+
+      double
+      gas_pressure(const dealii::Vector<double> &q) const;
+
+      const shell::ShellModel &
+      shell() const
+      {
+        return model;
+      }
+
+    private:
+      double
+      label(const dealii::Point<2> &X) const;
+
+      const shell::ShellModel              &model;
+      const shell::ReferenceShapeParameters labels;
+      const double                          P_G0;
+      const double                          gamma;
+    };
+  } // namespace flow
+} // namespace mbshell
+
+#endif
