@@ -144,6 +144,21 @@ namespace mbshell
             cell->get_dof_indices(cell_indices);
             homogeneous.add_entries_local_to_global(cell_indices, dsp, false);
           }
+      // The far-field velocity rows depend on the bubble volume through the
+      // potential-flow correction.
+      if (coupling)
+        for_each_boundary_face(dofs,
+                               boundary::far_field,
+                               [&](const auto &cell, const unsigned int f) {
+                                 cell->get_dof_indices(cell_indices);
+                                 for (unsigned int i = 0; i < fe.dofs_per_cell;
+                                      ++i)
+                                   if (fe.system_to_component_index(i).first <
+                                         2 &&
+                                       fe.has_support_on_face(i, f))
+                                     for (unsigned int j = 0; j < n_extra; ++j)
+                                       dsp.add(cell_indices[i], n_fluid + j);
+                               });
       if (owns_extra) // the shell block is dense (the gas couples all dofs)
         for (unsigned int i = 0; i < n_extra; ++i)
           for (unsigned int j = 0; j < n_extra; ++j)
@@ -287,6 +302,29 @@ namespace mbshell
             for (const auto &[j, w] : it->second)
               c->add_entry(dof, extra_offset() + j, a0 * w);
             c->set_inhomogeneity(dof, c == &boundary_values ? history : 0.);
+          }
+    }
+
+    void
+    AxisymmetricNavierStokes::add_far_field_volume_jacobian(
+      const dealii::Vector<double>               &load,
+      const std::vector<types::global_dof_index> &indices,
+      const double                                weight,
+      const dealii::Vector<double>               &volume_gradient)
+    {
+      // d(-P_far load_i)/dY_j = -weight dV/dY_j load_i, unconstrained rows.
+      const unsigned int                   m = volume_gradient.size();
+      std::vector<types::global_dof_index> columns(m);
+      std::vector<double>                  values(m);
+      for (unsigned int j = 0; j < m; ++j)
+        columns[j] = extra_offset() + j;
+      for (unsigned int i = 0; i < load.size(); ++i)
+        if (load(i) != 0. && !homogeneous.is_constrained(indices[i]))
+          {
+            // rhs = -R: the Jacobian of R is + weight dV_j load_i.
+            for (unsigned int j = 0; j < m; ++j)
+              values[j] = weight * volume_gradient[j] * load(i);
+            jacobian.add(indices[i], m, columns.data(), values.data());
           }
     }
 
@@ -533,6 +571,12 @@ namespace mbshell
       std::vector<double>                  div_phi(n), psi(n);
       const double                         nu2 = 2. / prm.Re;
       const double a0 = data.bdf.empty() ? 0. : data.bdf[0];
+      // The far-field pressure, with the coupled volume term if any.
+      dealii::Vector<double> far_field_load(n), volume_gradient;
+      double                 P_far = data.far_field_pressure;
+      if (coupling && data.far_field_volume_weight != 0.)
+        P_far += data.far_field_volume_weight *
+                 coupling->volume(extra_values(u), &volume_gradient);
 
       if (with_jacobian)
         jacobian = 0.;
@@ -606,24 +650,33 @@ namespace mbshell
                       }
                   }
               }
+            cell->get_dof_indices(indices);
             for (const unsigned int f : cell->face_indices())
               if (cell->face(f)->at_boundary() &&
                   cell->face(f)->boundary_id() == boundary::far_field &&
                   (!data.far_field_velocity || data.far_field_inflow_only))
                 {
+                  // load_i = int x phi_i.n, tested by the far-field pressure
                   face_fev.reinit(cell, f);
+                  far_field_load = 0.;
                   for (const unsigned int q :
                        face_fev.quadrature_point_indices())
                     {
                       const double x = face_fev.quadrature_point(q)[0];
                       for (unsigned int i = 0; i < n; ++i)
-                        b(i) -= x * data.far_field_pressure *
-                                (face_fev[velocity].value(i, q) *
-                                 face_fev.normal_vector(q)) *
-                                face_fev.JxW(q);
+                        far_field_load(i) += x *
+                                             (face_fev[velocity].value(i, q) *
+                                              face_fev.normal_vector(q)) *
+                                             face_fev.JxW(q);
                     }
+                  b.add(-P_far, far_field_load);
+                  if (with_jacobian && data.far_field_volume_weight != 0. &&
+                      &c == &homogeneous)
+                    add_far_field_volume_jacobian(far_field_load,
+                                                  indices,
+                                                  data.far_field_volume_weight,
+                                                  volume_gradient);
                 }
-            cell->get_dof_indices(indices);
             if (with_jacobian && n_velocity > 0)
               add_block_matrices(fev, A, indices);
             if (with_jacobian)
@@ -726,7 +779,10 @@ namespace mbshell
     }
 
     NewtonReport
-    AxisymmetricNavierStokes::solve(const FlowStepData &data, Vector &solution)
+    AxisymmetricNavierStokes::solve(
+      const FlowStepData                        &data,
+      Vector                                    &solution,
+      const std::function<void(const Vector &)> &update_geometry)
     {
       make_constraints(data);
       const double a0 = data.bdf.empty() ? 0. : data.bdf[0];
@@ -739,6 +795,8 @@ namespace mbshell
       NewtonReport report;
       for (unsigned int it = 0; it < prm.max_newton; ++it)
         {
+          if (update_geometry)
+            update_geometry(solution);
           {
             const auto scope = timed_section(timer, "flow assembly");
             assemble(data, solution, true, homogeneous, rhs);

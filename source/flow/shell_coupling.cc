@@ -65,6 +65,15 @@ namespace mbshell
     }
 
     double
+    ShellCoupling::volume(const Vector<double> &q,
+                          Vector<double>       *gradient) const
+    {
+      if (gradient)
+        model.volume_derivatives(q, *gradient, nullptr);
+      return model.volume(q);
+    }
+
+    double
     ShellCoupling::gas_pressure(const Vector<double> &q) const
     {
       return P_G0 * std::pow(model.reference_volume() / model.volume(q), gamma);

@@ -4,12 +4,14 @@
 // coupled flow-shell solver.
 
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
 
 #include <mbshell/core/command_line.h>
 #include <mbshell/core/exceptions.h>
 #include <mbshell/core/forcing.h>
 #include <mbshell/core/physical_parameters.h>
 #include <mbshell/core/progress.h>
+#include <mbshell/core/timing.h>
 #include <mbshell/flow/exterior_mesh.h>
 #include <mbshell/flow/navier_stokes.h>
 #include <mbshell/flow/shell_coupling.h>
@@ -262,6 +264,16 @@ namespace
       comm,
       &coupling);
 
+    // At rest in equilibrium with the initial ambient pressure.
+    solver.set_initial_velocity(
+      Functions::ConstantFunction<2>(std::vector<double>{
+        0., 0., P_st * (1. + forcing.initial_overpressure())}));
+
+    TimerOutput timer(root && !p.test_mode ? std::cout : std::cerr,
+                      p.test_mode ? TimerOutput::never : TimerOutput::summary,
+                      TimerOutput::wall_times);
+    solver.set_timer(&timer);
+
     const auto                                    &model = scene.model;
     const double                                   z_cm0 = model.centroid_z(q0);
     const double                                   um    = scales.length * 1e6;
@@ -280,11 +292,12 @@ namespace
     unsigned int n_output = 0;
 
     auto record = [&](const time::StepReport *report) {
-      const auto              &ns = solver.navier_stokes();
-      const Vector<double>     q  = ns.extra_values(solver.solution());
-      postprocess::BubbleState s  = postprocess::shape_state(model, q, z_cm0);
-      s.t                         = solver.time();
-      s.P_G                       = coupling.gas_pressure(q);
+      const auto               scope = timed_section(&timer, "output");
+      const auto              &ns    = solver.navier_stokes();
+      const Vector<double>     q     = ns.extra_values(solver.solution());
+      postprocess::BubbleState s = postprocess::shape_state(model, q, z_cm0);
+      s.t                        = solver.time();
+      s.P_G                      = coupling.gas_pressure(q);
       if (report)
         {
           const auto forces =

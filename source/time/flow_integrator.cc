@@ -59,6 +59,7 @@ namespace mbshell
       MPI_Comm                             comm,
       const flow::InterfaceCoupling       *coupling)
       : mesh_parameters(mesh_parameters)
+      , coupling(coupling)
       , control(step_control)
       , motion(motion)
       , P_inf(P_inf)
@@ -75,7 +76,7 @@ namespace mbshell
                                                             coupling);
       mesh->update(DisplacementAt(motion, 0.), motion.shift(0.));
       d.push_back(mesh->displacement());
-      volumes.push_back(mesh->enclosed_volume());
+      volumes.push_back(bubble_volume());
       u.push_back(ns->new_vector());
       if (coupling)
         {
@@ -106,6 +107,13 @@ namespace mbshell
         owned[i] = fluid[i];
       owned.compress(VectorOperation::insert);
       u.front() = owned;
+    }
+
+    double
+    PrescribedMotionFlow::bubble_volume() const
+    {
+      return coupling ? coupling->volume(*motion.shape(), nullptr) :
+                        mesh->enclosed_volume();
     }
 
     void
@@ -140,26 +148,33 @@ namespace mbshell
       mesh_velocity = w_owned;
 
       // Far-field pressure, with the potential-flow correction from the
-      // second derivative of the bubble volume (Q = dV/dt).
-      report.volume = mesh->enclosed_volume();
-      double P_far  = P_inf(t1);
+      // second derivative of the bubble volume (Q = dV/dt). For the coupled
+      // bubble the volume is the shell's and its newest value enters the
+      // Newton iteration (far_field_volume_weight).
+      report.volume                     = bubble_volume();
+      double P_far                      = P_inf(t1);
+      step_data.far_field_volume_weight = 0.;
       if (ns->parameters().far_field == "potential correction" &&
           volumes.size() >= 2)
         {
-          std::vector<double> times{t1}, V{report.volume};
+          std::vector<double> times{t1};
           for (unsigned int i = 0; i < std::min<std::size_t>(3, volumes.size());
                ++i)
-            {
-              times.push_back(history.levels()[i]);
-              V.push_back(volumes[i]);
-            }
-          const std::vector<double> w2  = lagrange_weights(times, t1, 2);
-          double                    Vdd = 0.;
-          for (unsigned int i = 0; i < w2.size(); ++i)
-            Vdd += w2[i] * V[i];
-          P_far += Vdd / (4. * numbers::PI * mesh_parameters.outer_radius);
+            times.push_back(history.levels()[i]);
+          const std::vector<double> w2 = lagrange_weights(times, t1, 2);
+          const double              scale =
+            1. / (4. * numbers::PI * mesh_parameters.outer_radius);
+          double Vdd_history = 0.;
+          for (unsigned int i = 1; i < w2.size(); ++i)
+            Vdd_history += w2[i] * volumes[i - 1];
+          P_far += scale * Vdd_history;
+          if (coupling)
+            step_data.far_field_volume_weight = scale * w2[0];
+          else
+            P_far += scale * w2[0] * report.volume;
         }
-      report.far_field_pressure = P_far;
+      report.far_field_pressure =
+        P_far + step_data.far_field_volume_weight * report.volume;
 
       step_data.bdf = a;
       step_data.old.clear();
@@ -192,38 +207,36 @@ namespace mbshell
       Vector solution = ns->new_vector();
       solution        = predicted;
 
-      // A coupled boundary: Newton on the mesh of the last shell iterate,
-      // then the mesh moved to the new shell, until the shell stops moving
-      // (staggered geometry, doc/coupling.md).
-      const bool coupled = motion.follows_solution();
+      // A coupled boundary: the mesh follows the shell iterate before every
+      // Newton assembly (staggered geometry, doc/coupling.md).
+      const bool                          coupled = motion.follows_solution();
+      std::function<void(const Vector &)> follow_shell;
       if (coupled)
-        motion.set_shape(ns->extra_values(solution));
-      for (unsigned int outer = 0;; ++outer)
         {
+          motion.set_shape(ns->extra_values(solution));
+          follow_shell = [&](const Vector &iterate) {
+            motion.set_shape(ns->extra_values(iterate));
+            update_geometry(t1, a, report);
+          };
+        }
+      // The step data (BDF weights, levels) before Newton sets up the
+      // constraints with them.
+      update_geometry(t1, a, report);
+      const flow::NewtonReport newton =
+        ns->solve(step_data, solution, follow_shell);
+      report.newton_iterations = newton.iterations;
+      report.linear_iterations = newton.linear_iterations;
+      if (coupled && newton.converged)
+        {
+          // The mesh of the converged shell (it moved by at most the last
+          // Newton update).
+          motion.set_shape(ns->extra_values(solution));
           update_geometry(t1, a, report);
-          const flow::NewtonReport newton = ns->solve(step_data, solution);
-          report.newton_iterations += newton.iterations;
-          report.linear_iterations += newton.linear_iterations;
-          if (!newton.converged)
-            {
-              mesh->set_displacement(d.front());
-              return false;
-            }
-          if (!coupled)
-            break;
-          const dealii::Vector<double> Y      = ns->extra_values(solution);
-          double                       change = 0.;
-          for (unsigned int j = 0; j < Y.size(); ++j)
-            change = std::max(change, std::abs(Y[j] - (*motion.shape())[j]));
-          motion.set_shape(Y);
-          report.geometry_iterations = outer + 1;
-          if (change < geometry_tolerance())
-            break;
-          if (outer + 1 >= max_geometry_iterations)
-            {
-              mesh->set_displacement(d.front());
-              return false;
-            }
+        }
+      if (!newton.converged)
+        {
+          mesh->set_displacement(d.front());
+          return false;
         }
       report.error = 0.;
       if (previous.size() == 3 && d.size() == 3)

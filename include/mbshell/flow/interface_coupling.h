@@ -38,6 +38,12 @@ namespace mbshell
       interface_weights(const dealii::Point<2> &X,
                         const unsigned int      component) const = 0;
 
+      /// The bubble volume of Y and, if not null, its gradient (for the
+      /// potential-flow far-field correction, which depends on d2V/dt2).
+      virtual double
+      volume(const dealii::Vector<double> &Y,
+             dealii::Vector<double>       *gradient) const = 0;
+
       /**
        * The extra equations E(Y, dY/dt) = 0 without the liquid's traction,
        * as virtual work of the whole surface of revolution (the factor 2 pi

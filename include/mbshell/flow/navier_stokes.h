@@ -17,6 +17,7 @@
 #include <mbshell/flow/interface_coupling.h>
 #include <mbshell/flow/mesh_motion.h>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -58,6 +59,10 @@ namespace mbshell
       const dealii::TrilinosWrappers::MPI::Vector *mesh_velocity = nullptr;
       /// Pressure imposed through the traction on the outer sphere.
       double far_field_pressure = 0.;
+      /// Coupled bubble: the far-field pressure is far_field_pressure +
+      /// far_field_volume_weight V(Y), V the coupling's volume (the
+      /// potential-flow correction at the current iterate, in the Jacobian).
+      double far_field_volume_weight = 0.;
       /// If set: the velocity (u_x, u_z, unused p) prescribed on the outer
       /// sphere instead of the traction (verification problems).
       const dealii::Function<2> *far_field_velocity = nullptr;
@@ -148,10 +153,16 @@ namespace mbshell
       new_vector() const;
 
       /// Newton on the current mesh; solution is the initial guess and the
-      /// result (ghosted).
+      /// result (ghosted). If given, update_geometry is called with the
+      /// iterate before every assembly (the coupled bubble moves the mesh to
+      /// the shell iterate there; the Jacobian omits that dependence, so
+      /// the iteration converges linearly in the geometric part).
       NewtonReport
-      solve(const FlowStepData                    &data,
-            dealii::TrilinosWrappers::MPI::Vector &solution);
+      solve(
+        const FlowStepData                    &data,
+        dealii::TrilinosWrappers::MPI::Vector &solution,
+        const std::function<void(const dealii::TrilinosWrappers::MPI::Vector &)>
+          &update_geometry = {});
 
       /// Forces from the weak residual (total) and the pressure integral
       /// (F_P); F_V = total - F_P. Flux Q = dV/dt of the bubble.
@@ -200,6 +211,14 @@ namespace mbshell
         const unsigned int                                 component,
         const dealii::DoFHandler<2>::active_cell_iterator &cell,
         const dealii::Point<2>                            &unit_point);
+      /// Jacobian columns of the coupled far-field pressure (the volume
+      /// term) in the rows of one far-field face.
+      void
+      add_far_field_volume_jacobian(
+        const dealii::Vector<double>                       &load,
+        const std::vector<dealii::types::global_dof_index> &indices,
+        const double                                        weight,
+        const dealii::Vector<double>                       &volume_gradient);
       /// The coupling's equations, scaled as the condensed interface rows
       /// (a0 / 2 pi), into the rows of the extra unknowns (owner rank).
       void

@@ -40,6 +40,10 @@ namespace mbshell
       interface_weights(const dealii::Point<2> &X,
                         const unsigned int      component) const override;
 
+      double
+      volume(const dealii::Vector<double> &q,
+             dealii::Vector<double>       *gradient) const override;
+
       void
       extra_residual(const dealii::Vector<double> &q,
                      const dealii::Vector<double> &qdot,

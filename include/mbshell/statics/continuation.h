@@ -21,14 +21,14 @@ namespace mbshell
   {
     struct ContinuationSettings
     {
-      std::string  method            = "pseudo-arclength"; // | natural
-      double       initial_step      = 0.02;
-      double       min_step          = 1e-6;
-      double       max_step          = 0.05;
-      unsigned int target_iterations = 4;
-      unsigned int max_points        = 3000;
-      double       location_tolerance = 1e-7; // in eps
-      double       switch_step       = 0.002;  // first step off a bifurcation
+      std::string    method             = "pseudo-arclength"; // | natural
+      double         initial_step       = 0.02;
+      double         min_step           = 1e-6;
+      double         max_step           = 0.05;
+      unsigned int   target_iterations  = 4;
+      unsigned int   max_points         = 3000;
+      double         location_tolerance = 1e-7;  // in eps
+      double         switch_step        = 0.002; // first step off a bifurcation
       NewtonSettings newton;
 
       static void
@@ -41,13 +41,13 @@ namespace mbshell
     struct BranchPoint
     {
       dealii::Vector<double> q;
-      double                 eps         = 0.;
-      double                 mu          = 0.; // constraint multiplier
-      dealii::Vector<double> tangent_q;        // unit tangent (metric below)
-      double                 tangent_eps = 1.;
-      double                 arclength   = 0.;
+      double                 eps = 0.;
+      double                 mu  = 0.;  // constraint multiplier
+      dealii::Vector<double> tangent_q; // unit tangent (metric below)
+      double                 tangent_eps       = 1.;
+      double                 arclength         = 0.;
       unsigned int           newton_iterations = 0;
-      std::vector<double>    eigenvalues;      // ascending
+      std::vector<double>    eigenvalues; // ascending
       unsigned int           n_negative = 0;
     };
 
@@ -71,9 +71,9 @@ namespace mbshell
     /// Stop conditions of a branch.
     struct BranchLimits
     {
-      double eps_min      = -0.5;
-      double eps_max      = 2.0;
-      double V_ratio_min  = 0.5;
+      double eps_min     = -0.5;
+      double eps_max     = 2.0;
+      double V_ratio_min = 0.5;
     };
 
     /**
@@ -99,10 +99,11 @@ namespace mbshell
 
       /// Follow a branch from a point until a limit is met.
       Branch
-      follow(const BranchPoint &                              first,
-             const BranchLimits &                             limits,
-             const std::function<void(const BranchPoint &)> &on_point =
-               [](const BranchPoint &) {}) const;
+      follow(
+        const BranchPoint                              &first,
+        const BranchLimits                             &limits,
+        const std::function<void(const BranchPoint &)> &on_point =
+          [](const BranchPoint &) {}) const;
 
       /**
        * Leave a bifurcation point along its critical eigenvector, trying both
@@ -118,7 +119,9 @@ namespace mbshell
        * same branch, with target between their eps), located in arclength.
        */
       BranchPoint
-      point_at_eps(const BranchPoint &a, const double target, const double ds) const;
+      point_at_eps(const BranchPoint &a,
+                   const double       target,
+                   const double       ds) const;
 
       double
       V_ratio(const BranchPoint &p) const;
@@ -151,22 +154,23 @@ namespace mbshell
       bool
       step(const BranchPoint &p,
            const double       ds,
-           BranchPoint &      result,
+           BranchPoint       &result,
            const bool         check_distance = true) const;
 
       void
-      finish_point(BranchPoint &p, const dealii::Vector<double> &prev_tq,
-                   const double prev_te) const;
+      finish_point(BranchPoint                  &p,
+                   const dealii::Vector<double> &prev_tq,
+                   const double                  prev_te) const;
 
       /// Root of g(s) on (0, ds) for corrector steps from p (Illinois).
       BranchPoint
-      locate(const BranchPoint &                              p,
-             const double                                     ds,
+      locate(const BranchPoint                                &p,
+             const double                                      ds,
              const std::function<double(const BranchPoint &)> &g,
-             double                                           g0,
-             double                                           g1) const;
+             double                                            g0,
+             double                                            g1) const;
 
-      const StaticProblem &      problem;
+      const StaticProblem       &problem;
       const ContinuationSettings settings;
       dealii::FullMatrix<double> metric; // M / A0
     };

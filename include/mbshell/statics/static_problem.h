@@ -22,7 +22,7 @@ namespace mbshell
     /// Eigenvalues of the constrained Jacobian in the L^2 metric.
     struct Stability
     {
-      std::vector<double>                 eigenvalues; // ascending
+      std::vector<double>                 eigenvalues;  // ascending
       std::vector<dealii::Vector<double>> eigenvectors; // full space, if asked
       unsigned int                        n_negative = 0;
     };
@@ -72,9 +72,9 @@ namespace mbshell
       void
       residual(const dealii::Vector<double> &q,
                const double                  eps,
-               dealii::Vector<double> &      R,
-               dealii::FullMatrix<double> *  J,
-               dealii::Vector<double> *      R_eps) const;
+               dealii::Vector<double>       &R,
+               dealii::FullMatrix<double>   *J,
+               dealii::Vector<double>       *R_eps) const;
 
       /// The translation constraint l.q = c.
       const dealii::Vector<double> &
@@ -96,8 +96,8 @@ namespace mbshell
        */
       dealii::LAPACKFullMatrix<double>
       bordered_jacobian(const dealii::FullMatrix<double> &J,
-                        const dealii::Vector<double> *    R_eps    = nullptr,
-                        const dealii::Vector<double> *    last_row = nullptr,
+                        const dealii::Vector<double>     *R_eps    = nullptr,
+                        const dealii::Vector<double>     *last_row = nullptr,
                         const double                      corner   = 0.) const;
 
       /**
@@ -108,7 +108,7 @@ namespace mbshell
       int
       solve(dealii::Vector<double> &q,
             const double            eps,
-            const NewtonSettings &  settings) const;
+            const NewtonSettings   &settings) const;
 
       /**
        * Generalized eigenvalues J v = mu M v on the constraint subspace,
@@ -128,7 +128,7 @@ namespace mbshell
       }
 
     private:
-      const shell::ShellModel &  shell_model;
+      const shell::ShellModel   &shell_model;
       double                     P_st;
       double                     P_G0;
       double                     gamma;

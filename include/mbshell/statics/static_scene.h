@@ -17,10 +17,10 @@ namespace mbshell
      */
     struct StaticScene
     {
-      StaticScene(const shell::BSplineCurve &             curve,
-                  const Scales &                          scales,
+      StaticScene(const shell::BSplineCurve             &curve,
+                  const Scales                          &scales,
                   const shell::ReferenceShapeParameters &shape_parameters,
-                  const unsigned int                      n_quadrature_points = 5);
+                  const unsigned int n_quadrature_points = 5);
 
       StaticScene(const StaticScene &) = delete;
       StaticScene &

@@ -108,7 +108,6 @@ namespace mbshell
       double       t = 0., dt = 0., error = 0.;
       unsigned int newton_iterations = 0, linear_iterations = 0, rejections = 0;
       double min_jacobian_ratio = 1., volume = 0., far_field_pressure = 0.;
-      unsigned int geometry_iterations = 0; // staggered mesh updates (coupled)
     };
 
     /**
@@ -198,14 +197,6 @@ namespace mbshell
         return 0.05;
       }
 
-      /// The staggered geometry iteration of a coupled step stops when the
-      /// shell coefficients change by less than this (units of R0).
-      double
-      geometry_tolerance() const
-      {
-        return std::max(1e-10, 1e-3 * control.tolerance);
-      }
-
     private:
       bool
       try_step(const double dt, StepReport &report);
@@ -216,9 +207,12 @@ namespace mbshell
                       const std::vector<double> &a,
                       StepReport                &report);
 
-      static constexpr unsigned int max_geometry_iterations = 10;
+      /// The mesh's enclosed volume, or the coupled shell's.
+      double
+      bubble_volume() const;
 
       const flow::ExteriorMeshParameters  mesh_parameters;
+      const flow::InterfaceCoupling      *coupling;
       const StepControl                   control;
       const BoundaryMotion               &motion;
       const std::function<double(double)> P_inf;
