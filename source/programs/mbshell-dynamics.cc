@@ -22,7 +22,7 @@
 #include <mbshell/shell/reference_shape.h>
 #include <mbshell/statics/static_scene.h>
 #include <mbshell/time/bdf.h>
-#include <mbshell/time/flow_integrator.h>
+#include <mbshell/time/coupled_bubble.h>
 
 #include <cmath>
 #include <filesystem>
@@ -236,38 +236,28 @@ namespace
               const Scales                          &scales,
               const Forcing                         &forcing,
               const flow::ExteriorMeshParameters    &mesh_prm,
-              flow::FlowParameters                   flow_prm,
+              const flow::FlowParameters            &flow_prm,
               const time::StepControl               &steps,
               const RunParameters                   &p)
   {
-    const MPI_Comm comm = MPI_COMM_WORLD;
-    const bool     root = Utilities::MPI::this_mpi_process(comm) == 0;
-    const double   P_G0 = scene.shape.initial_gas_pressure(scales.P_st,
+    const MPI_Comm       comm = MPI_COMM_WORLD;
+    const bool           root = Utilities::MPI::this_mpi_process(comm) == 0;
+    const double         P_G0 = scene.shape.initial_gas_pressure(scales.P_st,
                                                          1. / scales.We,
                                                          scales.gamma);
-    const flow::ShellCoupling coupling(scene.model,
-                                       shape_prm,
-                                       P_G0,
-                                       scales.gamma);
-    const Vector<double>      q0 = initial_shape(scene, forcing);
-    const time::ShellMotion   motion(coupling, q0);
-    flow_prm.Re                     = scales.Re;
-    const double               P_st = scales.P_st;
-    time::PrescribedMotionFlow solver(
-      mesh_prm,
-      flow_prm,
-      steps,
-      motion,
-      [&forcing, P_st](const double t) {
-        return forcing.far_field_pressure(t, P_st);
-      },
-      comm,
-      &coupling);
-
-    // At rest in equilibrium with the initial ambient pressure.
-    solver.set_initial_velocity(
-      Functions::ConstantFunction<2>(std::vector<double>{
-        0., 0., P_st * (1. + forcing.initial_overpressure())}));
+    const Vector<double> q0   = initial_shape(scene, forcing);
+    time::CoupledBubble  bubble(scene.model,
+                               shape_prm,
+                               P_G0,
+                               scales,
+                               forcing,
+                               mesh_prm,
+                               flow_prm,
+                               steps,
+                               q0,
+                               comm);
+    time::PrescribedMotionFlow &solver   = bubble.integrator();
+    const flow::ShellCoupling  &coupling = bubble.coupling();
 
     TimerOutput timer(root && !p.test_mode ? std::cout : std::cerr,
                       p.test_mode ? TimerOutput::never : TimerOutput::summary,

@@ -1,0 +1,68 @@
+#ifndef mbshell_time_coupled_bubble_h
+#define mbshell_time_coupled_bubble_h
+
+#include <mbshell/core/forcing.h>
+#include <mbshell/core/physical_parameters.h>
+#include <mbshell/flow/shell_coupling.h>
+#include <mbshell/time/flow_integrator.h>
+
+#include <memory>
+
+namespace mbshell
+{
+  namespace time
+  {
+    /**
+     * The coupled bubble of a dynamic run (doc/coupling.md): the shell with
+     * its gas as the coupling unknowns of the flow, the mesh following the
+     * shell, the far-field pressure of the forcing, and the liquid at rest
+     * at the initial ambient pressure. Everything a program or a test needs
+     * to advance it and read it.
+     */
+    class CoupledBubble
+    {
+    public:
+      CoupledBubble(const shell::ShellModel               &model,
+                    const shell::ReferenceShapeParameters &labels,
+                    const double                           P_G0,
+                    const Scales                          &scales,
+                    const Forcing                         &forcing,
+                    const flow::ExteriorMeshParameters    &mesh_parameters,
+                    flow::FlowParameters                   flow_parameters,
+                    const StepControl                     &step_control,
+                    const dealii::Vector<double>          &q0,
+                    MPI_Comm                               comm);
+
+      PrescribedMotionFlow &
+      integrator()
+      {
+        return *solver;
+      }
+      const PrescribedMotionFlow &
+      integrator() const
+      {
+        return *solver;
+      }
+      const flow::ShellCoupling &
+      coupling() const
+      {
+        return shell_coupling;
+      }
+      /// The shell coefficients of the newest level.
+      dealii::Vector<double>
+      shape() const;
+      /// Radius of the sphere of the shell's volume.
+      double
+      equivalent_radius() const;
+
+    private:
+      const Forcing                         forcing;
+      const double                          P_st;
+      const flow::ShellCoupling             shell_coupling;
+      const ShellMotion                     motion;
+      std::unique_ptr<PrescribedMotionFlow> solver;
+    };
+  } // namespace time
+} // namespace mbshell
+
+#endif
