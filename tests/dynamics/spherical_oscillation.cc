@@ -1,0 +1,110 @@
+// The coupled flow-shell solver on the perfect Case I sphere driven at
+// 1 MHz (eps = 0.1 and 0.5, three periods) against the reduced spherical
+// model (same shell laws and gas, DOPRI to 1e-11): the maximum of
+// |R(t) - R_reduced(t)| over the run, in units of R0.
+//  * time: fixed BDF2 steps, 50/100/200 per period on one mesh; the error is
+//    dominated by the time step and must fall at order >= 1.7 and be below
+//    1e-3 at 200 steps per period;
+//  * mesh: at 100 steps per period over half a period, the shell elements
+//    and the fluid mesh refined together (global refinement of the fluid
+//    mesh) against the finest of three levels (the same time discretisation,
+//    so the time error cancels); the difference must fall at order >= 1.5.
+
+#include <deal.II/base/convergence_table.h>
+
+#include <fstream>
+#include <iomanip>
+
+#include "../tests.h"
+#include "dynamics_tests.h"
+
+using namespace mbshell;
+using namespace dynamics_tests;
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  std::ofstream                            out("output");
+  const PhysicalParameters                 physical; // Case I at 1 MHz
+
+  for (const double eps : {0.1, 0.5})
+    {
+      Forcing forcing;
+      forcing.amplitude = eps;
+      forcing.periods   = 3.;
+      dealii::ConvergenceTable table;
+      std::vector<double>      errors;
+      for (const unsigned int n : {50u, 100u, 200u})
+        {
+          SphereRun    run(physical,
+                        forcing,
+                        Resolution(),
+                        fixed_steps(2. * M_PI / n),
+                        MPI_COMM_WORLD);
+          const double e = max_radius_error(run, forcing);
+          errors.push_back(e);
+          table.add_value("steps per period", n);
+          table.add_value("max |R - R_reduced|", e);
+        }
+      table.set_scientific("max |R - R_reduced|", true);
+      table.set_precision("max |R - R_reduced|", 2);
+      table.evaluate_convergence_rates(
+        "max |R - R_reduced|",
+        "steps per period",
+        dealii::ConvergenceTable::reduction_rate_log2,
+        1);
+      std::cout << "eps = " << eps << std::endl;
+      table.write_text(std::cout);
+      const double order = std::log2(errors[1] / errors[2]);
+      out << "eps = " << eps << ": time order >= 1.7: " << (order >= 1.7)
+          << ", error below 1e-3 at 200 steps per period: "
+          << (errors[2] < 1e-3) << std::endl;
+      MBSHELL_CHECK(order >= 1.7, "time order " << order);
+      MBSHELL_CHECK(errors[2] < 1e-3, "error " << errors[2]);
+    }
+
+  // Mesh self-convergence at a fixed time discretisation.
+  Forcing forcing;
+  forcing.amplitude = 0.1;
+  forcing.periods   = 0.5;
+  std::vector<std::vector<double>> radii;
+  const unsigned int               levels = 3;
+  for (unsigned int level = 0; level < levels; ++level)
+    {
+      Resolution r;
+      r.shell_elements  = 4u << level;
+      r.interface_faces = 8;
+      r.refinements     = level;
+      r.first_cell      = 0.1;
+      r.growth          = 1.6;
+      SphereRun run(
+        physical, forcing, r, fixed_steps(2. * M_PI / 100.), MPI_COMM_WORLD);
+      radii.emplace_back();
+      max_radius_error(run, forcing, [&](double, double R) {
+        radii.back().push_back(R);
+      });
+    }
+  dealii::ConvergenceTable table;
+  std::vector<double>      differences;
+  for (unsigned int level = 0; level + 1 < levels; ++level)
+    {
+      double d = 0.;
+      for (unsigned int i = 0; i < radii[level].size(); ++i)
+        d = std::max(d, std::abs(radii[level][i] - radii.back()[i]));
+      differences.push_back(d);
+      table.add_value("shell elements", 4u << level);
+      table.add_value("max |R - R_finest|", d);
+    }
+  table.set_scientific("max |R - R_finest|", true);
+  table.set_precision("max |R - R_finest|", 2);
+  table.evaluate_convergence_rates(
+    "max |R - R_finest|",
+    "shell elements",
+    dealii::ConvergenceTable::reduction_rate_log2,
+    1);
+  table.write_text(std::cout);
+  const double order = std::log2(differences[0] / differences[1]);
+  out << "mesh: order >= 1.5: " << (order >= 1.5) << std::endl;
+  MBSHELL_CHECK(order >= 1.5, "mesh order " << order);
+}
