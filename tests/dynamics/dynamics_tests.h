@@ -37,7 +37,8 @@ namespace dynamics_tests
               const Resolution                      &r,
               const time::StepControl               &steps,
               MPI_Comm                               comm,
-              const shell::ReferenceShapeParameters &shape = {})
+              const shell::ReferenceShapeParameters &shape         = {},
+              const std::string                     &linear_solver = "gmres")
       : scales(physical)
       , curve(r.shell_elements)
       , scene(curve, scales, shape)
@@ -49,7 +50,7 @@ namespace dynamics_tests
       mesh.interface_faces = r.interface_faces;
       mesh.refinements     = r.refinements;
       flow::FlowParameters fp;
-      fp.linear_solver = "gmres";
+      fp.linear_solver = linear_solver;
       bubble           = std::make_unique<time::CoupledBubble>(scene.model,
                                                      shape,
                                                      initial_gas_pressure(),
