@@ -11,16 +11,16 @@
 #include <iostream>
 #include <string>
 
-#define MBSHELL_CHECK(condition, message)                                 \
-  do                                                                      \
-    {                                                                     \
-      if (!(condition))                                                   \
-        {                                                                 \
+#define MBSHELL_CHECK(condition, message)                                  \
+  do                                                                       \
+    {                                                                      \
+      if (!(condition))                                                    \
+        {                                                                  \
           std::cout << "CHECK FAILED: " << #condition << " -- " << message \
-                    << std::endl;                                         \
-          std::exit(1);                                                   \
-        }                                                                 \
-    }                                                                     \
+                    << std::endl;                                          \
+          std::exit(1);                                                    \
+        }                                                                  \
+    }                                                                      \
   while (false)
 
 #endif

@@ -259,6 +259,11 @@ namespace
     time::PrescribedMotionFlow &solver   = bubble.integrator();
     const flow::ShellCoupling  &coupling = bubble.coupling();
 
+    if (root)
+      std::cout << "coupled solver: "
+                << solver.navier_stokes().dof_handler().n_dofs()
+                << " fluid unknowns + " << coupling.n_extra()
+                << " shell unknowns" << std::endl;
     TimerOutput timer(root && !p.test_mode ? std::cout : std::cerr,
                       p.test_mode ? TimerOutput::never : TimerOutput::summary,
                       TimerOutput::wall_times);

@@ -16,18 +16,14 @@
 #include <iomanip>
 #include <vector>
 
+#include "../damped_fit.h"
 #include "../tests.h"
 
 using namespace mbshell;
 
 namespace
 {
-  struct Fit
-  {
-    double omega_d, beta;
-  };
-
-  Fit
+  DampedFit
   fit_step_response(const reduced::SphericalBubble &bubble,
                     const double                    P_st,
                     const double                    eps)
@@ -41,35 +37,17 @@ namespace
                                     reduced::RadialState());
     const double R_eq = bubble.equilibrium_radius(P_st * (1. + eps));
     // Samples of x = R - R_eq over a few damped periods.
-    const double        h = 1e-3;
-    std::vector<double> x;
-    for (double t = 0.; t < 30.; t += h)
+    std::vector<double> t, x;
+    for (unsigned int i = 0; i < 30000; ++i)
       {
-        integ.advance_to(t);
+        integ.advance_to(1e-3 * i);
+        t.push_back(1e-3 * i);
         x.push_back(integ.state().R - R_eq);
       }
-    std::vector<double> crossings, extrema;
-    for (unsigned int i = 1; i + 1 < x.size(); ++i)
-      {
-        if (x[i] * x[i + 1] < 0.)
-          crossings.push_back(h * (i + x[i] / (x[i] - x[i + 1])));
-        if ((x[i] - x[i - 1]) * (x[i + 1] - x[i]) < 0.)
-          {
-            // Parabola through three samples.
-            const double a = 0.5 * (x[i + 1] - 2. * x[i] + x[i - 1]);
-            const double b = 0.5 * (x[i + 1] - x[i - 1]);
-            extrema.push_back(std::abs(x[i] - b * b / (4. * a)));
-          }
-      }
-    MBSHELL_CHECK(crossings.size() >= 6 && extrema.size() >= 6,
-                  "too few oscillations: " << crossings.size());
-    const unsigned int n = std::min(crossings.size(), extrema.size()) - 1;
-    const double       half_period =
-      (crossings[n] - crossings[1]) / static_cast<double>(n - 1);
-    const double omega_d = M_PI / half_period;
-    const double beta =
-      std::log(extrema[1] / extrema[n]) / ((n - 1) * half_period);
-    return {omega_d, beta};
+    const DampedFit fit = fit_damped_oscillation(t, x);
+    MBSHELL_CHECK(fit.n_crossings >= 6 && fit.n_extrema >= 6,
+                  "too few oscillations: " << fit.n_crossings);
+    return fit;
   }
 } // namespace
 
@@ -102,9 +80,9 @@ main()
 
       const double omega0_formula =
         std::sqrt(3. * sc.gamma * P_G0 - 2. / sc.We + 4. * mat.G);
-      const double beta_formula = 2. / sc.Re + 2. * mat.inv_Re_s;
-      const Fit    fit          = fit_step_response(bubble, sc.P_st, 1e-5);
-      const double omega0 =
+      const double    beta_formula = 2. / sc.Re + 2. * mat.inv_Re_s;
+      const DampedFit fit          = fit_step_response(bubble, sc.P_st, 1e-5);
+      const double    omega0 =
         std::sqrt(fit.omega_d * fit.omega_d + fit.beta * fit.beta);
       const double e_omega = std::abs(omega0 / omega0_formula - 1.);
       const double e_beta  = std::abs(fit.beta / beta_formula - 1.);
