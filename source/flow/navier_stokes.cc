@@ -22,6 +22,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 namespace mbshell
 {
@@ -873,6 +874,65 @@ namespace mbshell
       result.F_P = two_pi * Utilities::MPI::sum(F_P, comm);
       result.Q   = two_pi * Utilities::MPI::sum(Q, comm);
       result.F_V = two_pi * Utilities::MPI::sum(total, comm) - result.F_P;
+      return result;
+    }
+
+    std::vector<std::array<double, 4>>
+    AxisymmetricNavierStokes::interface_tractions(const FlowStepData &data,
+                                                  const Vector &solution) const
+    {
+      auto &self = const_cast<AxisymmetricNavierStokes &>(*this);
+      AffineConstraints<double> none;
+      none.close();
+      Vector r(owned, comm), lumped(owned, comm);
+      self.assemble(data, solution, false, none, r); // r = -R
+      const QGauss<1>                      face_quadrature(3);
+      FEFaceValues<2>                      face_fev(mesh.mapping(),
+                               fe,
+                               face_quadrature,
+                               update_values | update_quadrature_points |
+                                 update_JxW_values);
+      std::vector<types::global_dof_index> indices(fe.dofs_per_cell);
+      for_each_boundary_face(
+        dofs, boundary::interface, [&](const auto &cell, const unsigned int f) {
+          cell->get_dof_indices(indices);
+          face_fev.reinit(cell, f);
+          for (unsigned int i = 0; i < fe.dofs_per_cell; ++i)
+            if (fe.system_to_component_index(i).first < 2)
+              for (const unsigned int q : face_fev.quadrature_point_indices())
+                lumped(indices[i]) +=
+                  face_fev.quadrature_point(q)[0] *
+                  face_fev.shape_value_component(
+                    i, q, fe.system_to_component_index(i).first) *
+                  face_fev.JxW(q);
+        });
+      lumped.compress(VectorOperation::add);
+      Vector r_ghosted(owned, relevant, comm), m_ghosted(owned, relevant, comm);
+      r_ghosted = r;
+      m_ghosted = lumped;
+      std::vector<std::array<double, 4>> result;
+      std::set<types::global_dof_index>  done;
+      for_each_boundary_face(
+        dofs, boundary::interface, [&](const auto &cell, const unsigned int f) {
+          cell->get_dof_indices(indices);
+          for (unsigned int i = 0; i < fe.dofs_per_cell; ++i)
+            {
+              const auto [component, base] = fe.system_to_component_index(i);
+              if (component != 0 || !fe.has_support_on_face(i, f) ||
+                  !done.insert(indices[i]).second)
+                continue;
+              const auto ix    = indices[i];
+              const auto iz    = indices[fe.component_to_system_index(1, base)];
+              const Point<2> X = mesh.mapping().transform_unit_to_real_cell(
+                cell, fe.unit_support_point(i));
+              // At the poles the x row is constrained away (u_x = 0 on the
+              // axis) and its lumped length vanishes: t_x = 0 there.
+              const double tx =
+                m_ghosted[ix] > 0. ? r_ghosted[ix] / m_ghosted[ix] : 0.;
+              result.push_back(
+                {{X[0], X[1], tx, r_ghosted[iz] / m_ghosted[iz]}});
+            }
+        });
       return result;
     }
 

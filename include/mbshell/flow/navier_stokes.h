@@ -17,6 +17,7 @@
 #include <mbshell/flow/interface_coupling.h>
 #include <mbshell/flow/mesh_motion.h>
 
+#include <array>
 #include <functional>
 #include <map>
 #include <memory>
@@ -168,6 +169,17 @@ namespace mbshell
       /// (F_P); F_V = total - F_P. Flux Q = dV/dt of the bubble.
       InterfaceIntegrals
       interface_integrals(
+        const FlowStepData                          &data,
+        const dealii::TrilinosWrappers::MPI::Vector &solution) const;
+
+      /// The liquid's traction on the bubble at the interface nodes: the
+      /// reaction of each interface velocity node (the multiplier of the
+      /// no-slip constraint) divided by the node's lumped x-weighted trace
+      /// length, sigma.n_b with n_b out of the bubble (per unit area). One
+      /// entry (x, z, t_x, t_z) per node on this rank's cells, at its
+      /// current position.
+      std::vector<std::array<double, 4>>
+      interface_tractions(
         const FlowStepData                          &data,
         const dealii::TrilinosWrappers::MPI::Vector &solution) const;
 
