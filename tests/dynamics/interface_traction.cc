@@ -37,8 +37,7 @@ main(int argc, char **argv)
   dealii::ConvergenceTable table;
   std::vector<double>      deviation, oscillation;
   double                   dynamic = 0.;
-  for (unsigned int level = 0; level < (std::getenv("TRACTION_DEBUG") ? 1 : 3);
-       ++level)
+  for (unsigned int level = 0; level < 3; ++level)
     {
       Resolution r;
       r.shell_elements  = 8u << level;
@@ -84,11 +83,6 @@ main(int argc, char **argv)
           const double t_t = -nodes[i][2] * nz + nodes[i][3] * nx;
           dev = std::max({dev, std::abs(t_n[i] - t_n_expected), std::abs(t_t)});
         }
-      if (std::getenv("TRACTION_DEBUG"))
-        for (unsigned int i = 0; i < nodes.size(); ++i)
-          std::cout << std::atan2(nodes[i][0], nodes[i][1]) << " " << t_n[i]
-                    << " " << nodes[i][2] << " " << nodes[i][3] << " expected "
-                    << t_n_expected << std::endl;
       for (unsigned int i = 1; i + 1 < t_n.size(); ++i)
         osc = std::max(osc, std::abs(t_n[i] - 0.5 * (t_n[i - 1] + t_n[i + 1])));
       deviation.push_back(dev);
