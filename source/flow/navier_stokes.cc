@@ -823,17 +823,27 @@ namespace mbshell
       return report;
     }
 
+    Vector
+    AxisymmetricNavierStokes::weak_residual(const FlowStepData &data,
+                                            const Vector       &solution) const
+    {
+      // The residual without constraints keeps the interface rows (the
+      // reactions); assemble() is logically const here (no Jacobian).
+      auto &self = const_cast<AxisymmetricNavierStokes &>(*this);
+      AffineConstraints<double> none;
+      none.close();
+      Vector r(owned, comm);
+      self.assemble(data, solution, false, none, r);
+      return r;
+    }
+
     InterfaceIntegrals
     AxisymmetricNavierStokes::interface_integrals(const FlowStepData &data,
                                                   const Vector &solution) const
     {
       // The total force is the weak residual tested with the lifting of e_z
       // on the interface (consistent with the discrete equations).
-      auto &self = const_cast<AxisymmetricNavierStokes &>(*this);
-      AffineConstraints<double> none;
-      none.close();
-      Vector r(owned, comm);
-      self.assemble(data, solution, false, none, r);
+      const Vector r = weak_residual(data, solution);
 
       const QGauss<1>                      face_quadrature(3);
       FEFaceValues<2>                      face_fev(mesh.mapping(),
@@ -881,13 +891,10 @@ namespace mbshell
     AxisymmetricNavierStokes::interface_tractions(const FlowStepData &data,
                                                   const Vector &solution) const
     {
-      auto &self = const_cast<AxisymmetricNavierStokes &>(*this);
-      AffineConstraints<double> none;
-      none.close();
-      Vector r(owned, comm), lumped(owned, comm);
-      self.assemble(data, solution, false, none, r); // r = -R
-      const QGauss<1>                      face_quadrature(3);
-      FEFaceValues<2>                      face_fev(mesh.mapping(),
+      const Vector    r = weak_residual(data, solution); // -R
+      Vector          lumped(owned, comm);
+      const QGauss<1> face_quadrature(3);
+      FEFaceValues<2> face_fev(mesh.mapping(),
                                fe,
                                face_quadrature,
                                update_values | update_quadrature_points |

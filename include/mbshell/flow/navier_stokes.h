@@ -215,6 +215,11 @@ namespace mbshell
     private:
       void
       make_constraints(const FlowStepData &data);
+      /// -R without constraints (interface rows: the reactions), owned.
+      dealii::TrilinosWrappers::MPI::Vector
+      weak_residual(
+        const FlowStepData                          &data,
+        const dealii::TrilinosWrappers::MPI::Vector &solution) const;
       /// No slip of the interface velocity dof with the coupling unknowns.
       void
       add_interface_constraint(
