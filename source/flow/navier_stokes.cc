@@ -103,7 +103,6 @@ namespace mbshell
       // (owned by the last rank, ghosted on all).
       const types::global_dof_index n_fluid = dofs.n_dofs();
       const unsigned int n_extra = coupling ? coupling->n_extra() : 0;
-      IndexSet           relevant_fluid;
       DoFTools::extract_locally_relevant_dofs(dofs, relevant_fluid);
       owned    = IndexSet(n_fluid + n_extra);
       relevant = IndexSet(n_fluid + n_extra);
@@ -250,8 +249,6 @@ namespace mbshell
     Vector
     AxisymmetricNavierStokes::fluid_part(const Vector &v) const
     {
-      IndexSet relevant_fluid;
-      DoFTools::extract_locally_relevant_dofs(dofs, relevant_fluid);
       Vector owned_fluid(dofs.locally_owned_dofs(), comm);
       for (const auto i : owned_fluid.locally_owned_elements())
         owned_fluid[i] = v[i];

@@ -93,7 +93,7 @@ namespace mbshell
         q, qdot, R_visc, dE_dq ? &J_visc_q : nullptr, dE_dqdot);
       model.volume_derivatives(q, dV, dE_dq ? &d2V : nullptr);
       const double V   = model.volume(q);
-      const double P_G = P_G0 * std::pow(model.reference_volume() / V, gamma);
+      const double P_G = gas_pressure(q);
       E += R_visc;
       E.add(-P_G, dV);
       if (dE_dq)
