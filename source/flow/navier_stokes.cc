@@ -349,6 +349,7 @@ namespace mbshell
       FullMatrix<double> dE_dY, dE_dYdot;
       coupling->extra_residual(Y,
                                Ydot,
+                               data.pressure_gauge,
                                E,
                                with_jacobian ? &dE_dY : nullptr,
                                with_jacobian ? &dE_dYdot : nullptr);
@@ -571,7 +572,7 @@ namespace mbshell
       const double a0 = data.bdf.empty() ? 0. : data.bdf[0];
       // The far-field pressure, with the coupled volume term if any.
       dealii::Vector<double> far_field_load(n), volume_gradient;
-      double                 P_far = data.far_field_pressure;
+      double P_far = data.far_field_pressure - data.pressure_gauge;
       if (coupling && data.far_field_volume_weight != 0.)
         P_far += data.far_field_volume_weight *
                  coupling->volume(extra_values(u), &volume_gradient);
@@ -888,29 +889,37 @@ namespace mbshell
     AxisymmetricNavierStokes::interface_tractions(const FlowStepData &data,
                                                   const Vector &solution) const
     {
-      const Vector    r = weak_residual(data, solution); // -R
-      Vector          lumped(owned, comm);
+      Vector r = weak_residual(data, solution); // -R
+      // The uniform pressure_gauge on the bubble adds gauge * n_fluid:
+      // its consistent nodal load is int x phi.n_fluid.
+      Vector          lumped(owned, comm), gauge_load(owned, comm);
       const QGauss<1> face_quadrature(3);
       FEFaceValues<2> face_fev(mesh.mapping(),
                                fe,
                                face_quadrature,
                                update_values | update_quadrature_points |
-                                 update_JxW_values);
+                                 update_JxW_values | update_normal_vectors);
       std::vector<types::global_dof_index> indices(fe.dofs_per_cell);
       for_each_boundary_face(
         dofs, boundary::interface, [&](const auto &cell, const unsigned int f) {
           cell->get_dof_indices(indices);
           face_fev.reinit(cell, f);
           for (unsigned int i = 0; i < fe.dofs_per_cell; ++i)
-            if (fe.system_to_component_index(i).first < 2)
+            if (const unsigned int c = fe.system_to_component_index(i).first;
+                c < 2)
               for (const unsigned int q : face_fev.quadrature_point_indices())
-                lumped(indices[i]) +=
-                  face_fev.quadrature_point(q)[0] *
-                  face_fev.shape_value_component(
-                    i, q, fe.system_to_component_index(i).first) *
-                  face_fev.JxW(q);
+                {
+                  const double x_phi_JxW =
+                    face_fev.quadrature_point(q)[0] *
+                    face_fev.shape_value_component(i, q, c) * face_fev.JxW(q);
+                  lumped(indices[i]) += x_phi_JxW;
+                  gauge_load(indices[i]) +=
+                    x_phi_JxW * face_fev.normal_vector(q)[c];
+                }
         });
       lumped.compress(VectorOperation::add);
+      gauge_load.compress(VectorOperation::add);
+      r.add(data.pressure_gauge, gauge_load);
       Vector r_ghosted(owned, relevant, comm), m_ghosted(owned, relevant, comm);
       r_ghosted = r;
       m_ghosted = lumped;

@@ -82,6 +82,7 @@ namespace mbshell
     void
     ShellCoupling::extra_residual(const Vector<double> &q,
                                   const Vector<double> &qdot,
+                                  const double          ambient_pressure,
                                   Vector<double>       &E,
                                   FullMatrix<double>   *dE_dq,
                                   FullMatrix<double>   *dE_dqdot) const
@@ -95,11 +96,11 @@ namespace mbshell
       const double V   = model.volume(q);
       const double P_G = gas_pressure(q);
       E += R_visc;
-      E.add(-P_G, dV);
+      E.add(ambient_pressure - P_G, dV);
       if (dE_dq)
         {
           dE_dq->add(1., J_visc_q);
-          dE_dq->add(-P_G, d2V);
+          dE_dq->add(ambient_pressure - P_G, d2V);
           // dP_G/dV = -gamma P_G / V
           for (unsigned int i = 0; i < dV.size(); ++i)
             for (unsigned int j = 0; j < dV.size(); ++j)

@@ -182,6 +182,7 @@ namespace mbshell
         step_data.old.push_back(&u[i]);
       step_data.mesh_velocity      = &mesh_velocity;
       step_data.far_field_pressure = P_far;
+      step_data.pressure_gauge     = coupling ? P_inf(t1) : 0.;
       if (far_field_velocity)
         far_field_velocity->set_time(t1);
       step_data.far_field_velocity    = far_field_velocity;

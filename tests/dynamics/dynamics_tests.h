@@ -28,6 +28,11 @@ namespace dynamics_tests
     double       growth          = 1.3;
   };
 
+  /// The initial shell coefficients on a curve (default: the reference
+  /// shape, stress-free).
+  using InitialShape =
+    std::function<dealii::Vector<double>(const shell::BSplineCurve &)>;
+
   /// A coupled run of the Case I bubble (or a variant of the case), by
   /// default the perfect sphere.
   struct SphereRun
@@ -38,7 +43,8 @@ namespace dynamics_tests
               const time::StepControl               &steps,
               MPI_Comm                               comm,
               const shell::ReferenceShapeParameters &shape         = {},
-              const std::string                     &linear_solver = "gmres")
+              const std::string                     &linear_solver = "gmres",
+              const InitialShape                    &initial_shape = {})
       : scales(physical)
       , curve(r.shell_elements)
       , scene(curve, scales, shape)
@@ -59,7 +65,9 @@ namespace dynamics_tests
                                                      mesh,
                                                      fp,
                                                      steps,
-                                                     scene.shape.q,
+                                                     initial_shape ?
+                                                                 initial_shape(curve) :
+                                                                 scene.shape.q,
                                                      comm);
     }
 

@@ -49,10 +49,14 @@ namespace mbshell
        * as virtual work of the whole surface of revolution (the factor 2 pi
        * included): the flow solver adds 2 pi G^T r. Derivatives by Y and
        * dY/dt if the pointers are not null (all outputs overwritten).
+       * The liquid's pressure unknown is p - ambient_pressure
+       * (FlowStepData::pressure_gauge): the uniform ambient_pressure on the
+       * interface is part of E.
        */
       virtual void
       extra_residual(const dealii::Vector<double> &Y,
                      const dealii::Vector<double> &Ydot,
+                     const double                  ambient_pressure,
                      dealii::Vector<double>       &E,
                      dealii::FullMatrix<double>   *dE_dY,
                      dealii::FullMatrix<double>   *dE_dYdot) const = 0;

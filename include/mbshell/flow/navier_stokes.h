@@ -64,6 +64,12 @@ namespace mbshell
       /// far_field_volume_weight V(Y), V the coupling's volume (the
       /// potential-flow correction at the current iterate, in the Jacobian).
       double far_field_volume_weight = 0.;
+      /// The pressure unknown is p - pressure_gauge. A coupled bubble
+      /// measures the liquid pressure from the far-field value, whose uniform
+      /// part loads the interface with a closed-surface integral the coupling
+      /// evaluates on its own geometry: the large ambient pressure then stays
+      /// out of the fluid's lagged geometric Jacobian (doc/coupling.md).
+      double pressure_gauge = 0.;
       /// If set: the velocity (u_x, u_z, unused p) prescribed on the outer
       /// sphere instead of the traction (verification problems).
       const dealii::Function<2> *far_field_velocity = nullptr;
@@ -175,7 +181,8 @@ namespace mbshell
       /// The liquid's traction on the bubble at the interface nodes: the
       /// reaction of each interface velocity node (the multiplier of the
       /// no-slip constraint) divided by the node's lumped x-weighted trace
-      /// length, sigma.n_b with n_b out of the bubble (per unit area). One
+      /// length, sigma.n_b with n_b out of the bubble (per unit area), the
+      /// uniform pressure_gauge included. One
       /// entry (x, z, t_x, t_z) per node on this rank's cells, at its
       /// current position.
       std::vector<std::array<double, 4>>

@@ -20,7 +20,8 @@ namespace mbshell
      * shell's equations are the static code's virtual work (membrane,
      * bending, surface tension: ShellModel::internal_residual) plus the
      * viscous membrane (ShellModel::viscous_residual) minus the gas load
-     * P_G dV/dq, P_G = P_G0 (V0/V)^gamma.
+     * (P_G - P_a) dV/dq, P_G = P_G0 (V0/V)^gamma, P_a the ambient pressure
+     * that the liquid's pressure unknown is measured from.
      */
     class ShellCoupling : public InterfaceCoupling
     {
@@ -47,6 +48,7 @@ namespace mbshell
       void
       extra_residual(const dealii::Vector<double> &q,
                      const dealii::Vector<double> &qdot,
+                     const double                  ambient_pressure,
                      dealii::Vector<double>       &E,
                      dealii::FullMatrix<double>   *dE_dq,
                      dealii::FullMatrix<double>   *dE_dqdot) const override;
