@@ -22,7 +22,9 @@ namespace mbshell
       out.add_data_vector(
         ns.dof_handler(),
         fluid,
-        std::vector<std::string>{"velocity", "velocity", "pressure"},
+        std::vector<std::string>{"velocity",
+                                 "velocity",
+                                 "pressure_disturbance"},
         std::vector<DCI>{
           DataComponentInterpretation::component_is_part_of_vector,
           DataComponentInterpretation::component_is_part_of_vector,

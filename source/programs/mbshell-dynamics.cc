@@ -256,7 +256,7 @@ namespace
                                steps,
                                q0,
                                comm);
-    time::PrescribedMotionFlow &solver   = bubble.integrator();
+    time::FlowIntegrator &solver   = bubble.integrator();
     const flow::ShellCoupling  &coupling = bubble.coupling();
 
     if (root)

@@ -25,7 +25,7 @@ namespace mbshell
       , motion(shell_coupling, q0)
     {
       flow_parameters.Re = scales.Re;
-      solver             = std::make_unique<PrescribedMotionFlow>(
+      solver             = std::make_unique<FlowIntegrator>(
         mesh_parameters,
         flow_parameters,
         step_control,

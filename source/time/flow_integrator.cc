@@ -50,7 +50,7 @@ namespace mbshell
       }
     } // namespace
 
-    PrescribedMotionFlow::PrescribedMotionFlow(
+    FlowIntegrator::FlowIntegrator(
       const flow::ExteriorMeshParameters  &mesh_parameters,
       const flow::FlowParameters          &flow_parameters,
       const StepControl                   &step_control,
@@ -90,10 +90,10 @@ namespace mbshell
       mesh_velocity = 0.;
     }
 
-    PrescribedMotionFlow::~PrescribedMotionFlow() = default;
+    FlowIntegrator::~FlowIntegrator() = default;
 
     void
-    PrescribedMotionFlow::set_initial_velocity(const Function<2> &u0)
+    FlowIntegrator::set_initial_velocity(const Function<2> &u0)
     {
       AssertThrow(u0.n_components == 3,
                   ExcMessage("initial solution needs (u_x, u_z, p)"));
@@ -110,14 +110,14 @@ namespace mbshell
     }
 
     double
-    PrescribedMotionFlow::bubble_volume() const
+    FlowIntegrator::bubble_volume() const
     {
       return coupling ? coupling->volume(*motion.shape(), nullptr) :
                         mesh->enclosed_volume();
     }
 
     void
-    PrescribedMotionFlow::update_geometry(const double               t1,
+    FlowIntegrator::update_geometry(const double               t1,
                                           const std::vector<double> &a,
                                           StepReport                &report)
     {
@@ -190,7 +190,7 @@ namespace mbshell
     }
 
     bool
-    PrescribedMotionFlow::try_step(const double dt, StepReport &report)
+    FlowIntegrator::try_step(const double dt, StepReport &report)
     {
       const double              t1    = history.current() + dt;
       const unsigned int        order = std::min<unsigned int>(2, u.size());
@@ -290,7 +290,7 @@ namespace mbshell
     }
 
     void
-    PrescribedMotionFlow::run(
+    FlowIntegrator::run(
       const double                                   t_end,
       const std::function<void(const StepReport &)> &observer)
     {

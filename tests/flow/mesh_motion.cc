@@ -108,7 +108,7 @@ main(int argc, char **argv)
 
   {
     const ShapeMode            p4(4, 0.3);
-    time::PrescribedMotionFlow s(
+    time::FlowIntegrator s(
       mesh_parameters(), fp, fixed_steps(0.25), p4, P_inf, MPI_COMM_WORLD);
     double min_ratio = 1.;
     s.run(1., [&](const time::StepReport &r) {
@@ -122,7 +122,7 @@ main(int argc, char **argv)
   }
   {
     const Translation          move(5., true);
-    time::PrescribedMotionFlow s(
+    time::FlowIntegrator s(
       mesh_parameters(), fp, fixed_steps(0.25), move, P_inf, MPI_COMM_WORLD);
     double       min_ratio = 1., max_ratio_error = 0., volume_error = 0.;
     const double V0 = s.mesh_motion().enclosed_volume();
@@ -141,7 +141,7 @@ main(int argc, char **argv)
   {
     const double               U = 0.5;
     const Translation          move(U, false);
-    time::PrescribedMotionFlow s(
+    time::FlowIntegrator s(
       mesh_parameters(), fp, fixed_steps(0.1), move, P_inf, MPI_COMM_WORLD);
     s.set_initial_velocity(UniformStream(U));
     double min_ratio = 1.;

@@ -59,7 +59,7 @@ main(int argc, char **argv)
   const double               Re_d = 2. * fp.Re;
   const AtRest               fixed;
   UniformStream              stream;
-  time::PrescribedMotionFlow solver(
+  time::FlowIntegrator solver(
     mesh,
     fp,
     fixed_steps(1e3),

@@ -52,7 +52,7 @@ namespace
     fp.far_field                  = "traction";
     const time::StepControl    sc = fixed_steps(2. * M_PI / 100.);
     const Oscillation          motion;
-    time::PrescribedMotionFlow solver(
+    time::FlowIntegrator solver(
       mesh, fp, sc, motion, [](double) { return 0.; }, MPI_COMM_WORLD);
     FullMatrix<double> N(2, 2);
     Vector<double>     rhs(2);

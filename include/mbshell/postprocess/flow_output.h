@@ -13,8 +13,10 @@ namespace mbshell
   namespace postprocess
   {
     /**
-     * Velocity, pressure and mesh displacement on the deformed domain (the
-     * Eulerian Q2 mapping, two subdivisions per cell) as
+     * Velocity, pressure disturbance p - P_inf(t) (the coupled bubble's
+     * pressure unknown, FlowStepData::pressure_gauge) and mesh displacement
+     * on the deformed domain (the Eulerian Q2 mapping, two subdivisions per
+     * cell), dimensionless (units R0, R0 omega, rho R0^2 omega^2), as
      * directory/flow-NNNNN.pvtu with one .vtu per rank. Returns the pvtu
      * file name (relative to the directory) for a PVD record.
      */

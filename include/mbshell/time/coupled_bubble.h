@@ -33,12 +33,12 @@ namespace mbshell
                     const dealii::Vector<double>          &q0,
                     MPI_Comm                               comm);
 
-      PrescribedMotionFlow &
+      FlowIntegrator &
       integrator()
       {
         return *solver;
       }
-      const PrescribedMotionFlow &
+      const FlowIntegrator &
       integrator() const
       {
         return *solver;
@@ -60,7 +60,7 @@ namespace mbshell
       const double                          P_st;
       const flow::ShellCoupling             shell_coupling;
       const ShellMotion                     motion;
-      std::unique_ptr<PrescribedMotionFlow> solver;
+      std::unique_ptr<FlowIntegrator> solver;
     };
   } // namespace time
 } // namespace mbshell

@@ -111,26 +111,28 @@ namespace mbshell
     };
 
     /**
-     * The liquid around a bubble whose boundary moves as prescribed:
+     * The liquid around a bubble whose boundary either moves as prescribed
+     * or follows the coupling unknowns (the shell of the coupled bubble):
      * variable-step BDF2 (BDF1 for the first step) for the velocity and the
      * mesh, the mesh first (from the boundary position at t_{n+1}), then
-     * Newton for the flow on the new mesh; a step is rejected and halved when
-     * Newton fails, and, if adaptive, when the local error estimate
-     * (corrector against the quadratic extrapolation of the velocity) exceeds
-     * the tolerance. A run stops with a diagnosis when the step falls below
+     * Newton for the flow on the new mesh (a following boundary moves the
+     * mesh again before every Newton assembly); a step is rejected and halved
+     * when Newton fails, and, if adaptive, when the local error estimate
+     * (the predictor-corrector difference of the positions) exceeds the
+     * tolerance. A run stops with a diagnosis when the step falls below
      * the minimum or a cell would fold (min det(dx/dX) below the threshold).
      */
-    class PrescribedMotionFlow
+    class FlowIntegrator
     {
     public:
-      PrescribedMotionFlow(const flow::ExteriorMeshParameters  &mesh_parameters,
+      FlowIntegrator(const flow::ExteriorMeshParameters  &mesh_parameters,
                            const flow::FlowParameters          &flow_parameters,
                            const StepControl                   &step_control,
                            const BoundaryMotion                &motion,
                            const std::function<double(double)> &P_inf,
                            MPI_Comm                             comm,
                            const flow::InterfaceCoupling *coupling = nullptr);
-      ~PrescribedMotionFlow();
+      ~FlowIntegrator();
 
       /// Initial velocity (components u_x, u_z; the pressure is ignored).
       void
