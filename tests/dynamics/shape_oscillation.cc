@@ -63,8 +63,8 @@ main(int argc, char **argv)
   bool                 lamb_ok = true, normal_mode_ok = true;
   for (const unsigned int n : modes)
     {
-      // Eight shell elements per wavelength of the mode on the half circle
-      // (16 for n = 4 leave 8 % too much damping).
+      // 8 n shell elements, 16 per wavelength of P_n along the meridian
+      // (16 elements for n = 4 leave 8 % too much damping).
       Resolution r;
       r.shell_elements  = argc > 5 ? std::atoi(argv[5]) : 8 * n;
       r.interface_faces = 2 * r.shell_elements;
