@@ -118,8 +118,8 @@ namespace mbshell
 
     void
     FlowIntegrator::update_geometry(const double               t1,
-                                          const std::vector<double> &a,
-                                          StepReport                &report)
+                                    const std::vector<double> &a,
+                                    StepReport                &report)
     {
       {
         const auto scope = timed_section(timer, "mesh motion");
@@ -152,7 +152,8 @@ namespace mbshell
       // bubble the volume is the shell's and its newest value enters the
       // Newton iteration (far_field_volume_weight).
       report.volume                     = bubble_volume();
-      double P_far                      = P_inf(t1);
+      const double P_forcing            = P_inf(t1);
+      double       P_far                = P_forcing;
       step_data.far_field_volume_weight = 0.;
       if (ns->parameters().far_field == "potential correction" &&
           volumes.size() >= 2)
@@ -182,7 +183,7 @@ namespace mbshell
         step_data.old.push_back(&u[i]);
       step_data.mesh_velocity      = &mesh_velocity;
       step_data.far_field_pressure = P_far;
-      step_data.pressure_gauge     = coupling ? P_inf(t1) : 0.;
+      step_data.pressure_gauge     = coupling ? P_forcing : 0.;
       if (far_field_velocity)
         far_field_velocity->set_time(t1);
       step_data.far_field_velocity    = far_field_velocity;
@@ -290,9 +291,8 @@ namespace mbshell
     }
 
     void
-    FlowIntegrator::run(
-      const double                                   t_end,
-      const std::function<void(const StepReport &)> &observer)
+    FlowIntegrator::run(const double                                   t_end,
+                        const std::function<void(const StepReport &)> &observer)
     {
       while (history.current() < t_end - 1e-12 * std::max(1., std::abs(t_end)))
         {

@@ -28,12 +28,73 @@
 #include <algorithm>
 #include <array>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "../tests.h"
 #include "dynamics_tests.h"
 
 using namespace mbshell;
 using namespace dynamics_tests;
+
+namespace
+{
+  using Nodes = std::vector<std::array<double, 4>>; // x, z, t_x, t_z
+
+  /// Level 0, 1, 2: shell elements and interface faces doubled, first cell
+  /// halved.
+  Resolution
+  level_resolution(const unsigned int level)
+  {
+    Resolution r;
+    r.shell_elements  = 8u << level;
+    r.interface_faces = 16u << level;
+    r.first_cell      = 0.05 / (1u << level);
+    return r;
+  }
+
+  /// The nodal tractions after the last step, along the interface from the
+  /// north pole to the south pole (poles included).
+  Nodes
+  sorted_interface_tractions(const SphereRun &run)
+  {
+    const auto &solver = run.bubble->integrator();
+    Nodes       nodes =
+      solver.navier_stokes().interface_tractions(solver.last_step_data(),
+                                                 solver.solution());
+    std::sort(nodes.begin(), nodes.end(), [](const auto &a, const auto &b) {
+      return std::atan2(a[0], a[1]) < std::atan2(b[0], b[1]);
+    });
+    return nodes;
+  }
+
+  /// max over the inner entries of |v_i - (v_(i-1) + v_(i+1))/2|.
+  double
+  node_to_node_oscillation(const std::vector<double> &v)
+  {
+    double osc = 0.;
+    for (unsigned int i = 1; i + 1 < v.size(); ++i)
+      osc = std::max(osc, std::abs(v[i] - 0.5 * (v[i - 1] + v[i + 1])));
+    return osc;
+  }
+
+  void
+  write_with_rates(dealii::ConvergenceTable       &table,
+                   const std::vector<std::string> &columns)
+  {
+    for (const auto &c : columns)
+      {
+        table.set_scientific(c, true);
+        table.set_precision(c, 2);
+        table.evaluate_convergence_rates(
+          c,
+          "interface faces",
+          dealii::ConvergenceTable::reduction_rate_log2,
+          1);
+      }
+    table.write_text(std::cout);
+  }
+} // namespace
 
 int
 main(int argc, char **argv)
@@ -49,23 +110,19 @@ main(int argc, char **argv)
   double                   dynamic = 0.;
   for (unsigned int level = 0; level < 3; ++level)
     {
-      Resolution r;
-      r.shell_elements  = 8u << level;
-      r.interface_faces = 16u << level;
-      r.first_cell      = 0.05 / (1u << level);
-      SphereRun run(
-        physical, forcing, r, fixed_steps(2. * M_PI / 100.), MPI_COMM_WORLD);
-      double R_old = 1., R = 1., dt = 0.;
+      SphereRun run(physical,
+                    forcing,
+                    level_resolution(level),
+                    fixed_steps(2. * M_PI / 100.),
+                    MPI_COMM_WORLD);
+      double    R_old = 1., R = 1., dt = 0.;
       run.bubble->integrator().run(forcing.end_time(),
                                    [&](const time::StepReport &s) {
                                      R_old = R;
                                      R     = run.bubble->equivalent_radius();
                                      dt    = s.dt;
                                    });
-      const auto &solver = run.bubble->integrator();
-      auto        nodes =
-        solver.navier_stokes().interface_tractions(solver.last_step_data(),
-                                                   solver.solution());
+      Nodes        nodes = sorted_interface_tractions(run);
       const double P_G =
         run.bubble->coupling().gas_pressure(run.bubble->shape());
       const auto   bubble = run.reduced_model();
@@ -75,16 +132,12 @@ main(int argc, char **argv)
                   run.scene.material.inv_We) /
                  R;
       dynamic = std::abs(t_n_expected + run.scales.P_st);
-      // Along the interface from the north pole.
-      std::sort(nodes.begin(), nodes.end(), [](const auto &a, const auto &b) {
-        return std::atan2(a[0], a[1]) < std::atan2(b[0], b[1]);
-      });
       // The pole nodes sit on the axis, where the x row is the reaction of
       // the symmetry condition u_x = 0, not a traction: left out.
       nodes.erase(nodes.begin());
       nodes.pop_back();
       std::vector<double> t_n(nodes.size());
-      double              dev = 0., osc = 0.;
+      double              dev = 0.;
       for (unsigned int i = 0; i < nodes.size(); ++i)
         {
           const double norm = std::hypot(nodes[i][0], nodes[i][1]);
@@ -93,23 +146,14 @@ main(int argc, char **argv)
           const double t_t = -nodes[i][2] * nz + nodes[i][3] * nx;
           dev = std::max({dev, std::abs(t_n[i] - t_n_expected), std::abs(t_t)});
         }
-      for (unsigned int i = 1; i + 1 < t_n.size(); ++i)
-        osc = std::max(osc, std::abs(t_n[i] - 0.5 * (t_n[i - 1] + t_n[i + 1])));
       deviation.push_back(dev);
-      oscillation.push_back(osc);
+      oscillation.push_back(node_to_node_oscillation(t_n));
       table.add_value("interface faces", 16u << level);
       table.add_value("max traction deviation", dev);
-      table.add_value("max node-to-node oscillation", osc);
+      table.add_value("max node-to-node oscillation", oscillation.back());
     }
-  for (const auto *c :
-       {"max traction deviation", "max node-to-node oscillation"})
-    {
-      table.set_scientific(c, true);
-      table.set_precision(c, 2);
-      table.evaluate_convergence_rates(
-        c, "interface faces", dealii::ConvergenceTable::reduction_rate_log2, 1);
-    }
-  table.write_text(std::cout);
+  write_with_rates(table,
+                   {"max traction deviation", "max node-to-node oscillation"});
   std::cout << "dynamic part of the traction |t_n + P_st| = " << dynamic
             << std::endl;
   const bool converges =
@@ -132,25 +176,15 @@ main(int argc, char **argv)
   std::vector<std::vector<std::array<double, 2>>> levels; // t_n, t_t
   for (unsigned int level = 0; level < 3; ++level)
     {
-      Resolution r;
-      r.shell_elements  = 8u << level;
-      r.interface_faces = 16u << level;
-      r.first_cell      = 0.05 / (1u << level);
       SphereRun run(physical,
                     forcing,
-                    r,
+                    level_resolution(level),
                     fixed_steps(2. * M_PI / 100.),
                     MPI_COMM_WORLD,
                     dent);
       run.bubble->integrator().run(forcing.end_time(),
                                    [](const time::StepReport &) {});
-      const auto &solver = run.bubble->integrator();
-      auto        nodes =
-        solver.navier_stokes().interface_tractions(solver.last_step_data(),
-                                                   solver.solution());
-      std::sort(nodes.begin(), nodes.end(), [](const auto &a, const auto &b) {
-        return std::atan2(a[0], a[1]) < std::atan2(b[0], b[1]);
-      });
+      const Nodes nodes = sorted_interface_tractions(run);
       // Inner nodes only; the surface tangent from the two neighbours.
       std::vector<std::array<double, 2>> t;
       for (unsigned int i = 1; i + 1 < nodes.size(); ++i)
@@ -182,38 +216,31 @@ main(int argc, char **argv)
       const unsigned int stride = 1u << (2 - level);
       AssertThrow(stride * (t.size() + 1) == levels.back().size() + 1,
                   dealii::ExcInternalError());
-      double diff = 0., osc[2] = {0., 0.};
+      double                             diff = 0.;
+      std::array<std::vector<double>, 2> component;
       for (unsigned int k = 0; k < t.size(); ++k)
         for (unsigned int c = 0; c < 2; ++c)
           {
             diff = std::max(diff,
                             std::abs(t[k][c] -
                                      levels.back()[stride * (k + 1) - 1][c]));
-            if (k > 0 && k + 1 < t.size())
-              osc[c] =
-                std::max(osc[c],
-                         std::abs(t[k][c] - 0.5 * (t[k - 1][c] + t[k + 1][c])));
+            component[c].push_back(t[k][c]);
           }
       difference.push_back(diff);
       dented.add_value("interface faces", 16u << level);
       dented.add_value("max difference to the finest", diff);
       for (unsigned int c = 0; c < 2; ++c)
         {
-          dented_oscillation[c].push_back(osc[c]);
-          dented.add_value(oscillation_column[c], osc[c]);
+          dented_oscillation[c].push_back(
+            node_to_node_oscillation(component[c]));
+          dented.add_value(oscillation_column[c], dented_oscillation[c].back());
         }
     }
-  for (const auto *c : {"max difference to the finest",
-                        oscillation_column[0],
-                        oscillation_column[1]})
-    {
-      dented.set_scientific(c, true);
-      dented.set_precision(c, 2);
-      dented.evaluate_convergence_rates(
-        c, "interface faces", dealii::ConvergenceTable::reduction_rate_log2, 1);
-    }
   std::cout << "dented bubble (surface frame):" << std::endl;
-  dented.write_text(std::cout);
+  write_with_rates(dented,
+                   {"max difference to the finest",
+                    oscillation_column[0],
+                    oscillation_column[1]});
   std::cout << "dynamic part of the dented traction max |t_n + P_st| = "
             << dented_dynamic << std::endl;
   const bool dented_converges = difference[1] < difference[0];
