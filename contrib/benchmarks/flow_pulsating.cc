@@ -49,7 +49,7 @@ main(int argc, char **argv)
                             breakdown,
                             TimerOutput::never,
                             TimerOutput::wall_times);
-          time::FlowIntegrator  solver(
+          time::FlowIntegrator        solver(
             mesh, fp, sc, motion, [](double) { return 0.; }, MPI_COMM_WORLD);
           solver.set_timer(&timer);
           solver.set_initial_velocity(flow::PulsatingSphereSolution(

@@ -240,13 +240,13 @@ namespace
               const time::StepControl               &steps,
               const RunParameters                   &p)
   {
-    const MPI_Comm       comm = MPI_COMM_WORLD;
-    const bool           root = Utilities::MPI::this_mpi_process(comm) == 0;
-    const double         P_G0 = scene.shape.initial_gas_pressure(scales.P_st,
+    const MPI_Comm        comm = MPI_COMM_WORLD;
+    const bool            root = Utilities::MPI::this_mpi_process(comm) == 0;
+    const double          P_G0 = scene.shape.initial_gas_pressure(scales.P_st,
                                                          1. / scales.We,
                                                          scales.gamma);
-    const Vector<double> q0   = initial_shape(scene, forcing);
-    time::CoupledBubble  bubble(scene.model,
+    const Vector<double>  q0   = initial_shape(scene, forcing);
+    time::CoupledBubble   bubble(scene.model,
                                shape_prm,
                                P_G0,
                                scales,
@@ -256,8 +256,8 @@ namespace
                                steps,
                                q0,
                                comm);
-    time::FlowIntegrator &solver   = bubble.integrator();
-    const flow::ShellCoupling  &coupling = bubble.coupling();
+    time::FlowIntegrator &solver        = bubble.integrator();
+    const flow::ShellCoupling &coupling = bubble.coupling();
 
     if (root)
       std::cout << "coupled solver: "

@@ -31,7 +31,7 @@ namespace
     fp.far_field                   = condition;
     const time::StepControl     sc = fixed_steps(0.01);
     const flow::PulsatingSphere motion(0.1);
-    time::FlowIntegrator  solver(
+    time::FlowIntegrator        solver(
       mesh, fp, sc, motion, [](double) { return 0.; }, MPI_COMM_WORLD);
     solver.set_initial_velocity(
       flow::PulsatingSphereSolution(motion, fp.Re, R_inf, 0., condition, 0.));

@@ -107,7 +107,7 @@ main(int argc, char **argv)
   const auto                       P_inf = [](double) { return 0.; };
 
   {
-    const ShapeMode            p4(4, 0.3);
+    const ShapeMode      p4(4, 0.3);
     time::FlowIntegrator s(
       mesh_parameters(), fp, fixed_steps(0.25), p4, P_inf, MPI_COMM_WORLD);
     double min_ratio = 1.;
@@ -121,7 +121,7 @@ main(int argc, char **argv)
     MBSHELL_CHECK(min_ratio > 0.2, "min det " << min_ratio);
   }
   {
-    const Translation          move(5., true);
+    const Translation    move(5., true);
     time::FlowIntegrator s(
       mesh_parameters(), fp, fixed_steps(0.25), move, P_inf, MPI_COMM_WORLD);
     double       min_ratio = 1., max_ratio_error = 0., volume_error = 0.;
@@ -139,8 +139,8 @@ main(int argc, char **argv)
     MBSHELL_CHECK(max_ratio_error < 1e-9 && volume_error < 1e-9, "rigid");
   }
   {
-    const double               U = 0.5;
-    const Translation          move(U, false);
+    const double         U = 0.5;
+    const Translation    move(U, false);
     time::FlowIntegrator s(
       mesh_parameters(), fp, fixed_steps(0.1), move, P_inf, MPI_COMM_WORLD);
     s.set_initial_velocity(UniformStream(U));

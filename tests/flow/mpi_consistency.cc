@@ -40,7 +40,7 @@ namespace
     sc.initial   = 1e-3;
     sc.maximum   = 0.2;
     const flow::PulsatingSphere motion(0.3);
-    time::FlowIntegrator  solver(
+    time::FlowIntegrator        solver(
       mesh, fp, sc, motion, [](double) { return 0.; }, comm);
     solver.set_initial_velocity(flow::PulsatingSphereSolution(
       motion, fp.Re, mesh.outer_radius, 0., fp.far_field, 0.));

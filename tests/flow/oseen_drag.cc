@@ -55,10 +55,10 @@ main(int argc, char **argv)
   std::ofstream                    out("output");
   const auto                       mesh = polar_mesh(100., 0.05, 1.15, 16, 0);
   flow::FlowParameters             fp;
-  fp.Re                           = 0.5;
-  const double               Re_d = 2. * fp.Re;
-  const AtRest               fixed;
-  UniformStream              stream;
+  fp.Re                     = 0.5;
+  const double         Re_d = 2. * fp.Re;
+  const AtRest         fixed;
+  UniformStream        stream;
   time::FlowIntegrator solver(
     mesh,
     fp,

@@ -41,7 +41,7 @@ namespace
     fp.far_field                   = "traction";
     const time::StepControl     sc = fixed_steps(dt);
     const flow::PulsatingSphere motion(amplitude);
-    time::FlowIntegrator  solver(
+    time::FlowIntegrator        solver(
       mesh, fp, sc, motion, [](double) { return 0.; }, MPI_COMM_WORLD);
     solver.set_initial_velocity(flow::PulsatingSphereSolution(
       motion, fp.Re, mesh.outer_radius, 0., "traction", 0.));

@@ -42,7 +42,7 @@ main(int argc, char **argv)
   const double               U  = 1.;
   flow::StokesFlowPastSphere exact(U, fp.Re);
   const AtRest               fixed;
-  time::FlowIntegrator solver(
+  time::FlowIntegrator       solver(
     mesh, fp, sc, fixed, [](double) { return 0.; }, MPI_COMM_WORLD);
   solver.set_far_field_velocity(&exact);
   solver.set_initial_velocity(exact);

@@ -48,11 +48,11 @@ namespace
   {
     const auto           mesh = polar_mesh(15., first_cell, growth, 16, 0);
     flow::FlowParameters fp;
-    fp.Re                         = 200.;
-    fp.far_field                  = "traction";
-    const time::StepControl    sc = fixed_steps(2. * M_PI / 100.);
-    const Oscillation          motion;
-    time::FlowIntegrator solver(
+    fp.Re                      = 200.;
+    fp.far_field               = "traction";
+    const time::StepControl sc = fixed_steps(2. * M_PI / 100.);
+    const Oscillation       motion;
+    time::FlowIntegrator    solver(
       mesh, fp, sc, motion, [](double) { return 0.; }, MPI_COMM_WORLD);
     FullMatrix<double> N(2, 2);
     Vector<double>     rhs(2);

@@ -56,10 +56,10 @@ namespace mbshell
       equivalent_radius() const;
 
     private:
-      const Forcing                         forcing;
-      const double                          P_st;
-      const flow::ShellCoupling             shell_coupling;
-      const ShellMotion                     motion;
+      const Forcing                   forcing;
+      const double                    P_st;
+      const flow::ShellCoupling       shell_coupling;
+      const ShellMotion               motion;
       std::unique_ptr<FlowIntegrator> solver;
     };
   } // namespace time

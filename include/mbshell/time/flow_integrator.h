@@ -126,12 +126,12 @@ namespace mbshell
     {
     public:
       FlowIntegrator(const flow::ExteriorMeshParameters  &mesh_parameters,
-                           const flow::FlowParameters          &flow_parameters,
-                           const StepControl                   &step_control,
-                           const BoundaryMotion                &motion,
-                           const std::function<double(double)> &P_inf,
-                           MPI_Comm                             comm,
-                           const flow::InterfaceCoupling *coupling = nullptr);
+                     const flow::FlowParameters          &flow_parameters,
+                     const StepControl                   &step_control,
+                     const BoundaryMotion                &motion,
+                     const std::function<double(double)> &P_inf,
+                     MPI_Comm                             comm,
+                     const flow::InterfaceCoupling       *coupling = nullptr);
       ~FlowIntegrator();
 
       /// Initial velocity (components u_x, u_z; the pressure is ignored).
