@@ -8,6 +8,7 @@
 #include <mbshell/shell/constitutive_laws.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -22,5 +23,21 @@
         }                                                                  \
     }                                                                      \
   while (false)
+
+/**
+ * The golden output of a test ("output", compared with name.output). Its
+ * first line states the tolerances, relative and absolute, within which
+ * numdiff accepts a number of it (a number passes if it is within either);
+ * tests/numdiff_with_tolerance.sh reads them from the stored file.
+ */
+inline std::ofstream
+golden_output(const double relative, const double absolute)
+{
+  std::ofstream out("output");
+  out << "numdiff tolerance: relative " << relative << " absolute " << absolute
+      << std::endl;
+  out.precision(8);
+  return out;
+}
 
 #endif

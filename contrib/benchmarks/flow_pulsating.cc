@@ -10,6 +10,8 @@
 #include <deal.II/base/timer.h>
 
 #include <mbshell/flow/analytic_solutions.h>
+#include <mbshell/flow/interface_postprocessing.h>
+#include <mbshell/time/prescribed_flow.h>
 
 #include <iostream>
 #include <sstream>
@@ -23,7 +25,8 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   TableHandler                     table;
   std::ostringstream               breakdown;
-  for (const std::string solver_type : {"direct", "gmres"})
+  for (const flow::LinearSolverType solver_type :
+       {flow::LinearSolverType::direct, flow::LinearSolverType::gmres})
     for (const unsigned int refinements : {0u, 1u, 2u, 3u})
       for (const double tolerance : {1e-3, 1e-4, 1e-5})
         {
@@ -37,7 +40,7 @@ main(int argc, char **argv)
           mesh.refinements     = refinements;
           flow::FlowParameters fp;
           fp.Re            = 10.;
-          fp.far_field     = "traction";
+          fp.far_field     = flow::FarFieldCondition::traction;
           fp.linear_solver = solver_type;
           time::StepControl sc;
           sc.tolerance = tolerance;
@@ -49,11 +52,17 @@ main(int argc, char **argv)
                             breakdown,
                             TimerOutput::never,
                             TimerOutput::wall_times);
-          time::FlowIntegrator        solver(
+          time::PrescribedFlow        solver_run(
             mesh, fp, sc, motion, [](double) { return 0.; }, MPI_COMM_WORLD);
+          time::FlowIntegrator &solver = *solver_run.solver;
           solver.set_timer(&timer);
-          solver.set_initial_velocity(flow::PulsatingSphereSolution(
-            motion, fp.Re, mesh.outer_radius, 0., "traction", 0.));
+          solver.set_initial_velocity(
+            flow::PulsatingSphereSolution(motion,
+                                          fp.Re,
+                                          mesh.outer_radius,
+                                          0.,
+                                          flow::FarFieldCondition::traction,
+                                          0.));
           unsigned int steps = 0, newton = 0, linear = 0;
           solver.run(2. * M_PI, [&](const time::StepReport &r) {
             ++steps;
@@ -61,11 +70,19 @@ main(int argc, char **argv)
             linear += r.linear_iterations;
           });
           const double seconds = wall.wall_time();
-          const auto   e       = solver.navier_stokes().errors(
+          const auto   e       = flow::flow_errors(
+            solver.navier_stokes(),
             solver.solution(),
-            flow::PulsatingSphereSolution(
-              motion, fp.Re, mesh.outer_radius, 0., "traction", solver.time()));
-          table.add_value("solver", solver_type);
+            flow::PulsatingSphereSolution(motion,
+                                          fp.Re,
+                                          mesh.outer_radius,
+                                          0.,
+                                          flow::FarFieldCondition::traction,
+                                          solver.time()));
+          table.add_value(
+            "solver",
+            selection_name(solver_type,
+                           flow::FlowParameters::linear_solver_names));
           table.add_value("refinements", refinements);
           table.add_value("unknowns",
                           solver.navier_stokes().dof_handler().n_dofs());
@@ -80,9 +97,11 @@ main(int argc, char **argv)
           table.add_value("ms per Newton it", 1e3 * seconds / newton);
           if (refinements == 3)
             {
-              breakdown << "\n"
-                        << solver_type << ", 3 refinements, tolerance "
-                        << tolerance << ":\n";
+              breakdown
+                << "\n"
+                << selection_name(solver_type,
+                                  flow::FlowParameters::linear_solver_names)
+                << ", 3 refinements, tolerance " << tolerance << ":\n";
               timer.print_summary();
             }
         }

@@ -24,7 +24,7 @@ main()
     {
       const shell::BSplineCurve       curve(N);
       shell::ReferenceShapeParameters shape;
-      shape.location = "north";
+      shape.location = shell::ReferenceShapeParameters::Location::north;
       const statics::StaticScene scene(curve, scales, shape);
       const auto                &problem = scene.problem;
       Vector<double>             R;

@@ -7,11 +7,17 @@
 
 namespace mbshell
 {
+  const SelectionNames<Forcing::Type> Forcing::type_names =
+    {{Type::acoustic, "acoustic"}, {Type::step, "step"}};
+  const SelectionNames<Forcing::InitialState> Forcing::initial_state_names = {
+    {InitialState::stress_free, "stress-free"},
+    {InitialState::static_equilibrium, "static"}};
+
   double
   Forcing::far_field_pressure(const double t, const double P_st) const
   {
-    return type == "acoustic" ? P_st * (1. + amplitude * std::cos(t)) :
-                                P_st * (1. + amplitude);
+    return type == Type::acoustic ? P_st * (1. + amplitude * std::cos(t)) :
+                                    P_st * (1. + amplitude);
   }
 
   double
@@ -28,8 +34,8 @@ namespace mbshell
     const Forcing d;
     prm.enter_subsection("Forcing");
     prm.declare_entry("Type",
-                      d.type,
-                      Selection("acoustic|step"),
+                      selection_name(d.type, type_names),
+                      Selection(selection_pattern(type_names)),
                       "acoustic: P_inf = P_st (1 + eps cos(omega t)); step: "
                       "P_inf = P_st (1 + eps) for t > 0. omega = 2 pi f with "
                       "f the case's Frequency.");
@@ -38,8 +44,8 @@ namespace mbshell
                       Double(-0.99, 10.),
                       "eps, relative to the ambient pressure.");
     prm.declare_entry("Initial state",
-                      d.initial_state,
-                      Selection("stress-free|static"),
+                      selection_name(d.initial_state, initial_state_names),
+                      Selection(selection_pattern(initial_state_names)),
                       "Start at rest from the stress-free shape, or from the "
                       "static equilibrium at 'Initial eps'.");
     prm.declare_entry("Initial eps",
@@ -58,9 +64,11 @@ namespace mbshell
   Forcing::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Forcing");
-    type          = prm.get("Type");
-    amplitude     = prm.get_double("Amplitude");
-    initial_state = prm.get("Initial state");
+    type      = parse_selection(prm.get("Type"), type_names, "Forcing/Type");
+    amplitude = prm.get_double("Amplitude");
+    initial_state = parse_selection(prm.get("Initial state"),
+                                    initial_state_names,
+                                    "Forcing/Initial state");
     initial_eps   = prm.get_double("Initial eps");
     periods       = prm.get_double("Duration in periods");
     prm.leave_subsection();

@@ -10,24 +10,26 @@ namespace mbshell
     using namespace dealii;
 
     PulsatingSphereSolution::PulsatingSphereSolution(
-      const PulsatingSphere &m,
-      const double           Re,
-      const double           R_inf,
-      const double           P_inf,
-      const std::string     &truncation,
-      const double           t)
+      const PulsatingSphere                 &m,
+      const double                           Re,
+      const double                           R_inf,
+      const double                           P_inf,
+      const std::optional<FarFieldCondition> truncation,
+      const double                           t)
       : Function<2>(3)
       , R(m.R(t))
       , R_dot(m.R_dot(t))
       , A(R * R * m.R_ddot(t) + 2. * R * R_dot * R_dot)
       , B(std::pow(R, 4) * R_dot * R_dot / 2.)
     {
-      if (truncation == "none")
+      if (!truncation)
         C = P_inf;
       else
         {
           const double P_far =
-            P_inf + (truncation == "potential correction" ? A / R_inf : 0.);
+            P_inf + (*truncation == FarFieldCondition::potential_correction ?
+                       A / R_inf :
+                       0.);
           C = P_far - 4. * R * R * R_dot / (Re * std::pow(R_inf, 3)) -
               A / R_inf + B / std::pow(R_inf, 4);
         }

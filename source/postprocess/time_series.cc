@@ -45,7 +45,8 @@ namespace mbshell
       for (const double a : s.a)
         out << ',' << a;
       out << ',' << s.F_P << ',' << s.F_V << ',' << s.dt << ',' << s.newton_its
-          << ',' << s.linear_its << '\n';
+          << ',' << s.linear_its << '\n'
+          << std::flush; // an interrupted run keeps whole rows
     }
   } // namespace postprocess
 } // namespace mbshell

@@ -5,17 +5,17 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 
-#include <mbshell/core/command_line.h>
 #include <mbshell/core/exceptions.h>
 #include <mbshell/core/physical_parameters.h>
+#include <mbshell/core/program.h>
 #include <mbshell/postprocess/shape_output.h>
+#include <mbshell/shell/discretisation.h>
 #include <mbshell/shell/reference_shape.h>
 #include <mbshell/shell/shape_modes.h>
 #include <mbshell/statics/continuation.h>
 #include <mbshell/statics/spherical_branch.h>
 #include <mbshell/statics/static_scene.h>
 
-#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -25,17 +25,20 @@ using namespace mbshell;
 
 namespace
 {
+  using Location = shell::ReferenceShapeParameters::Location;
+
   struct StudyParameters
   {
-    unsigned int             n_elements   = 32;
-    unsigned int             n_quadrature = 5;
-    bool                     spherical    = true;
-    unsigned int             n_post       = 2;
-    std::vector<std::string> imperfect    = {"north", "both"};
-    statics::BranchLimits    limits;
-    std::vector<double>      shape_eps;
-    std::string              output_directory = "output-static";
-    bool                     test_mode        = false;
+    PhysicalParameters              physical;
+    shell::ReferenceShapeParameters shape;
+    statics::ContinuationSettings   settings;
+    shell::ShellDiscretisation      shell;
+    bool                            spherical = true;
+    unsigned int                    n_post    = 2;
+    std::vector<Location> imperfect = {Location::north, Location::both};
+    statics::BranchLimits limits;
+    std::vector<double>   shape_eps;
+    OutputParameters      output{"output-static"};
   };
 
   void
@@ -44,16 +47,9 @@ namespace
     PhysicalParameters::declare_parameters(prm);
     shell::ReferenceShapeParameters::declare_parameters(prm);
     statics::ContinuationSettings::declare_parameters(prm);
-    prm.enter_subsection("Shell");
-    prm.declare_entry("Number of elements",
-                      "32",
-                      Patterns::Integer(4, 1024),
-                      "Cubic B-spline elements from pole to pole.");
-    prm.declare_entry("Quadrature points per element",
-                      "5",
-                      Patterns::Integer(3, 12),
-                      "Gauss points per element.");
-    prm.leave_subsection();
+    shell::ShellDiscretisation::declare_parameters(prm);
+    OutputParameters::declare_parameters(prm,
+                                         StudyParameters().output.directory);
     prm.enter_subsection("Study");
     prm.declare_entry("Spherical branch",
                       "true",
@@ -86,39 +82,32 @@ namespace
       Patterns::List(Patterns::Double(-1.), 0, 100),
       "Shapes are written wherever a branch crosses these eps.");
     prm.leave_subsection();
-    prm.enter_subsection("Output");
-    prm.declare_entry("Directory",
-                      "output-static",
-                      Patterns::FileName(Patterns::FileName::output),
-                      "Everything is written here.");
-    prm.declare_entry("Test mode",
-                      "false",
-                      Patterns::Bool(),
-                      "Suppress wall times (deterministic output for tests).");
-    prm.leave_subsection();
   }
 
   StudyParameters
   parse(ParameterHandler &prm)
   {
     StudyParameters p;
-    prm.enter_subsection("Shell");
-    p.n_elements   = prm.get_integer("Number of elements");
-    p.n_quadrature = prm.get_integer("Quadrature points per element");
-    prm.leave_subsection();
+    p.physical.parse_parameters(prm);
+    p.shape.parse_parameters(prm);
+    p.settings.parse_parameters(prm);
+    p.shell.parse_parameters(prm);
+    p.output.parse_parameters(prm);
     prm.enter_subsection("Study");
     p.spherical = prm.get_bool("Spherical branch");
     p.n_post    = prm.get_integer("Number of post-buckling branches");
-    p.imperfect = Utilities::split_string_list(prm.get("Imperfect branches"));
+    p.imperfect.clear();
+    for (const std::string &where :
+         Utilities::split_string_list(prm.get("Imperfect branches")))
+      p.imperfect.push_back(
+        parse_selection(where,
+                        shell::ReferenceShapeParameters::location_names,
+                        "Study/Imperfect branches"));
     p.limits.eps_max     = prm.get_double("Maximum eps");
     p.limits.eps_min     = prm.get_double("Minimum eps");
     p.limits.V_ratio_min = prm.get_double("Minimum V/V0");
     p.shape_eps          = Utilities::string_to_double(
       Utilities::split_string_list(prm.get("Shape eps values")));
-    prm.leave_subsection();
-    prm.enter_subsection("Output");
-    p.output_directory = prm.get("Directory");
-    p.test_mode        = prm.get_bool("Test mode");
     prm.leave_subsection();
     if (p.n_post > 0 && !p.spherical)
       throw BadParameter("Study/Number of post-buckling branches",
@@ -129,8 +118,6 @@ namespace
       throw BadParameter("Study/Minimum eps",
                          std::to_string(p.limits.eps_min),
                          "a value below Maximum eps");
-    if (p.output_directory.empty())
-      throw BadParameter("Output/Directory", "", "a non-empty path");
     return p;
   }
 
@@ -161,7 +148,7 @@ namespace
                const StudyParameters       &p)
   {
     const auto   &model = scene.model;
-    std::ofstream csv(p.output_directory + "/branch-" + name + ".csv");
+    std::ofstream csv(p.output.directory + "/branch-" + name + ".csv");
     csv << "arclength,eps,V_over_V0,stable,n_negative,min_eigenvalue,P_G_Pa,"
            "P_inf_Pa,z_north_um,z_south_um,R_eq_um,A_over_A0,a2,a3,a4,a5,a6,"
            "newton_its\n"
@@ -200,52 +187,37 @@ namespace
           postprocess::write_shape(model,
                                    x.q,
                                    um,
-                                   p.output_directory + "/" + base);
+                                   p.output.directory + "/" + base);
           records.emplace_back(x.arclength, base + ".vtu");
         }
-    postprocess::write_pvd(p.output_directory + "/shapes-" + name + ".pvd",
+    postprocess::write_pvd(p.output.directory + "/shapes-" + name + ".pvd",
                            records);
   }
-} // namespace
-
-int
-main(int argc, char **argv)
-{
-  try
+  class StudyProgram : public Program
+  {
+  public:
+    void
+    declare_parameters(ParameterHandler &prm) const override
     {
-      ParameterHandler prm;
       declare(prm);
-      const CommandLine cl =
-        parse_command_line(argc, argv, "mbshell-static", prm);
-      if (cl.action == CommandLine::Action::done)
-        return 0;
-      if (cl.action == CommandLine::Action::usage)
-        return 2;
-      const bool validate     = (cl.action == CommandLine::Action::validate);
-      const std::string &file = cl.file;
-      PhysicalParameters physical;
-      physical.parse_parameters(prm);
-      shell::ReferenceShapeParameters shape_prm;
-      shape_prm.parse_parameters(prm);
-      statics::ContinuationSettings settings;
-      settings.parse_parameters(prm);
-      const StudyParameters p = parse(prm);
-      if (validate)
-        {
-          std::cout << file << ": valid" << std::endl;
-          return 0;
-        }
-
-      // Nothing is written before the whole file has been checked.
-      std::filesystem::create_directories(p.output_directory);
-      {
-        std::ofstream used(p.output_directory + "/parameters.prm");
-        prm.print_parameters(used, ParameterHandler::PRM);
-      }
-      const Scales              scales(physical);
-      const shell::BSplineCurve curve(p.n_elements);
+    }
+    void
+    parse_parameters(ParameterHandler &prm) override
+    {
+      p = parse(prm);
+    }
+    const OutputParameters &
+    output() const override
+    {
+      return p.output;
+    }
+    int
+    run() override
+    {
+      const Scales              scales(p.physical);
+      const shell::BSplineCurve curve(p.shell.n_elements);
       Timer                     timer;
-      std::ofstream critical(p.output_directory + "/critical-points.csv");
+      std::ofstream critical(p.output.directory + "/critical-points.csv");
       critical << "branch,type,eps,V_over_V0,mode\n" << std::setprecision(10);
       bool failed = false;
 
@@ -262,7 +234,7 @@ main(int argc, char **argv)
                   << std::right << " points " << std::setw(5) << b.points.size()
                   << ", critical points " << b.critical.size()
                   << ", ended: " << b.termination;
-        if (!p.test_mode)
+        if (!p.output.test_mode)
           std::cout << " [" << std::fixed << std::setprecision(1)
                     << timer.wall_time() << " s]" << std::defaultfloat;
         std::cout << std::endl;
@@ -271,20 +243,20 @@ main(int argc, char **argv)
 
       if (p.spherical)
         {
-          shell::ReferenceShapeParameters sphere_prm = shape_prm;
-          sphere_prm.location                        = "none";
+          shell::ReferenceShapeParameters sphere_prm = p.shape;
+          sphere_prm.location                        = Location::none;
           const statics::StaticScene  scene(curve,
                                            scales,
                                            sphere_prm,
-                                           p.n_quadrature);
-          const statics::Continuation cont(scene.problem, settings);
+                                           p.shell.n_quadrature);
+          const statics::Continuation cont(scene.problem, p.settings);
           const PointAtEps            on_branch = along(cont);
           // The perfect sphere's own branch by the reduced radial model,
           // with the stability of the full discrete shell.
           const statics::SphericalBranch sphere(cont,
                                                 scene.problem,
                                                 scene.shape.q,
-                                                settings);
+                                                p.settings);
           const statics::Branch          b = sphere.follow(p.limits);
           report("spherical",
                  scene,
@@ -308,20 +280,24 @@ main(int argc, char **argv)
                   "P" + std::to_string(c.mode), scene, cont, post, on_branch);
               }
         }
-      for (const std::string &where : p.imperfect)
+      for (const Location where : p.imperfect)
         {
-          shell::ReferenceShapeParameters dimple_prm = shape_prm;
+          shell::ReferenceShapeParameters dimple_prm = p.shape;
           dimple_prm.location                        = where;
           const statics::StaticScene  scene(curve,
                                            scales,
                                            dimple_prm,
-                                           p.n_quadrature);
-          const statics::Continuation cont(scene.problem, settings);
+                                           p.shell.n_quadrature);
+          const statics::Continuation cont(scene.problem, p.settings);
           const PointAtEps            on_branch = along(cont);
-          std::cout << std::setprecision(6) << "dimple-" << where
+          const std::string           name =
+            "dimple-" +
+            selection_name(where,
+                           shell::ReferenceShapeParameters::location_names);
+          std::cout << std::setprecision(6) << name
                     << ": theta0 = " << scene.shape.theta0
                     << ", R0/R_sph = " << scene.shape.ratio << std::endl;
-          report("dimple-" + where,
+          report(name,
                  scene,
                  cont,
                  cont.follow(cont.start(scene.shape.q, 0.), p.limits),
@@ -334,11 +310,17 @@ main(int argc, char **argv)
                     << std::endl;
           return 3;
         }
+      return 0;
     }
-  catch (const std::exception &e)
-    {
-      std::cerr << "mbshell-static: error: " << e.what() << std::endl;
-      return 1;
-    }
-  return 0;
+
+  private:
+    StudyParameters p;
+  };
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  StudyProgram program;
+  return run_program(program, "mbshell-static", argc, argv);
 }

@@ -13,14 +13,36 @@ namespace mbshell
   {
     using namespace dealii;
 
+    const SelectionNames<ReferenceShapeParameters::Location>
+      ReferenceShapeParameters::location_names = {{Location::none, "none"},
+                                                  {Location::north, "north"},
+                                                  {Location::both, "both"}};
+    const SelectionNames<ReferenceShapeParameters::Profile>
+      ReferenceShapeParameters::profile_names = {
+        {Profile::exponential, "exponential"},
+        {Profile::gaussian, "gaussian"}};
+    const SelectionNames<ReferenceShapeParameters::WidthFrom>
+      ReferenceShapeParameters::width_from_names = {
+        {WidthFrom::target_ratio, "target ratio"},
+        {WidthFrom::theta0, "theta0"}};
+
     void
-    ReferenceShapeParameters::declare_parameters(ParameterHandler &prm)
+    ReferenceShapeParameters::declare_parameters(ParameterHandler &prm,
+                                                 const bool with_location)
     {
       const ReferenceShapeParameters d;
       prm.enter_subsection("Imperfection");
+      if (with_location)
+        prm.declare_entry("Location",
+                          selection_name(d.location, location_names),
+                          Patterns::Selection(
+                            selection_pattern(location_names)),
+                          "none: the perfect sphere; north: a dimple at the "
+                          "north pole (asymmetric); both: dimples at both "
+                          "poles.");
       prm.declare_entry("Profile",
-                        d.profile,
-                        Patterns::Selection("exponential|gaussian"),
+                        selection_name(d.profile, profile_names),
+                        Patterns::Selection(selection_pattern(profile_names)),
                         "w = w0 exp(-theta/theta0) (exponential, the "
                         "reference study's) or w0 exp(-(theta/theta0)^2).");
       prm.declare_entry("Amplitude w0",
@@ -28,8 +50,9 @@ namespace mbshell
                         Patterns::Double(0., 0.5),
                         "Depth of the dimple relative to R_sph.");
       prm.declare_entry("Width from",
-                        d.width_from,
-                        Patterns::Selection("target ratio|theta0"),
+                        selection_name(d.width_from, width_from_names),
+                        Patterns::Selection(
+                          selection_pattern(width_from_names)),
                         "Give theta0 directly, or solve theta0 so that the "
                         "discrete shape has R0/R_sph = target ratio.");
       prm.declare_entry("Width theta0",
@@ -76,12 +99,21 @@ namespace mbshell
     }
 
     void
-    ReferenceShapeParameters::parse_parameters(ParameterHandler &prm)
+    ReferenceShapeParameters::parse_parameters(ParameterHandler &prm,
+                                               const bool        with_location)
     {
       prm.enter_subsection("Imperfection");
-      profile      = prm.get("Profile");
+      if (with_location)
+        location = parse_selection(prm.get("Location"),
+                                   location_names,
+                                   "Imperfection/Location");
+      profile      = parse_selection(prm.get("Profile"),
+                                profile_names,
+                                "Imperfection/Profile");
       w0           = prm.get_double("Amplitude w0");
-      width_from   = prm.get("Width from");
+      width_from   = parse_selection(prm.get("Width from"),
+                                   width_from_names,
+                                   "Imperfection/Width from");
       theta0       = prm.get_double("Width theta0");
       target_ratio = prm.get_double("Target R0/R_sph");
       pole_grading = prm.get_double("Pole grading");
@@ -108,14 +140,16 @@ namespace mbshell
       {
         const double pi = numbers::PI;
         auto         w  = [&](const double theta) {
-          if (p.location == "none" || p.w0 == 0.)
+          using P = ReferenceShapeParameters;
+          if (p.location == P::Location::none || p.w0 == 0.)
             return 0.;
           auto one = [&](const double th) {
-            return p.profile == "gaussian" ?
+            return p.profile == P::Profile::gaussian ?
                               p.w0 * std::exp(-(th / theta0) * (th / theta0)) :
                               p.w0 * std::exp(-th / theta0);
           };
-          return one(theta) + (p.location == "both" ? one(pi - theta) : 0.);
+          return one(theta) +
+                 (p.location == P::Location::both ? one(pi - theta) : 0.);
         };
         q = curve.interpolate(
           [&](const double xi) {
@@ -135,13 +169,11 @@ namespace mbshell
     make_reference_shape(const BSplineCurve             &curve,
                          const ReferenceShapeParameters &p)
     {
-      if (p.location != "none" && p.location != "north" && p.location != "both")
-        throw BadParameter("Imperfection location",
-                           p.location,
-                           "none|north|both");
+      using P = ReferenceShapeParameters;
       ReferenceShape s;
       s.theta0 = p.theta0;
-      if (p.location != "none" && p.width_from == "target ratio")
+      if (p.location != P::Location::none &&
+          p.width_from == P::WidthFrom::target_ratio)
         {
           // R0/R_sph decreases monotonically with theta0: bisection.
           Vector<double> q;

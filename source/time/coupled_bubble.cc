@@ -23,18 +23,20 @@ namespace mbshell
       , P_st(scales.P_st)
       , shell_coupling(model, labels, P_G0, scales.gamma)
       , motion(shell_coupling, q0)
+      , tria(comm)
     {
+      flow::make_exterior_mesh(tria, mesh_parameters);
       flow_parameters.Re = scales.Re;
       solver             = std::make_unique<FlowIntegrator>(
-        mesh_parameters,
+        tria,
         flow_parameters,
         step_control,
         motion,
+        shell_coupling,
+        q0,
         [this](const double t) {
           return this->forcing.far_field_pressure(t, P_st);
-        },
-        comm,
-        &shell_coupling);
+        });
       // At rest in equilibrium with the initial ambient pressure.
       solver->set_initial_velocity(
         dealii::Functions::ConstantFunction<2>(std::vector<double>{

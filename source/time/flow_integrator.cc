@@ -17,25 +17,24 @@ namespace mbshell
 
     namespace
     {
-      /// The prescribed interface displacement at one time, as a Function.
-      class DisplacementAt : public Function<2>
+      /// An interface displacement X -> d(X) as a Function.
+      class InterfaceDisplacement : public Function<2>
       {
       public:
-        DisplacementAt(const BoundaryMotion &m, const double t)
+        explicit InterfaceDisplacement(
+          const std::function<Tensor<1, 2>(const Point<2> &)> &d)
           : Function<2>(2)
-          , motion(m)
-          , t(t)
+          , d(d)
         {
         }
         double
         value(const Point<2> &X, const unsigned int c) const override
         {
-          return motion.displacement(X, t)[c];
+          return d(X)[c];
         }
 
       private:
-        const BoundaryMotion &motion;
-        const double          t;
+        const std::function<Tensor<1, 2>(const Point<2> &)> d;
       };
 
       /// sum_i w_i v_i into an owned vector.
@@ -51,39 +50,75 @@ namespace mbshell
     } // namespace
 
     FlowIntegrator::FlowIntegrator(
-      const flow::ExteriorMeshParameters  &mesh_parameters,
-      const flow::FlowParameters          &flow_parameters,
-      const StepControl                   &step_control,
-      const BoundaryMotion                &motion,
-      const std::function<double(double)> &P_inf,
-      MPI_Comm                             comm,
-      const flow::InterfaceCoupling       *coupling)
-      : mesh_parameters(mesh_parameters)
+      const parallel::distributed::Triangulation<2> &tria,
+      const flow::FlowParameters                    &flow_parameters,
+      const StepControl                             &step_control,
+      const flow::PrescribedMotion                  &motion,
+      const std::function<double(double)>           &P_inf)
+      : FlowIntegrator(tria,
+                       flow_parameters,
+                       step_control,
+                       &motion,
+                       nullptr,
+                       nullptr,
+                       dealii::Vector<double>(),
+                       P_inf)
+    {
+    }
+
+    FlowIntegrator::FlowIntegrator(
+      const parallel::distributed::Triangulation<2> &tria,
+      const flow::FlowParameters                    &flow_parameters,
+      const StepControl                             &step_control,
+      const flow::SolutionFollowingMotion           &motion,
+      const flow::InterfaceCoupling                 &coupling,
+      const dealii::Vector<double>                  &Y0,
+      const std::function<double(double)>           &P_inf)
+      : FlowIntegrator(tria,
+                       flow_parameters,
+                       step_control,
+                       nullptr,
+                       &motion,
+                       &coupling,
+                       Y0,
+                       P_inf)
+    {
+    }
+
+    FlowIntegrator::FlowIntegrator(
+      const parallel::distributed::Triangulation<2> &tria,
+      const flow::FlowParameters                    &flow_parameters,
+      const StepControl                             &step_control,
+      const flow::PrescribedMotion                  *prescribed,
+      const flow::SolutionFollowingMotion           *following,
+      const flow::InterfaceCoupling                 *coupling,
+      const dealii::Vector<double>                  &Y0,
+      const std::function<double(double)>           &P_inf)
+      : tria(tria)
+      , prescribed(prescribed)
+      , following(following)
       , coupling(coupling)
+      , shape_iterate(Y0)
       , control(step_control)
-      , motion(motion)
       , P_inf(P_inf)
-      , tria(std::make_unique<parallel::distributed::Triangulation<2>>(comm))
+      , far_field(flow_parameters.far_field, flow::outer_radius(tria))
       , history(0.)
       , dt_next(step_control.initial)
     {
-      flow::make_exterior_mesh(*tria, mesh_parameters);
-      mesh = std::make_unique<flow::MeshMotion>(*tria,
-                                                flow_parameters.direct_solver);
-      ns   = std::make_unique<flow::AxisymmetricNavierStokes>(*tria,
+      mesh =
+        std::make_unique<flow::MeshMotion>(tria, flow_parameters.direct_solver);
+      ns = std::make_unique<flow::AxisymmetricNavierStokes>(tria,
                                                             *mesh,
                                                             flow_parameters,
                                                             coupling);
-      mesh->update(DisplacementAt(motion, 0.), motion.shift(0.));
+      move_mesh(0.);
       d.push_back(mesh->displacement());
       volumes.push_back(bubble_volume());
       u.push_back(ns->new_vector());
       if (coupling)
         {
-          AssertThrow(motion.follows_solution() && motion.shape(),
-                      ExcMessage("a coupled flow needs the shell's motion"));
-          Vector owned(ns->owned_dofs(), comm);
-          ns->set_extra_values(*motion.shape(), owned);
+          Vector owned(ns->owned_dofs(), tria.get_communicator());
+          ns->set_extra_values(shape_iterate, owned);
           u.front() = owned;
         }
       mesh_velocity = mesh->displacement();
@@ -99,9 +134,9 @@ namespace mbshell
                   ExcMessage("initial solution needs (u_x, u_z, p)"));
       // Interpolate the fluid part; keep the coupling unknowns.
       Vector fluid(ns->dof_handler().locally_owned_dofs(),
-                   tria->get_communicator());
+                   tria.get_communicator());
       VectorTools::interpolate(mesh->mapping(), ns->dof_handler(), u0, fluid);
-      Vector owned(ns->owned_dofs(), tria->get_communicator());
+      Vector owned(ns->owned_dofs(), tria.get_communicator());
       flow::add_owned(1., u.front(), owned);
       for (const auto i : fluid.locally_owned_elements())
         owned[i] = fluid[i];
@@ -112,8 +147,23 @@ namespace mbshell
     double
     FlowIntegrator::bubble_volume() const
     {
-      return coupling ? coupling->volume(*motion.shape(), nullptr) :
+      return coupling ? coupling->volume(shape_iterate, nullptr) :
                         mesh->enclosed_volume();
+    }
+
+    void
+    FlowIntegrator::move_mesh(const double t1)
+    {
+      if (following)
+        mesh->update(InterfaceDisplacement([&](const Point<2> &X) {
+                       return following->displacement(shape_iterate, X);
+                     }),
+                     following->shift(shape_iterate));
+      else
+        mesh->update(InterfaceDisplacement([&](const Point<2> &X) {
+                       return prescribed->displacement(X, t1);
+                     }),
+                     prescribed->shift(t1));
     }
 
     void
@@ -123,7 +173,7 @@ namespace mbshell
     {
       {
         const auto scope = timed_section(timer, "mesh motion");
-        mesh->update(DisplacementAt(motion, t1), motion.shift(t1));
+        move_mesh(t1);
         report.min_jacobian_ratio = mesh->min_jacobian_ratio();
       }
       if (report.min_jacobian_ratio < minimum_jacobian_ratio_allowed())
@@ -151,38 +201,29 @@ namespace mbshell
       // second derivative of the bubble volume (Q = dV/dt). For the coupled
       // bubble the volume is the shell's and its newest value enters the
       // Newton iteration (far_field_volume_weight).
-      report.volume                     = bubble_volume();
-      const double P_forcing            = P_inf(t1);
-      double       P_far                = P_forcing;
-      step_data.far_field_volume_weight = 0.;
-      if (ns->parameters().far_field == "potential correction" &&
-          volumes.size() >= 2)
+      report.volume                 = bubble_volume();
+      const double        P_forcing = P_inf(t1);
+      std::vector<double> w2;
+      if (volumes.size() >= 2)
         {
           std::vector<double> times{t1};
           for (unsigned int i = 0; i < std::min<std::size_t>(3, volumes.size());
                ++i)
             times.push_back(history.levels()[i]);
-          const std::vector<double> w2 = lagrange_weights(times, t1, 2);
-          const double              scale =
-            1. / (4. * numbers::PI * mesh_parameters.outer_radius);
-          double Vdd_history = 0.;
-          for (unsigned int i = 1; i < w2.size(); ++i)
-            Vdd_history += w2[i] * volumes[i - 1];
-          P_far += scale * Vdd_history;
-          if (coupling)
-            step_data.far_field_volume_weight = scale * w2[0];
-          else
-            P_far += scale * w2[0] * report.volume;
+          w2 = lagrange_weights(times, t1, 2);
         }
+      const flow::FarFieldPressure P_far = far_field.pressure(
+        P_forcing, w2, volumes, coupling != nullptr, report.volume);
+      step_data.far_field_volume_weight = P_far.volume_weight;
       report.far_field_pressure =
-        P_far + step_data.far_field_volume_weight * report.volume;
+        P_far.pressure + P_far.volume_weight * report.volume;
 
       step_data.bdf = a;
       step_data.old.clear();
       for (unsigned int i = 0; i < order; ++i)
         step_data.old.push_back(&u[i]);
       step_data.mesh_velocity      = &mesh_velocity;
-      step_data.far_field_pressure = P_far;
+      step_data.far_field_pressure = P_far.pressure;
       step_data.pressure_gauge     = coupling ? P_forcing : 0.;
       if (far_field_velocity)
         far_field_velocity->set_time(t1);
@@ -204,20 +245,20 @@ namespace mbshell
       std::vector<const Vector *> previous;
       for (unsigned int i = 0; i < std::min<std::size_t>(3, u.size()); ++i)
         previous.push_back(&u[i]);
-      Vector predicted(ns->owned_dofs(), tria->get_communicator());
+      Vector predicted(ns->owned_dofs(), tria.get_communicator());
       combine(history.predictor(t1, previous.size() - 1), previous, predicted);
       Vector solution = ns->new_vector();
       solution        = predicted;
 
       // A coupled boundary: the mesh follows the shell iterate before every
       // Newton assembly (staggered geometry, doc/coupling.md).
-      const bool                          coupled = motion.follows_solution();
+      const bool                          coupled = following != nullptr;
       std::function<void(const Vector &)> follow_shell;
       if (coupled)
         {
-          motion.set_shape(ns->extra_values(solution));
-          follow_shell = [&](const Vector &iterate) {
-            motion.set_shape(ns->extra_values(iterate));
+          shape_iterate = ns->extra_values(solution);
+          follow_shell  = [&](const Vector &iterate) {
+            shape_iterate = ns->extra_values(iterate);
             update_geometry(t1, a, report);
           };
         }
@@ -232,7 +273,7 @@ namespace mbshell
         {
           // The mesh of the converged shell (it moved by at most the last
           // Newton update).
-          motion.set_shape(ns->extra_values(solution));
+          shape_iterate = ns->extra_values(solution);
           update_geometry(t1, a, report);
         }
       if (!newton.converged)
@@ -262,7 +303,7 @@ namespace mbshell
                        std::abs(mesh->displacement()[i] - d_predicted[i]));
           // In units of R0.
           report.error = StepControl::local_error(
-            Utilities::MPI::max(max_difference, tria->get_communicator()));
+            Utilities::MPI::max(max_difference, tria.get_communicator()));
           if (control.adaptive && report.error > control.tolerance)
             {
               mesh->set_displacement(d.front());

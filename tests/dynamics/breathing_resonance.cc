@@ -21,10 +21,12 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ofstream                            out("output");
-  const PhysicalParameters                 physical;
-  Forcing                                  forcing;
-  forcing.type      = "step";
+  // Fitted frequency and decay rate to 1e-6 relative (Newton and GMRES
+  // tolerances are far below; their distance to the formula is 1e-4).
+  std::ofstream            out = golden_output(1e-6, 1e-12);
+  const PhysicalParameters physical;
+  Forcing                  forcing;
+  forcing.type      = Forcing::Type::step;
   forcing.amplitude = 1e-2;
   forcing.periods   = 2.6; // about five breathing periods
   SphereRun run(
@@ -69,6 +71,10 @@ main(int argc, char **argv)
             << "relative differences: to the formula " << e_omega << ", "
             << e_beta << "; to the reduced model " << e_omega_reduced << ", "
             << e_beta_reduced << std::endl;
+  out << "coupled: omega0 = " << omega0(coupled) << ", beta = " << coupled.beta
+      << "; reduced: omega0 = " << omega0(reduced)
+      << ", beta = " << reduced.beta << "; formula: omega0 = " << omega0_formula
+      << ", beta = " << beta_formula << std::endl;
   out
     << "f0 = " << std::setprecision(4)
     << omega0_formula * physical.frequency_MHz

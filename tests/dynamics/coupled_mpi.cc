@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "../tests.h"
+
 #include "dynamics_tests.h"
 
 using namespace mbshell;
@@ -19,14 +20,14 @@ using namespace dynamics_tests;
 namespace
 {
   std::vector<std::array<double, 5>>
-  series(MPI_Comm comm, const std::string &linear_solver)
+  series(MPI_Comm comm, const flow::LinearSolverType linear_solver)
   {
     const PhysicalParameters physical;
     Forcing                  forcing;
     forcing.amplitude = 0.5;
     forcing.periods   = 0.2;
     shell::ReferenceShapeParameters dimple;
-    dimple.location = "north";
+    dimple.location = shell::ReferenceShapeParameters::Location::north;
     time::StepControl sc;
     sc.tolerance = 1e-4;
     sc.initial   = 1e-3;
@@ -40,9 +41,9 @@ namespace
         const auto &solver = run.bubble->integrator();
         const auto  state =
           postprocess::shape_state(run.scene.model, run.bubble->shape(), z0);
-        const auto F =
-          solver.navier_stokes().interface_integrals(solver.last_step_data(),
-                                                     solver.solution());
+        const auto F = flow::interface_integrals(solver.navier_stokes(),
+                                                 solver.last_step_data(),
+                                                 solver.solution());
         s.push_back({{r.t, state.R_eq, state.z_cm, state.a[2], F.F_P}});
       });
     return s;
@@ -70,12 +71,13 @@ main(int argc, char **argv)
     dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
   const unsigned int ranks =
     dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
-  const auto all   = series(MPI_COMM_WORLD, "direct");
-  const auto gmres = series(MPI_COMM_WORLD, "gmres");
+  const auto all   = series(MPI_COMM_WORLD, flow::LinearSolverType::direct);
+  const auto gmres = series(MPI_COMM_WORLD, flow::LinearSolverType::gmres);
   if (rank == 0)
     {
-      const auto    one = series(MPI_COMM_SELF, "direct");
-      std::ofstream out("output");
+      const auto one = series(MPI_COMM_SELF, flow::LinearSolverType::direct);
+      // The final state to 1e-6 relative (ranks and solvers agree to 1e-8).
+      std::ofstream out      = golden_output(1e-6, 1e-13);
       const double  d_ranks  = max_difference(all, one);
       const double  d_solver = max_difference(all, gmres);
       std::cout << ranks << " ranks: " << all.size()
@@ -83,6 +85,9 @@ main(int argc, char **argv)
                 << d_ranks << "; gmres: " << gmres.size()
                 << " steps, max difference " << d_solver << "; final z_cm "
                 << all.back()[2] << ", a2 " << all.back()[3] << std::endl;
+      out << "final t = " << all.back()[0] << ", R_eq = " << all.back()[1]
+          << ", z_cm = " << all.back()[2] << ", a2 = " << all.back()[3]
+          << ", F_P = " << all.back()[4] << std::endl;
       out << "ranks > 1: " << (ranks > 1) << std::endl
           << "same time series as one rank (1e-8): " << (d_ranks < 1e-8)
           << std::endl

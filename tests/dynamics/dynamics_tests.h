@@ -5,6 +5,8 @@
 // coupled bubble on a given mesh with fixed steps, and the reduced spherical
 // model under the same forcing as the oracle.
 
+#include <mbshell/dynamics/dynamic_run.h>
+#include <mbshell/flow/interface_postprocessing.h>
 #include <mbshell/reduced/spherical_bubble.h>
 #include <mbshell/shell/reference_shape.h>
 #include <mbshell/statics/static_scene.h>
@@ -30,11 +32,13 @@ namespace dynamics_tests
 
   /// The initial shell coefficients on a curve (default: the reference
   /// shape, stress-free).
-  using InitialShape =
-    std::function<dealii::Vector<double>(const shell::BSplineCurve &)>;
+  using InitialShape = dynamics::InitialShape;
 
-  /// A coupled run of the Case I bubble (or a variant of the case), by
-  /// default the perfect sphere.
+  /**
+   * A coupled run of the Case I bubble (or a variant of the case), by
+   * default the perfect sphere, built as mbshell-dynamics builds it
+   * (dynamics::DynamicRun); the tests drive its integrator themselves.
+   */
   struct SphereRun
   {
     SphereRun(const PhysicalParameters              &physical,
@@ -42,57 +46,61 @@ namespace dynamics_tests
               const Resolution                      &r,
               const time::StepControl               &steps,
               MPI_Comm                               comm,
-              const shell::ReferenceShapeParameters &shape         = {},
-              const std::string                     &linear_solver = "gmres",
-              const InitialShape                    &initial_shape = {})
-      : scales(physical)
-      , curve(r.shell_elements)
-      , scene(curve, scales, shape)
+              const shell::ReferenceShapeParameters &shape = {},
+              const flow::LinearSolverType           linear_solver =
+                flow::LinearSolverType::gmres,
+              const InitialShape &initial_shape = {})
+      : run(parameters(physical, forcing, r, steps, shape, linear_solver),
+            comm,
+            initial_shape)
+      , scales(run.scales())
+      , scene(run.scene())
+      , bubble(&run.coupled_bubble())
     {
-      flow::ExteriorMeshParameters mesh;
-      mesh.outer_radius    = r.outer_radius;
-      mesh.first_cell      = r.first_cell;
-      mesh.growth          = r.growth;
-      mesh.interface_faces = r.interface_faces;
-      mesh.refinements     = r.refinements;
-      flow::FlowParameters fp;
-      fp.linear_solver = linear_solver;
-      bubble           = std::make_unique<time::CoupledBubble>(scene.model,
-                                                     shape,
-                                                     initial_gas_pressure(),
-                                                     scales,
-                                                     forcing,
-                                                     mesh,
-                                                     fp,
-                                                     steps,
-                                                     initial_shape ?
-                                                                 initial_shape(curve) :
-                                                                 scene.shape.q,
-                                                     comm);
+    }
+
+    static dynamics::DynamicParameters
+    parameters(const PhysicalParameters              &physical,
+               const Forcing                         &forcing,
+               const Resolution                      &r,
+               const time::StepControl               &steps,
+               const shell::ReferenceShapeParameters &shape,
+               const flow::LinearSolverType           linear_solver)
+    {
+      dynamics::DynamicParameters p;
+      p.physical             = physical;
+      p.forcing              = forcing;
+      p.shape                = shape;
+      p.shell.n_elements     = r.shell_elements;
+      p.mesh.outer_radius    = r.outer_radius;
+      p.mesh.first_cell      = r.first_cell;
+      p.mesh.growth          = r.growth;
+      p.mesh.interface_faces = r.interface_faces;
+      p.mesh.refinements     = r.refinements;
+      p.flow.linear_solver   = linear_solver;
+      p.steps                = steps;
+      p.model                = dynamics::Model::coupled;
+      p.output.test_mode     = true;
+      return p;
     }
 
     double
     initial_gas_pressure() const
     {
-      return scene.shape.initial_gas_pressure(scales.P_st,
-                                              1. / scales.We,
-                                              scales.gamma);
+      return run.initial_gas_pressure();
     }
 
     /// The reduced model of the same sphere (same laws and gas).
     reduced::SphericalBubble
     reduced_model() const
     {
-      return reduced::SphericalBubble(scene.material,
-                                      scales.Re,
-                                      scales.gamma,
-                                      initial_gas_pressure());
+      return run.reduced_model();
     }
 
-    const Scales                         scales;
-    const shell::BSplineCurve            curve;
-    const statics::StaticScene           scene;
-    std::unique_ptr<time::CoupledBubble> bubble;
+    dynamics::DynamicRun        run;
+    const Scales               &scales;
+    const statics::StaticScene &scene;
+    time::CoupledBubble        *bubble;
   };
 
   inline time::StepControl

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "../tests.h"
+
 #include "dynamics_tests.h"
 
 using namespace mbshell;
@@ -59,9 +60,9 @@ namespace
   sorted_interface_tractions(const SphereRun &run)
   {
     const auto &solver = run.bubble->integrator();
-    Nodes       nodes =
-      solver.navier_stokes().interface_tractions(solver.last_step_data(),
-                                                 solver.solution());
+    Nodes       nodes  = flow::interface_tractions(solver.navier_stokes(),
+                                            solver.last_step_data(),
+                                            solver.solution());
     std::sort(nodes.begin(), nodes.end(), [](const auto &a, const auto &b) {
       return std::atan2(a[0], a[1]) < std::atan2(b[0], b[1]);
     });
@@ -80,12 +81,13 @@ namespace
 
   void
   write_with_rates(dealii::ConvergenceTable       &table,
-                   const std::vector<std::string> &columns)
+                   const std::vector<std::string> &columns,
+                   std::ostream                   &out)
   {
     for (const auto &c : columns)
       {
         table.set_scientific(c, true);
-        table.set_precision(c, 2);
+        table.set_precision(c, 6);
         table.evaluate_convergence_rates(
           c,
           "interface faces",
@@ -93,6 +95,7 @@ namespace
           1);
       }
     table.write_text(std::cout);
+    table.write_text(out);
   }
 } // namespace
 
@@ -100,9 +103,11 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ofstream                            out("output");
-  const PhysicalParameters                 physical;
-  Forcing                                  forcing;
+  // Tractions to 1e-5 relative (their deviations from the shell balance
+  // are 1e-3 and their oscillations 1e-4 of the traction).
+  std::ofstream            out = golden_output(1e-5, 1e-12);
+  const PhysicalParameters physical;
+  Forcing                  forcing;
   forcing.amplitude = 0.5;
   forcing.periods   = 0.1;
   dealii::ConvergenceTable table;
@@ -153,7 +158,9 @@ main(int argc, char **argv)
       table.add_value("max node-to-node oscillation", oscillation.back());
     }
   write_with_rates(table,
-                   {"max traction deviation", "max node-to-node oscillation"});
+                   {"max traction deviation", "max node-to-node oscillation"},
+                   out);
+  out << "dynamic part of the traction |t_n + P_st| = " << dynamic << std::endl;
   std::cout << "dynamic part of the traction |t_n + P_st| = " << dynamic
             << std::endl;
   const bool converges =
@@ -169,9 +176,9 @@ main(int argc, char **argv)
 
   // The dented bubble against its finest mesh, at the shared nodes.
   shell::ReferenceShapeParameters dent;
-  dent.location   = "north";
-  dent.profile    = "gaussian";
-  dent.width_from = "theta0";
+  dent.location   = shell::ReferenceShapeParameters::Location::north;
+  dent.profile    = shell::ReferenceShapeParameters::Profile::gaussian;
+  dent.width_from = shell::ReferenceShapeParameters::WidthFrom::theta0;
   dent.theta0     = 0.5;
   std::vector<std::vector<std::array<double, 2>>> levels; // t_n, t_t
   for (unsigned int level = 0; level < 3; ++level)
@@ -237,10 +244,14 @@ main(int argc, char **argv)
         }
     }
   std::cout << "dented bubble (surface frame):" << std::endl;
+  out << "dented bubble (surface frame):" << std::endl;
   write_with_rates(dented,
                    {"max difference to the finest",
                     oscillation_column[0],
-                    oscillation_column[1]});
+                    oscillation_column[1]},
+                   out);
+  out << "dynamic part of the dented traction max |t_n + P_st| = "
+      << dented_dynamic << std::endl;
   std::cout << "dynamic part of the dented traction max |t_n + P_st| = "
             << dented_dynamic << std::endl;
   const bool dented_converges = difference[1] < difference[0];

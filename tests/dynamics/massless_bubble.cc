@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "../tests.h"
+
 #include "dynamics_tests.h"
 
 using namespace mbshell;
@@ -19,13 +20,15 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ofstream                            out("output");
-  const PhysicalParameters                 physical;
-  Forcing                                  forcing;
+  // |F_P| to 1e-6 relative; the force balance and the gas mass hold to
+  // the Newton tolerance and round-off, compared to 1e-10 absolute.
+  std::ofstream            out = golden_output(1e-6, 1e-10);
+  const PhysicalParameters physical;
+  Forcing                  forcing;
   forcing.amplitude = 0.5;
   forcing.periods   = 0.4;
   shell::ReferenceShapeParameters dimple;
-  dimple.location = "north";
+  dimple.location = shell::ReferenceShapeParameters::Location::north;
   Resolution r;
   r.shell_elements  = 16;
   r.interface_faces = 32;
@@ -42,9 +45,9 @@ main(int argc, char **argv)
   double max_force = 0., max_net = 0., max_volume = 0., max_mass = 0.;
   run.bubble->integrator().run(
     forcing.end_time(), [&](const time::StepReport &) {
-      const auto F =
-        solver.navier_stokes().interface_integrals(solver.last_step_data(),
-                                                   solver.solution());
+      const auto   F = flow::interface_integrals(solver.navier_stokes(),
+                                               solver.last_step_data(),
+                                               solver.solution());
       const auto   q = run.bubble->shape();
       const double V = shell.volume(q);
       max_force      = std::max(max_force, std::abs(F.F_P));
@@ -60,6 +63,9 @@ main(int argc, char **argv)
   std::cout << "max |F_P| " << max_force << ", max |F_P + F_V| " << max_net
             << ", max volume mismatch " << max_volume << ", gas mass "
             << max_mass << std::endl;
+  out << "max |F_P| = " << max_force << ", max |F_P + F_V| = " << max_net
+      << ", max |V_mesh/V_shell - 1| = " << max_volume
+      << ", max gas mass error = " << max_mass << std::endl;
   out << "forces are not small: " << (max_force > 1e-3) << std::endl
       << "F_P + F_V below 1e-6 |F_P|: " << (max_net < 1e-6 * max_force)
       << std::endl

@@ -42,7 +42,9 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ofstream                            out("output");
+  // Fitted frequencies and decay rates to 1e-6 relative (their distance
+  // to the exact normal mode is some 1e-3).
+  std::ofstream out = golden_output(1e-6, 1e-12);
   // Optional arguments for studies by hand: one mode, steps per period,
   // periods, liquid viscosity (Pa s), shell elements (default 8 n), first
   // cell.
@@ -76,7 +78,7 @@ main(int argc, char **argv)
       const std::complex<double> mode   = reduced::normal_mode(n, sc.Re, sc.We);
       const double               period = 2. * M_PI / omega_lamb;
       Forcing                    forcing; // constant P_inf = P_st
-      forcing.type      = "step";
+      forcing.type      = Forcing::Type::step;
       forcing.amplitude = 0.;
       forcing.periods   = periods * period / (2. * M_PI);
       // The sphere's material points displaced radially by delta P_n.
@@ -99,7 +101,7 @@ main(int argc, char **argv)
                     fixed_steps(period / steps_per_period),
                     MPI_COMM_WORLD,
                     labels,
-                    "gmres",
+                    flow::LinearSolverType::gmres,
                     perturbed);
       std::vector<double> t, a;
       unsigned int        newton = 0;
@@ -151,6 +153,24 @@ main(int argc, char **argv)
     }
   table.set_precision("Newton/step", 2);
   table.write_text(std::cout);
+  // The golden table without the iteration counts.
+  table.set_column_order({"n",
+                          "omega",
+                          "Lamb",
+                          "normal mode",
+                          "beta",
+                          "weak viscosity",
+                          "normal mode beta",
+                          "omega/Lamb-1",
+                          "beta/weak-1",
+                          "omega/mode-1",
+                          "beta/mode-1"});
+  for (const char *c :
+       {"omega/Lamb-1", "beta/weak-1", "omega/mode-1", "beta/mode-1"})
+    table.set_precision(c, 6);
+  for (const char *c : {"omega", "beta"})
+    table.set_precision(c, 9);
+  table.write_text(out);
   out << "frequency within 1 % of Lamb and decay rate within 5 % of the "
          "weak-viscosity rate, n = 2, 3, 4: "
       << lamb_ok << std::endl

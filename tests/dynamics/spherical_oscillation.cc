@@ -25,8 +25,10 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ofstream                            out("output");
-  const PhysicalParameters                 physical; // Case I at 1 MHz
+  // Errors to 1e-5 relative: Newton and GMRES tolerances are far below,
+  // a change of the scheme moves them by much more.
+  std::ofstream            out = golden_output(1e-5, 1e-12);
+  const PhysicalParameters physical; // Case I at 1 MHz
 
   for (const double eps : {0.1, 0.5})
     {
@@ -48,7 +50,7 @@ main(int argc, char **argv)
           table.add_value("max |R - R_reduced|", e);
         }
       table.set_scientific("max |R - R_reduced|", true);
-      table.set_precision("max |R - R_reduced|", 2);
+      table.set_precision("max |R - R_reduced|", 6);
       table.evaluate_convergence_rates(
         "max |R - R_reduced|",
         "steps per period",
@@ -56,6 +58,8 @@ main(int argc, char **argv)
         1);
       std::cout << "eps = " << eps << std::endl;
       table.write_text(std::cout);
+      out << "eps = " << eps << std::endl;
+      table.write_text(out);
       const double order = std::log2(errors[1] / errors[2]);
       out << "eps = " << eps << ": time order >= 1.7: " << (order >= 1.7)
           << ", error below 1e-3 at 200 steps per period: "
@@ -97,13 +101,15 @@ main(int argc, char **argv)
       table.add_value("max |R - R_finest|", d);
     }
   table.set_scientific("max |R - R_finest|", true);
-  table.set_precision("max |R - R_finest|", 2);
+  table.set_precision("max |R - R_finest|", 6);
   table.evaluate_convergence_rates(
     "max |R - R_finest|",
     "shell elements",
     dealii::ConvergenceTable::reduction_rate_log2,
     1);
   table.write_text(std::cout);
+  out << "mesh (eps = 0.1, half a period, 100 steps per period)" << std::endl;
+  table.write_text(out);
   const double order = std::log2(differences[0] / differences[1]);
   out << "mesh: order >= 1.5: " << (order >= 1.5) << std::endl;
   MBSHELL_CHECK(order >= 1.5, "mesh order " << order);

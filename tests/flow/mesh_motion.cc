@@ -10,6 +10,8 @@
 #include <deal.II/base/mpi.h>
 
 #include <mbshell/flow/analytic_solutions.h>
+#include <mbshell/flow/interface_postprocessing.h>
+#include <mbshell/time/prescribed_flow.h>
 
 #include <boost/math/special_functions/legendre.hpp>
 
@@ -25,7 +27,7 @@ using namespace dealii;
 namespace
 {
   /// Normal displacement a P_n(cos theta) e_r, growing linearly to t = 1.
-  class ShapeMode : public time::BoundaryMotion
+  class ShapeMode : public flow::PrescribedMotion
   {
   public:
     ShapeMode(const unsigned int n, const double a)
@@ -46,7 +48,7 @@ namespace
   };
 
   /// Rigid translation by U t; the outer sphere follows or stays.
-  class Translation : public time::BoundaryMotion
+  class Translation : public flow::PrescribedMotion
   {
   public:
     Translation(const double U, const bool mesh_follows)
@@ -102,28 +104,33 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ofstream                    out("output");
-  const flow::FlowParameters       fp;
-  const auto                       P_inf = [](double) { return 0.; };
+  // Cell quality to 1e-6; the rigid and steady-state errors are
+  // round-off, compared to 1e-11 absolute.
+  std::ofstream              out = golden_output(1e-6, 1e-11);
+  const flow::FlowParameters fp;
+  const auto                 P_inf = [](double) { return 0.; };
 
   {
     const ShapeMode      p4(4, 0.3);
-    time::FlowIntegrator s(
+    time::PrescribedFlow s_run(
       mesh_parameters(), fp, fixed_steps(0.25), p4, P_inf, MPI_COMM_WORLD);
-    double min_ratio = 1.;
+    time::FlowIntegrator &s         = *s_run.solver;
+    double                min_ratio = 1.;
     s.run(1., [&](const time::StepReport &r) {
       min_ratio = std::min(min_ratio, r.min_jacobian_ratio);
     });
     std::cout << "P4, amplitude 0.3: min det(dx/dX) = " << min_ratio
               << std::endl;
+    out << "P4 amplitude 0.3: min det(dx/dX) = " << min_ratio << std::endl;
     out << "P4 amplitude 0.3: all cells valid (min det > 0.2): "
         << (min_ratio > 0.2) << std::endl;
     MBSHELL_CHECK(min_ratio > 0.2, "min det " << min_ratio);
   }
   {
     const Translation    move(5., true);
-    time::FlowIntegrator s(
+    time::PrescribedFlow s_run(
       mesh_parameters(), fp, fixed_steps(0.25), move, P_inf, MPI_COMM_WORLD);
+    time::FlowIntegrator &s = *s_run.solver;
     double       min_ratio = 1., max_ratio_error = 0., volume_error = 0.;
     const double V0 = s.mesh_motion().enclosed_volume();
     s.run(1., [&](const time::StepReport &r) {
@@ -134,6 +141,8 @@ main(int argc, char **argv)
     });
     std::cout << "translation by 5: |min det - 1| = " << max_ratio_error
               << ", volume relative change = " << volume_error << std::endl;
+    out << "translation by 5 R0: max |min det - 1| = " << max_ratio_error
+        << ", max |V/V0 - 1| = " << volume_error << std::endl;
     out << "translation by 5 R0: cells unchanged and volume kept (1e-9): "
         << (max_ratio_error < 1e-9 && volume_error < 1e-9) << std::endl;
     MBSHELL_CHECK(max_ratio_error < 1e-9 && volume_error < 1e-9, "rigid");
@@ -141,17 +150,22 @@ main(int argc, char **argv)
   {
     const double         U = 0.5;
     const Translation    move(U, false);
-    time::FlowIntegrator s(
+    time::PrescribedFlow s_run(
       mesh_parameters(), fp, fixed_steps(0.1), move, P_inf, MPI_COMM_WORLD);
+    time::FlowIntegrator &s = *s_run.solver;
     s.set_initial_velocity(UniformStream(U));
     double min_ratio = 1.;
     s.run(2., [&](const time::StepReport &r) {
       min_ratio = std::min(min_ratio, r.min_jacobian_ratio);
     });
-    const auto e = s.navier_stokes().errors(s.solution(), UniformStream(U));
+    const auto e =
+      flow::flow_errors(s.navier_stokes(), s.solution(), UniformStream(U));
     std::cout << "steady stream on a deforming mesh (min det " << min_ratio
               << "): velocity error " << e.velocity_L2 << ", pressure error "
               << e.pressure_L2 << std::endl;
+    out << "deforming mesh: min det = " << min_ratio
+        << ", velocity L2 error = " << e.velocity_L2
+        << ", pressure L2 error = " << e.pressure_L2 << std::endl;
     out << "steady state kept on a deforming mesh (1e-10): "
         << (e.velocity_L2 < 1e-10 && e.pressure_L2 < 1e-10 && min_ratio < 0.95)
         << std::endl;

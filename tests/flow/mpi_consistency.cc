@@ -7,6 +7,8 @@
 #include <deal.II/base/mpi.h>
 
 #include <mbshell/flow/analytic_solutions.h>
+#include <mbshell/flow/interface_postprocessing.h>
+#include <mbshell/time/prescribed_flow.h>
 
 #include <cmath>
 #include <fstream>
@@ -27,12 +29,12 @@ namespace
   };
 
   Summary
-  run(MPI_Comm comm, const std::string &linear_solver)
+  run(MPI_Comm comm, const flow::LinearSolverType linear_solver)
   {
     const auto           mesh = polar_mesh(5., 0.1, 1.3, 8, 1);
     flow::FlowParameters fp;
     fp.Re            = 10.;
-    fp.far_field     = "potential correction";
+    fp.far_field     = flow::FarFieldCondition::potential_correction;
     fp.linear_solver = linear_solver;
     time::StepControl sc;
     sc.adaptive  = true;
@@ -40,8 +42,9 @@ namespace
     sc.initial   = 1e-3;
     sc.maximum   = 0.2;
     const flow::PulsatingSphere motion(0.3);
-    time::FlowIntegrator        solver(
+    time::PrescribedFlow        solver_run(
       mesh, fp, sc, motion, [](double) { return 0.; }, comm);
+    time::FlowIntegrator &solver = *solver_run.solver;
     solver.set_initial_velocity(flow::PulsatingSphereSolution(
       motion, fp.Re, mesh.outer_radius, 0., fp.far_field, 0.));
     Summary s;
@@ -51,13 +54,13 @@ namespace
       s.volume = r.volume;
     });
     s.pressure =
-      solver.navier_stokes().mean_interface_pressure(solver.solution());
+      flow::mean_interface_pressure(solver.navier_stokes(), solver.solution());
     s.velocity_error =
-      solver.navier_stokes()
-        .errors(
-          solver.solution(),
-          flow::PulsatingSphereSolution(
-            motion, fp.Re, mesh.outer_radius, 0., fp.far_field, solver.time()))
+      flow::flow_errors(
+        solver.navier_stokes(),
+        solver.solution(),
+        flow::PulsatingSphereSolution(
+          motion, fp.Re, mesh.outer_radius, 0., fp.far_field, solver.time()))
         .velocity_L2;
     return s;
   }
@@ -69,13 +72,15 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const unsigned int rank  = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
   const unsigned int ranks = Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
-  const Summary      all   = run(MPI_COMM_WORLD, "direct");
-  const Summary      gmres = run(MPI_COMM_WORLD, "gmres");
-  const Summary      block = run(MPI_COMM_WORLD, "block");
+  const Summary      all = run(MPI_COMM_WORLD, flow::LinearSolverType::direct);
+  const Summary      gmres = run(MPI_COMM_WORLD, flow::LinearSolverType::gmres);
+  const Summary      block = run(MPI_COMM_WORLD, flow::LinearSolverType::block);
   if (rank == 0)
     {
-      const Summary one = run(MPI_COMM_SELF, "direct");
-      std::ofstream out("output");
+      const Summary one = run(MPI_COMM_SELF, flow::LinearSolverType::direct);
+      // The pulsating sphere to 1e-7 relative: ranks and solvers agree to
+      // solver tolerance, a discretisation change is far larger.
+      std::ofstream out = golden_output(1e-7, 1e-12);
       std::cout << ranks << " ranks: " << all.steps
                 << " steps, p = " << all.pressure << ", V = " << all.volume
                 << ", u error " << all.velocity_error
@@ -94,6 +99,9 @@ main(int argc, char **argv)
       std::cout << "block: " << block.steps << " steps, "
                 << block.linear_iterations
                 << " linear iterations, p = " << block.pressure << std::endl;
+      out << "interface pressure = " << all.pressure
+          << ", volume = " << all.volume
+          << ", velocity L2 error = " << all.velocity_error << std::endl;
       out << "ranks > 1: " << (ranks > 1) << std::endl
           << "same as one rank: " << same << std::endl
           << "gmres and block-preconditioned gmres same as direct: "

@@ -11,6 +11,8 @@
 #include <deal.II/base/mpi.h>
 
 #include <mbshell/flow/analytic_solutions.h>
+#include <mbshell/flow/interface_postprocessing.h>
+#include <mbshell/time/prescribed_flow.h>
 
 #include <cmath>
 #include <fstream>
@@ -23,7 +25,7 @@ using namespace dealii;
 
 namespace
 {
-  class AtRest : public time::BoundaryMotion
+  class AtRest : public flow::PrescribedMotion
   {
   public:
     Tensor<1, 2>
@@ -52,26 +54,29 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ofstream                    out("output");
-  const auto                       mesh = polar_mesh(100., 0.05, 1.15, 16, 0);
-  flow::FlowParameters             fp;
+  // The drag ratio to 1e-5 (10 times below its distance to Proudman-
+  // Pearson); F_P/F likewise.
+  std::ofstream        out  = golden_output(1e-5, 1e-12);
+  const auto           mesh = polar_mesh(100., 0.05, 1.15, 16, 0);
+  flow::FlowParameters fp;
   fp.Re                     = 0.5;
   const double         Re_d = 2. * fp.Re;
   const AtRest         fixed;
   UniformStream        stream;
-  time::FlowIntegrator solver(
+  time::PrescribedFlow solver_run(
     mesh,
     fp,
     fixed_steps(1e3),
     fixed,
     [](double) { return 0.; },
     MPI_COMM_WORLD);
+  time::FlowIntegrator &solver = *solver_run.solver;
   solver.set_far_field_velocity(&stream, true);
   solver.set_initial_velocity(flow::StokesFlowPastSphere(1., fp.Re));
   solver.run(1e4, [](const time::StepReport &) {});
-  const auto F =
-    solver.navier_stokes().interface_integrals(solver.last_step_data(),
-                                               solver.solution());
+  const auto   F       = flow::interface_integrals(solver.navier_stokes(),
+                                           solver.last_step_data(),
+                                           solver.solution());
   const double stokes  = 6. * M_PI / fp.Re;
   const double ratio   = (F.F_P + F.F_V) / stokes;
   const double oseen   = 1. + 3. * Re_d / 16.;
@@ -81,6 +86,9 @@ main(int argc, char **argv)
             << "), F_P/F = " << F.F_P / (F.F_P + F.F_V) << std::endl;
   const bool ok =
     ratio > 1.05 && ratio < oseen && std::abs(ratio / pearson - 1.) < 0.02;
+  out << "F / (6 pi mu U R) = " << ratio << ", Oseen " << oseen
+      << ", Proudman-Pearson " << pearson
+      << ", F_P / F = " << F.F_P / (F.F_P + F.F_V) << std::endl;
   out << "above Stokes, below Oseen, within 2 % of Proudman-Pearson: " << ok
       << std::endl;
   MBSHELL_CHECK(ok, "drag ratio " << ratio);

@@ -9,6 +9,8 @@
 #include <deal.II/base/mpi.h>
 
 #include <mbshell/flow/analytic_solutions.h>
+#include <mbshell/flow/interface_postprocessing.h>
+#include <mbshell/time/prescribed_flow.h>
 
 #include <cmath>
 #include <fstream>
@@ -38,21 +40,32 @@ namespace
     const auto           mesh = polar_mesh(5., 0.1, 1.3, 8, refinements);
     flow::FlowParameters fp;
     fp.Re                          = 10.;
-    fp.far_field                   = "traction";
+    fp.far_field                   = flow::FarFieldCondition::traction;
     const time::StepControl     sc = fixed_steps(dt);
     const flow::PulsatingSphere motion(amplitude);
-    time::FlowIntegrator        solver(
+    time::PrescribedFlow        solver_run(
       mesh, fp, sc, motion, [](double) { return 0.; }, MPI_COMM_WORLD);
-    solver.set_initial_velocity(flow::PulsatingSphereSolution(
-      motion, fp.Re, mesh.outer_radius, 0., "traction", 0.));
+    time::FlowIntegrator &solver = *solver_run.solver;
+    solver.set_initial_velocity(
+      flow::PulsatingSphereSolution(motion,
+                                    fp.Re,
+                                    mesh.outer_radius,
+                                    0.,
+                                    flow::FarFieldCondition::traction,
+                                    0.));
     Result r;
     r.steps = 0;
     solver.run(t_end, [&](const time::StepReport &) { ++r.steps; });
-    const flow::PulsatingSphereSolution exact(
-      motion, fp.Re, mesh.outer_radius, 0., "traction", solver.time());
-    r.errors = solver.navier_stokes().errors(solver.solution(), exact);
+    const flow::PulsatingSphereSolution exact(motion,
+                                              fp.Re,
+                                              mesh.outer_radius,
+                                              0.,
+                                              flow::FarFieldCondition::traction,
+                                              solver.time());
+    r.errors =
+      flow::flow_errors(solver.navier_stokes(), solver.solution(), exact);
     r.interface_pressure =
-      solver.navier_stokes().mean_interface_pressure(solver.solution());
+      flow::mean_interface_pressure(solver.navier_stokes(), solver.solution());
     return r;
   }
 } // namespace
@@ -61,7 +74,9 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ofstream                    out("output");
+  // Errors to 1e-4 relative: a change of the discretisation or of the
+  // far-field condition moves them far more.
+  std::ofstream out = golden_output(1e-4, 1e-13);
   for (const double a : {0.1, 0.3})
     {
       ConvergenceTable    table;
@@ -78,13 +93,15 @@ main(int argc, char **argv)
       for (const std::string c : {"u_L2", "p_L2", "p_interface_max"})
         {
           table.set_scientific(c, true);
-          table.set_precision(c, 2);
+          table.set_precision(c, 6);
           table.evaluate_convergence_rates(
             c, ConvergenceTable::reduction_rate_log2);
         }
       std::cout << "amplitude " << a << ", space (dt = 2e-3, t = 0.1)"
                 << std::endl;
       table.write_text(std::cout);
+      out << "amplitude " << a << ", space (dt = 2e-3, t = 0.1)" << std::endl;
+      table.write_text(out);
       const double order_u = std::log2(results[1].errors.velocity_L2 /
                                        results[2].errors.velocity_L2);
       const double order_p = std::log2(results[1].errors.pressure_L2 /
@@ -107,6 +124,7 @@ main(int argc, char **argv)
       table.add_value("|p(dt) - p(dt/2)|", std::abs(p[i] - p[i + 1]));
     }
   table.set_scientific("|p(dt) - p(dt/2)|", true);
+  table.set_precision("|p(dt) - p(dt/2)|", 6);
   table.evaluate_convergence_rates("|p(dt) - p(dt/2)|",
                                    ConvergenceTable::reduction_rate_log2);
   std::cout << "amplitude 0.3, time (1 refinement, t = 0.8)" << std::endl;
@@ -114,6 +132,8 @@ main(int argc, char **argv)
   const unsigned int k = p.size() - 1;
   const double       order =
     std::log2(std::abs(p[k - 2] - p[k - 1]) / std::abs(p[k - 1] - p[k]));
+  out << "amplitude 0.3, time (1 refinement, t = 0.8)" << std::endl;
+  table.write_text(out);
   out << "time order >= 1.8: " << (order >= 1.8) << std::endl;
   MBSHELL_CHECK(order >= 1.8, "time order " << order);
 }

@@ -7,6 +7,8 @@
 #include <deal.II/base/mpi.h>
 
 #include <mbshell/flow/analytic_solutions.h>
+#include <mbshell/flow/interface_postprocessing.h>
+#include <mbshell/time/prescribed_flow.h>
 
 #include <cmath>
 #include <fstream>
@@ -19,7 +21,7 @@ using namespace dealii;
 
 namespace
 {
-  class AtRest : public time::BoundaryMotion
+  class AtRest : public flow::PrescribedMotion
   {
   public:
     Tensor<1, 2>
@@ -34,27 +36,32 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ofstream                    out("output");
-  const auto                       mesh = polar_mesh(10., 0.05, 1.2, 16, 0);
-  flow::FlowParameters             fp;
+  // The force ratios to 1e-6: a 1e-4 drift of the drag fails.
+  std::ofstream        out  = golden_output(1e-6, 1e-12);
+  const auto           mesh = polar_mesh(10., 0.05, 1.2, 16, 0);
+  flow::FlowParameters fp;
   fp.Re                         = 1e-3;
   const time::StepControl    sc = fixed_steps(1.);
   const double               U  = 1.;
   flow::StokesFlowPastSphere exact(U, fp.Re);
   const AtRest               fixed;
-  time::FlowIntegrator       solver(
+  time::PrescribedFlow       solver_run(
     mesh, fp, sc, fixed, [](double) { return 0.; }, MPI_COMM_WORLD);
+  time::FlowIntegrator &solver = *solver_run.solver;
   solver.set_far_field_velocity(&exact);
   solver.set_initial_velocity(exact);
   solver.run(3., [](const time::StepReport &) {});
-  const auto F =
-    solver.navier_stokes().interface_integrals(solver.last_step_data(),
-                                               solver.solution());
+  const auto   F  = flow::interface_integrals(solver.navier_stokes(),
+                                           solver.last_step_data(),
+                                           solver.solution());
   const double mu = 1. / fp.Re;
   const double eV = F.F_V / (4. * M_PI * mu * U) - 1.;
   const double eP = F.F_P / (2. * M_PI * mu * U) - 1.;
   std::cout << "F_V / (4 pi mu U R) - 1 = " << eV
             << ", F_P / (2 pi mu U R) - 1 = " << eP << std::endl;
+  out << "F_V / (4 pi mu U R) = " << F.F_V / (4. * M_PI * mu * U)
+      << ", F_P / (2 pi mu U R) = " << F.F_P / (2. * M_PI * mu * U)
+      << std::endl;
   out << "F_V and F_P within 1 % of Stokes: "
       << (std::abs(eV) < 0.01 && std::abs(eP) < 0.01) << std::endl;
   MBSHELL_CHECK(std::abs(eV) < 0.01 && std::abs(eP) < 0.01, "drag");

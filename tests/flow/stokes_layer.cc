@@ -11,6 +11,8 @@
 #include <deal.II/lac/full_matrix.h>
 
 #include <mbshell/flow/analytic_solutions.h>
+#include <mbshell/flow/interface_postprocessing.h>
+#include <mbshell/time/prescribed_flow.h>
 
 #include <cmath>
 #include <fstream>
@@ -25,7 +27,7 @@ namespace
 {
   constexpr double A = 0.01;
 
-  class Oscillation : public time::BoundaryMotion
+  class Oscillation : public flow::PrescribedMotion
   {
   public:
     Tensor<1, 2>
@@ -49,19 +51,20 @@ namespace
     const auto           mesh = polar_mesh(15., first_cell, growth, 16, 0);
     flow::FlowParameters fp;
     fp.Re                      = 200.;
-    fp.far_field               = "traction";
+    fp.far_field               = flow::FarFieldCondition::traction;
     const time::StepControl sc = fixed_steps(2. * M_PI / 100.);
     const Oscillation       motion;
-    time::FlowIntegrator    solver(
+    time::PrescribedFlow    solver_run(
       mesh, fp, sc, motion, [](double) { return 0.; }, MPI_COMM_WORLD);
-    FullMatrix<double> N(2, 2);
-    Vector<double>     rhs(2);
+    time::FlowIntegrator &solver = *solver_run.solver;
+    FullMatrix<double>    N(2, 2);
+    Vector<double>        rhs(2);
     solver.run(6. * M_PI, [&](const time::StepReport &r) {
       if (r.t < 4. * M_PI - 1e-9)
         return;
-      const auto F =
-        solver.navier_stokes().interface_integrals(solver.last_step_data(),
-                                                   solver.solution());
+      const auto   F        = flow::interface_integrals(solver.navier_stokes(),
+                                               solver.last_step_data(),
+                                               solver.solution());
       const double basis[2] = {-A * std::sin(r.t), -A * std::cos(r.t)};
       for (unsigned int i = 0; i < 2; ++i)
         {
@@ -81,10 +84,12 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ofstream                    out("output");
-  const double                     mu = 1. / 200., delta = std::sqrt(2. * mu);
-  const double                     a_exact = 6. * M_PI * mu * (1. + 1. / delta);
-  const double                     b_exact =
+  // The fitted force coefficients to 1e-5 (their error to the exact
+  // unsteady Stokes force is some 1e-3).
+  std::ofstream out = golden_output(1e-5, 1e-12);
+  const double  mu = 1. / 200., delta = std::sqrt(2. * mu);
+  const double  a_exact = 6. * M_PI * mu * (1. + 1. / delta);
+  const double  b_exact =
     3. * M_PI * std::sqrt(2. * mu) * (1. + 2. / (9. * delta));
   const auto coarse = fitted_force(0.02, 1.2);
   const auto fine   = fitted_force(0.01, 1.1);
@@ -98,6 +103,10 @@ main(int argc, char **argv)
                cb = std::abs(fine[1] / coarse[1] - 1.);
   std::cout << "relative errors " << ea << " " << eb << ", grading change "
             << ca << " " << cb << std::endl;
+  out << "a: exact " << a_exact << ", coarse " << coarse[0] << ", fine "
+      << fine[0] << std::endl
+      << "b: exact " << b_exact << ", coarse " << coarse[1] << ", fine "
+      << fine[1] << std::endl;
   out << "force within 1 % of unsteady Stokes: " << (ea < 0.01 && eb < 0.01)
       << std::endl
       << "grading refinement changes it by < 0.5 %: "

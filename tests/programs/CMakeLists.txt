@@ -17,6 +17,12 @@ add_test(NAME programs/dynamics_contract
           $<TARGET_FILE:mbshell-dynamics>
           ${MBSHELL_SOURCE_DIR}/prm/dynamics-sphere-demo.prm
           ${CMAKE_CURRENT_BINARY_DIR}/dynamics_contract)
+add_test(NAME programs/dynamics_coupled_contract
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dynamics_coupled_contract.sh
+          $<TARGET_FILE:mbshell-dynamics>
+          ${MBSHELL_SOURCE_DIR}/prm/dynamics-case-I-0.5MHz-short.prm
+          ${CMAKE_CURRENT_BINARY_DIR}/dynamics_coupled_contract)
+set_tests_properties(programs/dynamics_coupled_contract PROPERTIES LABELS quick)
 set_tests_properties(programs/validate_prm programs/bad_parameter
   programs/dynamics_contract PROPERTIES LABELS quick)
 set_tests_properties(programs/static_study_contract PROPERTIES LABELS convergence)

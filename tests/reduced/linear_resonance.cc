@@ -29,7 +29,7 @@ namespace
                     const double                    eps)
   {
     Forcing forcing;
-    forcing.type      = "step";
+    forcing.type      = Forcing::Type::step;
     forcing.amplitude = eps;
     reduced::RadialIntegrator integ(bubble,
                                     forcing,
@@ -54,8 +54,9 @@ namespace
 int
 main()
 {
-  std::ofstream out("output");
-  out << std::setprecision(4);
+  // The fitted frequency and decay rate to 1e-7 (the integrator runs at
+  // 1e-11 local error; the fit's own errors are printed).
+  std::ofstream out = golden_output(1e-7, 1e-12);
   struct Case
   {
     const char *name;
@@ -90,6 +91,9 @@ main()
           << " MHz, beta/omega0 = " << beta_formula / omega0_formula
           << "; step response agrees: omega0 within 1e-4 " << (e_omega < 1e-4)
           << ", beta within 1e-3 " << (e_beta < 1e-3) << std::endl;
+      out << c.name << ": fitted omega0 = " << omega0 << ", beta = " << fit.beta
+          << "; omega0/formula - 1 = " << e_omega
+          << ", beta/formula - 1 = " << e_beta << std::endl;
       std::cout << c.name << ": omega0 " << omega0 << " formula "
                 << omega0_formula << " (" << e_omega << "), beta " << fit.beta
                 << " formula " << beta_formula << " (" << e_beta << ")"

@@ -21,7 +21,8 @@ using namespace mbshell;
 int
 main()
 {
-  std::ofstream out("output");
+  // The dispersion relation is solved to round-off: 1e-6 relative.
+  std::ofstream out = golden_output(1e-6, 1e-14);
   const double  We = 49.3931; // Case I: sigma = 0.051 N/m, R0 = 3.996 um, 1 MHz
   bool          scaling = true, limit = true;
   for (unsigned int n = 2; n <= 4; ++n)
@@ -35,6 +36,9 @@ main()
             -s.real() / reduced::weak_viscosity_damping(n, Re) - 1.;
           const double d_omega = s.imag() / omega_lamb - 1.;
           beta_difference.push_back(d_beta);
+          out << "n = " << n << ", Re = " << Re
+              << ": beta/beta_weak - 1 = " << d_beta
+              << ", omega_d/omega_Lamb - 1 = " << d_omega << std::endl;
           std::cout << "n = " << n << ", Re = " << Re
                     << ": beta/beta_weak - 1 = " << std::setprecision(4)
                     << d_beta << ", omega_d/omega_Lamb - 1 = " << d_omega

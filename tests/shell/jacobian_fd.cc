@@ -15,7 +15,7 @@ using namespace dealii;
 
 double
 fd_error(const statics::StaticProblem &problem,
-         const Vector<double> &        q,
+         const Vector<double>         &q,
          const double                  eps)
 {
   Vector<double>     R, Rp, Rm;
@@ -44,13 +44,13 @@ fd_error(const statics::StaticProblem &problem,
 /// Central differences of the viscous residual in q and in qdot.
 double
 viscous_fd_error(const shell::ShellModel &model,
-                 const Vector<double> &   q,
-                 const Vector<double> &   qdot)
+                 const Vector<double>    &q,
+                 const Vector<double>    &qdot)
 {
   Vector<double>     R, Rp, Rm;
   FullMatrix<double> Jq, Jv;
   model.viscous_residual(q, qdot, R, &Jq, &Jv);
-  const double h = 1e-6;
+  const double h   = 1e-6;
   double       err = 0., scale = 0.;
   for (const bool rate : {false, true})
     for (unsigned int j = 0; j < q.size(); ++j)
@@ -73,13 +73,15 @@ viscous_fd_error(const shell::ShellModel &model,
 int
 main()
 {
-  std::ofstream             out("output");
+  // FD errors are truncation and round-off: compared to 1e-8 absolute,
+  // so that a Jacobian error of 1e-8 relative or more fails.
+  std::ofstream             out = golden_output(1e-3, 1e-8);
   const PhysicalParameters  phys;
   const Scales              scales(phys);
   const shell::BSplineCurve curve(16);
 
   shell::ReferenceShapeParameters dimple;
-  dimple.location = "north";
+  dimple.location = shell::ReferenceShapeParameters::Location::north;
 
   // A strongly deformed state: the sphere compressed by 20 % with a P4
   // indentation of amplitude 0.15 and a P3 tilt of the poles.
@@ -96,7 +98,9 @@ main()
       return 0.8 * (1. - 0.15 * P4 + 0.05 * P3) * c;
     });
 
-  const statics::StaticScene sphere(curve, scales, shell::ReferenceShapeParameters());
+  const statics::StaticScene sphere(curve,
+                                    scales,
+                                    shell::ReferenceShapeParameters());
   const statics::StaticScene dimpled(curve, scales, dimple);
   Vector<double>             compressed(sphere.shape.q);
   compressed *= 0.9;
@@ -110,17 +114,20 @@ main()
   Vector<double> velocity(deformed);
   velocity.add(-1., sphere.shape.q);
   velocity *= 3.;
-  const double e4 = viscous_fd_error(sphere.model, deformed, velocity);
+  const double   e4 = viscous_fd_error(sphere.model, deformed, velocity);
   Vector<double> Rv, rate(sphere.shape.q);
   rate *= 0.7; // R' = 0.7 at R = 0.9
   sphere.model.viscous_residual(compressed, rate, Rv, nullptr, nullptr);
   const double dilation = std::abs(
     (Rv * sphere.shape.q) / (16. * M_PI * 0.7 * sphere.material.inv_Re_s) - 1.);
+  out << "viscous membrane: FD error = " << e4
+      << ", sphere dilation error = " << dilation << std::endl;
   out << "viscous membrane: FD error below 1e-6: " << (e4 < 1e-6)
       << ", sphere dilation within 1e-5: " << (dilation < 1e-5) << std::endl;
   std::cout << "viscous " << e4 << " dilation " << dilation << std::endl;
   MBSHELL_CHECK(e4 < 1e-6 && dilation < 1e-5, "viscous membrane");
 
+  out << "relative FD errors: " << e1 << ", " << e2 << ", " << e3 << std::endl;
   out << "relative FD error below 1e-6:" << std::endl
       << "  perfect sphere (compressed): " << (e1 < 1e-6) << std::endl
       << "  dimpled shape:               " << (e2 < 1e-6) << std::endl

@@ -23,7 +23,9 @@ using namespace dealii;
 int
 main()
 {
-  std::ofstream                      out("output");
+  // Critical points to 1e-7 relative (located to 1e-9), their differences
+  // to 1e-8 absolute.
+  std::ofstream                      out = golden_output(1e-7, 1e-8);
   const PhysicalParameters           phys;
   const Scales                       sc(phys);
   ConvergenceTable                   table;
@@ -58,12 +60,15 @@ main()
   for (const std::string c : {"eps_P4", "eps_P5"})
     table.set_precision(c, 6);
   table.write_text(std::cout);
+  table.write_text(out);
   // Successive differences measure the error; their log2 ratio is the
   // observed order.
   for (unsigned int i = 0; i + 1 < eps.size(); ++i)
-    std::cout << "difference " << i << "->" << i + 1 << ": "
-              << std::abs(eps[i][0] - eps[i + 1][0]) << " "
-              << std::abs(eps[i][1] - eps[i + 1][1]) << std::endl;
+    for (std::ostream *s : {static_cast<std::ostream *>(&std::cout),
+                            static_cast<std::ostream *>(&out)})
+      *s << "difference " << i << "->" << i + 1 << ": "
+         << std::abs(eps[i][0] - eps[i + 1][0]) << " "
+         << std::abs(eps[i][1] - eps[i + 1][1]) << std::endl;
 
   const unsigned int k = eps.size() - 1;
   double             order[2];
@@ -71,8 +76,10 @@ main()
     order[m] = std::log2(std::abs(eps[k - 2][m] - eps[k - 1][m]) /
                          std::abs(eps[k - 1][m] - eps[k][m]));
   std::cout << "observed orders " << order[0] << " " << order[1] << std::endl;
-  out << std::setprecision(3) << "eps_P4 (64 elements) = " << eps[k][0]
+  out << "eps_P4 (64 elements) = " << eps[k][0]
       << "\neps_P5 (64 elements) = " << eps[k][1] << std::endl;
+  out << std::setprecision(4) << "observed orders " << order[0] << " "
+      << order[1] << std::endl;
   // Both located on the reduced spherical branch (statics::SphericalBranch),
   // whose eigenvalues converge at order 4.
   out << "orders >= 3: " << (order[0] >= 3 && order[1] >= 3) << std::endl;

@@ -42,7 +42,8 @@ analytic(const shell::ShellMaterial &m, const unsigned int n, double mu[2])
 int
 main()
 {
-  std::ofstream            out("output");
+  // Eigenvalue errors to 1e-4 relative (an eigenvalue drift of 1e-8).
+  std::ofstream            out = golden_output(1e-4, 1e-12);
   const PhysicalParameters phys;
   const Scales             sc(phys);
   const auto               mat = shell::material_from_scales(sc);
@@ -50,11 +51,13 @@ main()
   std::vector<double>      finest_error(2, 0.);
   for (const unsigned int N : {16u, 32u, 64u})
     {
-      const shell::BSplineCurve   curve(N);
-      const statics::StaticScene  scene(curve, sc, shell::ReferenceShapeParameters());
-      const auto &                model   = scene.model;
-      const auto &                problem = scene.problem;
-      Vector<double>              q(scene.shape.q);
+      const shell::BSplineCurve  curve(N);
+      const statics::StaticScene scene(curve,
+                                       sc,
+                                       shell::ReferenceShapeParameters());
+      const auto                &model   = scene.model;
+      const auto                &problem = scene.problem;
+      Vector<double>             q(scene.shape.q);
       MBSHELL_CHECK(problem.solve(q, 0., statics::NewtonSettings()) > 0,
                     "Newton failed");
       Vector<double>     R;
@@ -70,7 +73,8 @@ main()
           // FE eigenvalues whose eigenvector's normal part is mode n, the
           // two lowest of them.
           std::vector<double> found;
-          for (unsigned int k = 0; k < s.eigenvalues.size() && found.size() < 2; ++k)
+          for (unsigned int k = 0; k < s.eigenvalues.size() && found.size() < 2;
+               ++k)
             if (shell::dominant_mode(shell::normal_displacement_modes(
                   model, q, s.eigenvectors[k], 12)) == n)
               found.push_back(s.eigenvalues[k]);
@@ -88,13 +92,14 @@ main()
   for (const std::string c : {"bending err", "membrane err"})
     {
       table.set_scientific(c, true);
-      table.set_precision(c, 2);
+      table.set_precision(c, 6);
       table.evaluate_convergence_rates(c,
                                        "elements",
                                        ConvergenceTable::reduction_rate_log2,
                                        1);
     }
   table.write_text(std::cout);
+  table.write_text(out);
   out << "relative errors at 64 elements below 1e-4: "
       << (finest_error[0] < 1e-4 && finest_error[1] < 1e-4) << std::endl;
   MBSHELL_CHECK(finest_error[0] < 1e-4 && finest_error[1] < 1e-4,

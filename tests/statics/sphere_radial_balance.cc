@@ -23,7 +23,9 @@ using namespace dealii;
 int
 main()
 {
-  std::ofstream            out("output");
+  // The balance holds to round-off (1e-12 and below): compared to 1e-10
+  // absolute, ten times below the assertion.
+  std::ofstream            out = golden_output(1e-6, 1e-10);
   const PhysicalParameters phys;
   const Scales             sc(phys);
   const auto               mat = shell::material_from_scales(sc);
@@ -31,12 +33,14 @@ main()
   double                   finest = 0.;
   for (const unsigned int N : {16u, 32u, 64u})
     {
-      const shell::BSplineCurve   curve(N);
-      const statics::StaticScene  scene(curve, sc, shell::ReferenceShapeParameters());
-      const auto &                model   = scene.model;
-      const auto &                problem = scene.problem;
-      Vector<double>              q(scene.shape.q);
-      double         max_err = 0.;
+      const shell::BSplineCurve  curve(N);
+      const statics::StaticScene scene(curve,
+                                       sc,
+                                       shell::ReferenceShapeParameters());
+      const auto                &model   = scene.model;
+      const auto                &problem = scene.problem;
+      Vector<double>             q(scene.shape.q);
+      double                     max_err = 0.;
       for (double eps = 0.; eps <= 1.5 + 1e-12; eps += 0.25)
         {
           MBSHELL_CHECK(problem.solve(q, eps, statics::NewtonSettings()) > 0,
@@ -45,12 +49,14 @@ main()
           const double R = std::cbrt(3. * V / (4. * M_PI));
           double       tau_s, tau_p;
           shell::membrane_tensions(mat, R, R, tau_s, tau_p);
-          const double lhs = problem.gas_pressure(V) - problem.far_field_pressure(eps);
+          const double lhs =
+            problem.gas_pressure(V) - problem.far_field_pressure(eps);
           const double rhs = 2. * mat.inv_We / R + 2. * tau_s / R;
           max_err = std::max(max_err, std::abs(lhs - rhs) / std::abs(rhs));
         }
       table.add_value("elements", N);
       table.add_value("max rel error", max_err);
+      out << N << " elements: max relative error " << max_err << std::endl;
       finest = max_err;
     }
   table.set_scientific("max rel error", true);

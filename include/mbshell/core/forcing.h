@@ -1,6 +1,8 @@
 #ifndef mbshell_core_forcing_h
 #define mbshell_core_forcing_h
 
+#include <mbshell/core/selection.h>
+
 #include <string>
 
 namespace dealii
@@ -19,11 +21,24 @@ namespace mbshell
    */
   struct Forcing
   {
-    std::string type          = "acoustic";    // acoustic | step
-    double      amplitude     = 0.1;           // eps
-    std::string initial_state = "stress-free"; // stress-free | static
-    double      initial_eps   = 0.;            // eps_0 of a static start
-    double      periods       = 3.;            // duration in forcing periods
+    enum class Type
+    {
+      acoustic,
+      step
+    };
+    enum class InitialState
+    {
+      stress_free,
+      static_equilibrium
+    };
+    static const SelectionNames<Type>         type_names;
+    static const SelectionNames<InitialState> initial_state_names;
+
+    Type         type          = Type::acoustic;
+    double       amplitude     = 0.1; // eps
+    InitialState initial_state = InitialState::stress_free;
+    double       initial_eps   = 0.; // eps_0 of a static start
+    double       periods       = 3.; // duration in forcing periods
 
     /// P_inf(t) for t > 0.
     double
@@ -33,7 +48,8 @@ namespace mbshell
     double
     initial_overpressure() const
     {
-      return initial_state == "static" ? initial_eps : 0.;
+      return initial_state == InitialState::static_equilibrium ? initial_eps :
+                                                                 0.;
     }
 
     /// The simulated duration in units of 1/omega.

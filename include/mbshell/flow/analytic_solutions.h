@@ -3,7 +3,11 @@
 
 #include <deal.II/base/function.h>
 
-#include <mbshell/time/flow_integrator.h>
+#include <mbshell/flow/boundary_motion.h>
+#include <mbshell/flow/flow_parameters.h>
+
+#include <cmath>
+#include <optional>
 
 namespace mbshell
 {
@@ -20,7 +24,7 @@ namespace mbshell
      * with P_far = P_inf (plain traction) or P_inf + A/R_inf (the potential
      * correction, since dQ/dt/(4 pi) = A).
      */
-    class PulsatingSphere : public time::BoundaryMotion
+    class PulsatingSphere : public PrescribedMotion
     {
     public:
       PulsatingSphere(const double amplitude)
@@ -56,14 +60,14 @@ namespace mbshell
     class PulsatingSphereSolution : public dealii::Function<2>
     {
     public:
-      /// truncation: "none" (unbounded liquid), "traction" or
-      /// "potential correction" (the far-field condition at R_inf).
-      PulsatingSphereSolution(const PulsatingSphere &motion,
-                              const double           Re,
-                              const double           R_inf,
-                              const double           P_inf,
-                              const std::string     &truncation,
-                              const double           t);
+      /// truncation: the far-field condition at R_inf, or none (the
+      /// unbounded liquid).
+      PulsatingSphereSolution(const PulsatingSphere                 &motion,
+                              const double                           Re,
+                              const double                           R_inf,
+                              const double                           P_inf,
+                              const std::optional<FarFieldCondition> truncation,
+                              const double                           t);
       double
       value(const dealii::Point<2> &p,
             const unsigned int      component) const override;

@@ -9,24 +9,21 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/full_matrix.h>
-#include <deal.II/lac/solver_control.h>
-#include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <mbshell/flow/flow_parameters.h>
 #include <mbshell/flow/interface_coupling.h>
+#include <mbshell/flow/linear_solvers.h>
 #include <mbshell/flow/mesh_motion.h>
 
-#include <array>
 #include <functional>
 #include <map>
 #include <memory>
-#include <string>
 #include <vector>
 
 namespace dealii
 {
-  class ParameterHandler;
   class TimerOutput;
 } // namespace dealii
 
@@ -34,22 +31,6 @@ namespace mbshell
 {
   namespace flow
   {
-    struct FlowParameters
-    {
-      double       Re               = 100.;
-      std::string  far_field        = "potential correction"; // | traction
-      std::string  linear_solver    = "direct";               // | gmres | block
-      std::string  direct_solver    = "Amesos_Klu";           // | Amesos_Mumps
-      double       newton_tolerance = 1e-9; // max-norm of the update
-      unsigned int max_newton       = 12;
-      unsigned int max_gmres        = 30; // refactorise above this count
-
-      static void
-      declare_parameters(dealii::ParameterHandler &prm);
-      void
-      parse_parameters(dealii::ParameterHandler &prm);
-    };
-
     /// Everything a time step of the flow needs from the integrator.
     struct FlowStepData
     {
@@ -86,12 +67,6 @@ namespace mbshell
       double       residual          = 0.;
     };
 
-    /// Forces on the bubble (3D, along z) and the volume flux out of it.
-    struct InterfaceIntegrals
-    {
-      double F_P = 0., F_V = 0., Q = 0.;
-    };
-
     /**
      * Axisymmetric incompressible Navier-Stokes on the moving mesh,
      * Taylor-Hood Q2/Q1 in the meridian half-plane (x, z), ALE in the
@@ -106,6 +81,14 @@ namespace mbshell
      * written out. Boundary conditions: u = w on the interface (no slip with
      * the moving boundary), u_x = 0 on the axis, traction -P_far n on the
      * outer sphere with P_far = P_inf or P_inf + dQ/dt /(4 pi R_inf).
+     *
+     * In parts (as deal.II's step-57): the system set-up (dofs, sparsity,
+     * block structure; navier_stokes.cc), the constraints of a step
+     * (flow_constraints.cc), the local assembly kernel of cell, far-field
+     * and coupling terms (flow_assembly.cc), the linear-solver strategy
+     * (linear_solvers.h) and Newton (navier_stokes.cc). Forces, tractions
+     * and error norms are functions of the const weak residual
+     * (interface_postprocessing.h).
      */
     class AxisymmetricNavierStokes
     {
@@ -117,6 +100,7 @@ namespace mbshell
         const MeshMotion                                      &mesh,
         const FlowParameters                                  &parameters,
         const InterfaceCoupling *coupling = nullptr);
+      ~AxisymmetricNavierStokes();
 
       /// Locally owned entries of the solution layout (fluid dofs, and the
       /// coupling's unknowns on the last rank).
@@ -148,6 +132,16 @@ namespace mbshell
       {
         return dofs;
       }
+      const MeshMotion &
+      mesh_motion() const
+      {
+        return mesh;
+      }
+      MPI_Comm
+      communicator() const
+      {
+        return comm;
+      }
       /// The locally owned velocity dofs (the differential variables: the
       /// time-step error is measured on them only).
       const dealii::IndexSet &
@@ -171,39 +165,11 @@ namespace mbshell
         const std::function<void(const dealii::TrilinosWrappers::MPI::Vector &)>
           &update_geometry = {});
 
-      /// Forces from the weak residual (total) and the pressure integral
-      /// (F_P); F_V = total - F_P. Flux Q = dV/dt of the bubble.
-      InterfaceIntegrals
-      interface_integrals(
+      /// -R without constraints, owned: the interface rows hold the
+      /// reactions of the no-slip constraint (the discrete traction).
+      dealii::TrilinosWrappers::MPI::Vector
+      weak_residual(
         const FlowStepData                          &data,
-        const dealii::TrilinosWrappers::MPI::Vector &solution) const;
-
-      /// The liquid's traction on the bubble at the interface nodes: the
-      /// reaction of each interface velocity node (the multiplier of the
-      /// no-slip constraint) divided by the node's lumped x-weighted trace
-      /// length, sigma.n_b with n_b out of the bubble (per unit area), the
-      /// uniform pressure_gauge included. One
-      /// entry (x, z, t_x, t_z) per node on this rank's cells, at its
-      /// current position.
-      std::vector<std::array<double, 4>>
-      interface_tractions(
-        const FlowStepData                          &data,
-        const dealii::TrilinosWrappers::MPI::Vector &solution) const;
-
-      /// Errors against an exact solution (u_x, u_z, p) on the current mesh:
-      /// x-weighted L2 norms over the domain (2 pi dropped) and the max of
-      /// |p - p_exact| over the interface quadrature points.
-      struct Errors
-      {
-        double velocity_L2 = 0., pressure_L2 = 0., interface_pressure_max = 0.;
-      };
-      Errors
-      errors(const dealii::TrilinosWrappers::MPI::Vector &solution,
-             const dealii::Function<2>                   &exact) const;
-
-      /// Mean pressure on the interface (area weighted).
-      double
-      mean_interface_pressure(
         const dealii::TrilinosWrappers::MPI::Vector &solution) const;
 
       /// Time assembly and linear solves in these sections (if set).
@@ -220,13 +186,12 @@ namespace mbshell
       }
 
     private:
+      /// The sparsity and index sets of the block preconditioner's
+      /// matrices.
+      void
+      setup_block_matrices();
       void
       make_constraints(const FlowStepData &data);
-      /// -R without constraints (interface rows: the reactions), owned.
-      dealii::TrilinosWrappers::MPI::Vector
-      weak_residual(
-        const FlowStepData                          &data,
-        const dealii::TrilinosWrappers::MPI::Vector &solution) const;
       /// No slip of the interface velocity dof with the coupling unknowns.
       void
       add_interface_constraint(
@@ -235,6 +200,14 @@ namespace mbshell
         const unsigned int                                 component,
         const dealii::DoFHandler<2>::active_cell_iterator &cell,
         const dealii::Point<2>                            &unit_point);
+      /// Residual into rhs = -R with constraints c, and, if matrices is not
+      /// null, the Jacobian (and the block matrices if they are set up).
+      void
+      assemble(const FlowStepData                          &data,
+               const dealii::TrilinosWrappers::MPI::Vector &u,
+               const dealii::AffineConstraints<double>     &c,
+               dealii::TrilinosWrappers::MPI::Vector       &rhs,
+               SystemMatrices                              *matrices) const;
       /// Jacobian columns of the coupled far-field pressure (the volume
       /// term) in the rows of one far-field face.
       void
@@ -242,33 +215,23 @@ namespace mbshell
         const dealii::Vector<double>                       &load,
         const std::vector<dealii::types::global_dof_index> &indices,
         const double                                        weight,
-        const dealii::Vector<double>                       &volume_gradient);
+        const dealii::Vector<double>                       &volume_gradient,
+        dealii::TrilinosWrappers::SparseMatrix             &jacobian) const;
       /// The coupling's equations, scaled as the condensed interface rows
       /// (a0 / 2 pi), into the rows of the extra unknowns (owner rank).
       void
       add_extra_terms(const FlowStepData                          &data,
                       const dealii::TrilinosWrappers::MPI::Vector &u,
-                      const bool                             with_jacobian,
-                      dealii::TrilinosWrappers::MPI::Vector &rhs);
-      /// Residual (and Jacobian if asked) into rhs = -R, with constraints c.
-      void
-      assemble(const FlowStepData                          &data,
-               const dealii::TrilinosWrappers::MPI::Vector &u,
-               const bool                                   with_jacobian,
-               const dealii::AffineConstraints<double>     &c,
-               dealii::TrilinosWrappers::MPI::Vector       &rhs);
+                      dealii::TrilinosWrappers::MPI::Vector       &rhs,
+                      dealii::TrilinosWrappers::SparseMatrix *jacobian) const;
       /// The velocity block and the pressure mass/Laplace matrices of one
       /// cell, for the block preconditioner.
       void
       add_block_matrices(
         const dealii::FEValues<2>                          &fev,
         const dealii::FullMatrix<double>                   &A,
-        const std::vector<dealii::types::global_dof_index> &indices);
-      /// Solve J du = rhs; a0 is the BDF coefficient J was assembled with.
-      unsigned int
-      linear_solve(dealii::TrilinosWrappers::MPI::Vector       &du,
-                   const dealii::TrilinosWrappers::MPI::Vector &rhs,
-                   const double                                 a0);
+        const std::vector<dealii::types::global_dof_index> &indices,
+        SystemMatrices                                     &m) const;
 
       const dealii::parallel::distributed::Triangulation<2> &tria;
       MPI_Comm                                               comm;
@@ -288,26 +251,15 @@ namespace mbshell
       bool owns_extra = false;
       /// Pressure dofs on the outer sphere (owned cells), and the one
       /// pinned when the velocity is prescribed on the whole boundary.
-      dealii::IndexSet                       far_field_pressure_dofs;
-      dealii::types::global_dof_index        pinned_pressure_dof = 0;
-      dealii::AffineConstraints<double>      boundary_values, homogeneous;
-      dealii::TrilinosWrappers::SparseMatrix jacobian;
-      /// For the block preconditioner: the velocity block, the x-weighted
-      /// pressure mass and Laplace matrices (pressure indices shifted by
-      /// the number of velocity dofs).
-      unsigned int                           n_velocity = 0;
-      dealii::TrilinosWrappers::SparseMatrix velocity_block, pressure_mass,
-        pressure_laplace;
+      dealii::IndexSet                  far_field_pressure_dofs;
+      dealii::types::global_dof_index   pinned_pressure_dof = 0;
+      dealii::AffineConstraints<double> boundary_values, homogeneous;
+      SystemMatrices                    matrices;
       /// Zero Dirichlet values of the pressure Laplacian on the traction
       /// (far-field) boundary, in shifted pressure indices.
-      dealii::AffineConstraints<double> pressure_laplace_constraints;
-      std::vector<std::vector<bool>>    velocity_modes;
-      dealii::SolverControl             direct_control;
-      std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> factorisation;
-      dealii::TimerOutput                                    *timer = nullptr;
-      /// The BDF coefficient of the factorised Jacobian: a lagged
-      /// factorisation is dropped when the step (a0 ~ 1/dt) changes much.
-      double factorised_a0 = 0.;
+      dealii::AffineConstraints<double>     pressure_laplace_constraints;
+      std::unique_ptr<LinearSolverStrategy> linear_solver;
+      dealii::TimerOutput                  *timer = nullptr;
     };
   } // namespace flow
 } // namespace mbshell

@@ -3,6 +3,7 @@
 
 #include <deal.II/base/tensor.h>
 
+#include <mbshell/flow/boundary_motion.h>
 #include <mbshell/flow/interface_coupling.h>
 #include <mbshell/shell/reference_shape.h>
 #include <mbshell/shell/shell_model.h>
@@ -76,6 +77,38 @@ namespace mbshell
       const shell::ReferenceShapeParameters labels;
       const double                          P_G0;
       const double                          gamma;
+    };
+
+    /**
+     * The boundary of the coupled bubble: the shell curve of the coupling
+     * unknowns (the reference mesh's interface node at angle theta sits at
+     * the material point xi(theta)), and the mesh translated with the
+     * volume centroid so that the bubble can swim many radii.
+     */
+    class ShellMotion : public SolutionFollowingMotion
+    {
+    public:
+      ShellMotion(const ShellCoupling          &coupling,
+                  const dealii::Vector<double> &q0)
+        : coupling(coupling)
+        , z0(coupling.shell().centroid_z(q0))
+      {
+      }
+      dealii::Tensor<1, 2>
+      displacement(const dealii::Vector<double> &q,
+                   const dealii::Point<2>       &X) const override
+      {
+        return coupling.interface_displacement(q, X);
+      }
+      double
+      shift(const dealii::Vector<double> &q) const override
+      {
+        return coupling.shell().centroid_z(q) - z0;
+      }
+
+    private:
+      const ShellCoupling &coupling;
+      const double         z0;
     };
   } // namespace flow
 } // namespace mbshell

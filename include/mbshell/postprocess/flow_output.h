@@ -17,7 +17,7 @@ namespace mbshell
      * pressure unknown, FlowStepData::pressure_gauge) and mesh displacement
      * on the deformed domain (the Eulerian Q2 mapping, two subdivisions per
      * cell), dimensionless (units R0, R0 omega, rho R0^2 omega^2), as
-     * directory/flow-NNNNN.pvtu with one .vtu per rank. Returns the pvtu
+     * directory/flow_NNNNN.pvtu with one .vtu per rank. Returns the pvtu
      * file name (relative to the directory) for a PVD record.
      */
     std::string

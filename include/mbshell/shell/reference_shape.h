@@ -3,6 +3,8 @@
 
 #include <deal.II/lac/vector.h>
 
+#include <mbshell/core/selection.h>
+
 #include <mbshell/shell/bspline_curve.h>
 
 #include <string>
@@ -33,13 +35,35 @@ namespace mbshell
      */
     struct ReferenceShapeParameters
     {
-      std::string location     = "none";        // none | north | both
-      std::string profile      = "exponential"; // exponential | gaussian
-      double      w0           = 0.1;
-      std::string width_from   = "target ratio"; // target ratio | theta0
-      double      theta0       = 0.1;
-      double      target_ratio = 0.999; // R0 / R_sph
-      double      pole_grading = 0.6;   // c in theta(xi)
+      /// Where the dimples are: none (the perfect sphere), at the north
+      /// pole, at both poles.
+      enum class Location
+      {
+        none,
+        north,
+        both
+      };
+      enum class Profile
+      {
+        exponential,
+        gaussian
+      };
+      enum class WidthFrom
+      {
+        target_ratio,
+        theta0
+      };
+      static const SelectionNames<Location>  location_names;
+      static const SelectionNames<Profile>   profile_names;
+      static const SelectionNames<WidthFrom> width_from_names;
+
+      Location  location     = Location::none;
+      Profile   profile      = Profile::exponential;
+      double    w0           = 0.1;
+      WidthFrom width_from   = WidthFrom::target_ratio;
+      double    theta0       = 0.1;
+      double    target_ratio = 0.999; // R0 / R_sph
+      double    pole_grading = 0.6;   // c in theta(xi)
 
       /// Polar angle of the reference point with material label xi.
       double
@@ -49,10 +73,16 @@ namespace mbshell
       double
       xi_of_theta(const double theta) const;
 
+      /// The Imperfection subsection: the dimple's profile, depth, width and
+      /// the pole grading; with with_location also its Location (a program
+      /// that runs one scene; a static study names its dimpled branches
+      /// instead).
       static void
-      declare_parameters(dealii::ParameterHandler &prm);
+      declare_parameters(dealii::ParameterHandler &prm,
+                         const bool                with_location = false);
       void
-      parse_parameters(dealii::ParameterHandler &prm);
+      parse_parameters(dealii::ParameterHandler &prm,
+                       const bool                with_location = false);
     };
 
     struct ReferenceShape

@@ -1,8 +1,11 @@
 #ifndef mbshell_time_coupled_bubble_h
 #define mbshell_time_coupled_bubble_h
 
+#include <deal.II/distributed/tria.h>
+
 #include <mbshell/core/forcing.h>
 #include <mbshell/core/physical_parameters.h>
+#include <mbshell/flow/exterior_mesh.h>
 #include <mbshell/flow/shell_coupling.h>
 #include <mbshell/time/flow_integrator.h>
 
@@ -16,8 +19,8 @@ namespace mbshell
      * The coupled bubble of a dynamic run (doc/coupling.md): the shell with
      * its gas as the coupling unknowns of the flow, the mesh following the
      * shell, the far-field pressure of the forcing, and the liquid at rest
-     * at the initial ambient pressure. Everything a program or a test needs
-     * to advance it and read it.
+     * at the initial ambient pressure, on the exterior mesh it owns.
+     * Everything a dynamic run or a test needs to advance it and read it.
      */
     class CoupledBubble
     {
@@ -56,11 +59,12 @@ namespace mbshell
       equivalent_radius() const;
 
     private:
-      const Forcing                   forcing;
-      const double                    P_st;
-      const flow::ShellCoupling       shell_coupling;
-      const ShellMotion               motion;
-      std::unique_ptr<FlowIntegrator> solver;
+      const Forcing                                   forcing;
+      const double                                    P_st;
+      const flow::ShellCoupling                       shell_coupling;
+      const flow::ShellMotion                         motion;
+      dealii::parallel::distributed::Triangulation<2> tria;
+      std::unique_ptr<FlowIntegrator>                 solver;
     };
   } // namespace time
 } // namespace mbshell

@@ -5,10 +5,10 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/timer.h>
 
-#include <mbshell/flow/exterior_mesh.h>
+#include <mbshell/flow/boundary_motion.h>
+#include <mbshell/flow/far_field.h>
 #include <mbshell/flow/mesh_motion.h>
 #include <mbshell/flow/navier_stokes.h>
-#include <mbshell/flow/shell_coupling.h>
 #include <mbshell/time/bdf.h>
 
 #include <functional>
@@ -18,90 +18,6 @@ namespace mbshell
 {
   namespace time
   {
-    /// A prescribed motion of the bubble boundary.
-    class BoundaryMotion
-    {
-    public:
-      virtual ~BoundaryMotion() = default;
-      /// Displacement at time t of the interface point whose reference
-      /// position is X (on the unit sphere).
-      virtual dealii::Tensor<1, 2>
-      displacement(const dealii::Point<2> &X, const double t) const = 0;
-      /// Rigid translation of the whole mesh along z (the mesh follows the
-      /// bubble; the outer sphere moves with it).
-      virtual double
-      shift(const double /*t*/) const
-      {
-        return 0.;
-      }
-      /// A boundary that is part of the solution (the coupled shell) takes
-      /// its position from the newest coupling unknowns; a prescribed motion
-      /// does not.
-      virtual bool
-      follows_solution() const
-      {
-        return false;
-      }
-      virtual void
-      set_shape(const dealii::Vector<double> & /*Y*/) const
-      {
-      }
-      /// The coupling unknowns the boundary currently follows.
-      virtual const dealii::Vector<double> *
-      shape() const
-      {
-        return nullptr;
-      }
-    };
-
-    /**
-     * The boundary of the coupled bubble: the shell curve of the newest
-     * iterate (the reference mesh's interface node at angle theta sits at
-     * the material point xi(theta)), and the mesh translated with the
-     * volume centroid so that the bubble can swim many radii.
-     */
-    class ShellMotion : public BoundaryMotion
-    {
-    public:
-      ShellMotion(const flow::ShellCoupling    &coupling,
-                  const dealii::Vector<double> &q0)
-        : coupling(coupling)
-        , q(q0)
-        , z0(coupling.shell().centroid_z(q0))
-      {
-      }
-      dealii::Tensor<1, 2>
-      displacement(const dealii::Point<2> &X, const double) const override
-      {
-        return coupling.interface_displacement(q, X);
-      }
-      double
-      shift(const double) const override
-      {
-        return coupling.shell().centroid_z(q) - z0;
-      }
-      bool
-      follows_solution() const override
-      {
-        return true;
-      }
-      void
-      set_shape(const dealii::Vector<double> &Y) const override
-      {
-        q = Y;
-      }
-      const dealii::Vector<double> *
-      shape() const override
-      {
-        return &q;
-      }
-
-    private:
-      const flow::ShellCoupling     &coupling;
-      mutable dealii::Vector<double> q; // the iterate, set by the integrator
-      const double                   z0;
-    };
-
     /// One accepted step, for observers.
     struct StepReport
     {
@@ -112,7 +28,9 @@ namespace mbshell
 
     /**
      * The liquid around a bubble whose boundary either moves as prescribed
-     * or follows the coupling unknowns (the shell of the coupled bubble):
+     * or follows the coupling unknowns (the shell of the coupled bubble), on
+     * a triangulation the caller owns (centred at the origin; its outer
+     * radius sets the far-field correction):
      * variable-step BDF2 (BDF1 for the first step) for the velocity and the
      * mesh, the mesh first (from the boundary position at t_{n+1}), then
      * Newton for the flow on the new mesh (a following boundary moves the
@@ -125,13 +43,22 @@ namespace mbshell
     class FlowIntegrator
     {
     public:
-      FlowIntegrator(const flow::ExteriorMeshParameters  &mesh_parameters,
-                     const flow::FlowParameters          &flow_parameters,
-                     const StepControl                   &step_control,
-                     const BoundaryMotion                &motion,
-                     const std::function<double(double)> &P_inf,
-                     MPI_Comm                             comm,
-                     const flow::InterfaceCoupling       *coupling = nullptr);
+      /// A prescribed boundary motion.
+      FlowIntegrator(
+        const dealii::parallel::distributed::Triangulation<2> &tria,
+        const flow::FlowParameters                            &flow_parameters,
+        const StepControl                                     &step_control,
+        const flow::PrescribedMotion                          &motion,
+        const std::function<double(double)>                   &P_inf);
+      /// A boundary that follows the coupling unknowns, starting at Y0.
+      FlowIntegrator(
+        const dealii::parallel::distributed::Triangulation<2> &tria,
+        const flow::FlowParameters                            &flow_parameters,
+        const StepControl                                     &step_control,
+        const flow::SolutionFollowingMotion                   &motion,
+        const flow::InterfaceCoupling                         &coupling,
+        const dealii::Vector<double>                          &Y0,
+        const std::function<double(double)>                   &P_inf);
       ~FlowIntegrator();
 
       /// Initial velocity (components u_x, u_z; the pressure is ignored).
@@ -191,7 +118,7 @@ namespace mbshell
       const dealii::parallel::distributed::Triangulation<2> &
       triangulation() const
       {
-        return *tria;
+        return tria;
       }
       double
       minimum_jacobian_ratio_allowed() const
@@ -200,6 +127,19 @@ namespace mbshell
       }
 
     private:
+      FlowIntegrator(
+        const dealii::parallel::distributed::Triangulation<2> &tria,
+        const flow::FlowParameters                            &flow_parameters,
+        const StepControl                                     &step_control,
+        const flow::PrescribedMotion                          *prescribed,
+        const flow::SolutionFollowingMotion                   *following,
+        const flow::InterfaceCoupling                         *coupling,
+        const dealii::Vector<double>                          &Y0,
+        const std::function<double(double)>                   &P_inf);
+      /// The mesh at t1 for the boundary: prescribed at t1, or where the
+      /// current shape iterate puts it.
+      void
+      move_mesh(const double t1);
       bool
       try_step(const double dt, StepReport &report);
       /// Mesh at t1 from the boundary, mesh velocity, far-field pressure and
@@ -213,15 +153,19 @@ namespace mbshell
       double
       bubble_volume() const;
 
-      const flow::ExteriorMeshParameters  mesh_parameters;
-      const flow::InterfaceCoupling      *coupling;
-      const StepControl                   control;
-      const BoundaryMotion               &motion;
-      const std::function<double(double)> P_inf;
-      std::unique_ptr<dealii::parallel::distributed::Triangulation<2>> tria;
-      std::unique_ptr<flow::MeshMotion>                                mesh;
-      std::unique_ptr<flow::AxisymmetricNavierStokes>                  ns;
-      TimeHistory                                                      history;
+      const dealii::parallel::distributed::Triangulation<2> &tria;
+      const flow::PrescribedMotion                          *prescribed;
+      const flow::SolutionFollowingMotion                   *following;
+      const flow::InterfaceCoupling                         *coupling;
+      /// The coupling unknowns the boundary currently follows (the Newton
+      /// iterate during a step).
+      dealii::Vector<double>                             shape_iterate;
+      const StepControl                                  control;
+      const std::function<double(double)>                P_inf;
+      const flow::FarField                               far_field;
+      std::unique_ptr<flow::MeshMotion>                  mesh;
+      std::unique_ptr<flow::AxisymmetricNavierStokes>    ns;
+      TimeHistory                                        history;
       std::vector<dealii::TrilinosWrappers::MPI::Vector> u, d; // newest first
       std::vector<double>                   volumes;           // newest first
       dealii::TrilinosWrappers::MPI::Vector mesh_velocity;

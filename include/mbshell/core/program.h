@@ -1,0 +1,55 @@
+#ifndef mbshell_core_program_h
+#define mbshell_core_program_h
+
+#include <string>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace mbshell
+{
+  /// The Output subsection every program has: where it writes, and whether
+  /// wall times are suppressed (deterministic output for tests).
+  struct OutputParameters
+  {
+    std::string directory;
+    bool        test_mode = false;
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm,
+                       const std::string        &default_directory);
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+  /**
+   * An mbshell program: its parameters, their cross-checks and its run.
+   * run_program() gives every program the same driver: MPI, the command
+   * line (FILE.prm, --validate FILE.prm, --print-parameters), the output
+   * directory and its parameters.prm (written only after the whole file
+   * was checked), and the exit codes: 0 done, 1 bad input or error,
+   * 2 usage, 3 solver failure (the output written so far is kept).
+   */
+  class Program
+  {
+  public:
+    virtual ~Program() = default;
+    virtual void
+    declare_parameters(dealii::ParameterHandler &prm) const = 0;
+    /// Read and cross-check everything (throws BadParameter).
+    virtual void
+    parse_parameters(dealii::ParameterHandler &prm) = 0;
+    virtual const OutputParameters &
+    output() const = 0;
+    /// The run itself; returns the exit code.
+    virtual int
+    run() = 0;
+  };
+
+  int
+  run_program(Program &program, const std::string &name, int argc, char **argv);
+} // namespace mbshell
+
+#endif

@@ -1,0 +1,63 @@
+#ifndef mbshell_dynamics_dynamic_parameters_h
+#define mbshell_dynamics_dynamic_parameters_h
+
+#include <mbshell/core/forcing.h>
+#include <mbshell/core/physical_parameters.h>
+#include <mbshell/core/program.h>
+#include <mbshell/core/selection.h>
+#include <mbshell/flow/exterior_mesh.h>
+#include <mbshell/flow/flow_parameters.h>
+#include <mbshell/shell/discretisation.h>
+#include <mbshell/shell/reference_shape.h>
+#include <mbshell/time/bdf.h>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace mbshell
+{
+  namespace dynamics
+  {
+    /// The model a dynamic run advances.
+    enum class Model
+    {
+      automatic, // reduced for the perfect sphere, coupled otherwise
+      reduced,   // the spherical Rayleigh-Plesset model
+      coupled    // the axisymmetric flow coupled to the B-spline shell
+    };
+
+    /// Everything a dynamic run is built from (mbshell-dynamics' file).
+    struct DynamicParameters
+    {
+      static const SelectionNames<Model> model_names;
+
+      PhysicalParameters              physical;
+      shell::ReferenceShapeParameters shape;
+      shell::ShellDiscretisation      shell;
+      Forcing                         forcing;
+      flow::ExteriorMeshParameters    mesh;
+      flow::FlowParameters            flow;
+      time::StepControl               steps;
+      /// After parse_parameters: reduced or coupled.
+      Model            model             = Model::automatic;
+      double           reduced_tolerance = 1e-11;
+      OutputParameters output{"output-dynamics"};
+      /// Shapes, fields and progress lines, in forcing periods.
+      double output_interval = 0.1;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      /// Reads the file and resolves Model::automatic; a reduced model for
+      /// a dimpled scene is refused.
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+      /// The model the run uses (automatic resolved from the scene).
+      Model
+      resolved_model() const;
+    };
+  } // namespace dynamics
+} // namespace mbshell
+
+#endif

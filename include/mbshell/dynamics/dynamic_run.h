@@ -1,0 +1,143 @@
+#ifndef mbshell_dynamics_dynamic_run_h
+#define mbshell_dynamics_dynamic_run_h
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/lac/vector.h>
+
+#include <mbshell/dynamics/dynamic_parameters.h>
+#include <mbshell/dynamics/postprocessor.h>
+#include <mbshell/reduced/spherical_bubble.h>
+#include <mbshell/shell/bspline_curve.h>
+#include <mbshell/statics/static_scene.h>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace dealii
+{
+  class TimerOutput;
+}
+
+namespace mbshell
+{
+  namespace time
+  {
+    class CoupledBubble;
+  }
+
+  namespace dynamics
+  {
+    /// Initial shell coefficients on a curve, replacing the run's own
+    /// initial state (a test's perturbed shape).
+    using InitialShape =
+      std::function<dealii::Vector<double>(const shell::BSplineCurve &)>;
+
+    /**
+     * One dynamic run, built from its parameters: the scene (the reduced
+     * spherical model for a perfect sphere, or the coupled flow-shell
+     * solver, and only what that model needs), the initial state (the
+     * stress-free shape at rest, or the static equilibrium at Forcing/
+     * Initial eps), and the time loop to the end of the forcing, which
+     * feeds the postprocessors. Both models give the postprocessors the
+     * same states (postprocess::BubbleState), so a reduced and a coupled
+     * run write the same files; the coupled one adds the flow fields.
+     */
+    class DynamicRun
+    {
+    public:
+      DynamicRun(const DynamicParameters &parameters,
+                 MPI_Comm                 comm,
+                 const InitialShape      &initial_shape = {});
+      ~DynamicRun();
+
+      void
+      add_postprocessor(std::unique_ptr<Postprocessor> p);
+      /// The outputs of mbshell-dynamics in Output/Directory:
+      /// timeseries.csv, periods.csv, shell curves (VTU + PVD), flow fields
+      /// (PVTU + PVD, coupled only) and the progress line.
+      void
+      add_standard_postprocessors();
+
+      /// Advance to the end of the forcing; a solver failure throws
+      /// SolverFailure after the postprocessors have seen every accepted
+      /// step.
+      void
+      run();
+
+      const DynamicParameters &
+      parameters() const
+      {
+        return prm;
+      }
+      const Scales &
+      scales() const
+      {
+        return sc;
+      }
+      /// The shell of the scene: material, reference shape, model.
+      const statics::StaticScene &
+      scene() const
+      {
+        return *static_scene;
+      }
+      bool
+      is_coupled() const
+      {
+        return coupled != nullptr;
+      }
+      /// The coupled bubble (throws for the reduced model).
+      time::CoupledBubble &
+      coupled_bubble() const;
+      /// The reduced model of the same sphere (same laws and gas).
+      reduced::SphericalBubble
+      reduced_model() const;
+      /// P_G at the reference shape (mass balance with the reference
+      /// sphere).
+      double
+      initial_gas_pressure() const;
+      /// The shell coefficients the run started from.
+      const dealii::Vector<double> &
+      initial_shape() const
+      {
+        return q0;
+      }
+      /// The shell coefficients now.
+      dealii::Vector<double>
+      shape() const;
+      /// Simulated time now (units 1/omega).
+      double
+      time() const;
+      /// The state now (time, shape, gas pressure and, after a coupled
+      /// step, the forces).
+      postprocess::BubbleState
+      state() const;
+      MPI_Comm
+      communicator() const
+      {
+        return comm;
+      }
+      bool
+      is_root() const;
+
+    private:
+      class Scene;
+      class ReducedScene;
+      class CoupledScene;
+
+      const DynamicParameters                     prm;
+      const MPI_Comm                              comm;
+      const Scales                                sc;
+      const shell::BSplineCurve                   curve;
+      std::unique_ptr<statics::StaticScene>       static_scene;
+      dealii::Vector<double>                      q0;
+      double                                      z_cm0 = 0.;
+      std::unique_ptr<dealii::TimerOutput>        timer;
+      std::unique_ptr<time::CoupledBubble>        coupled;
+      std::unique_ptr<Scene>                      model;
+      std::vector<std::unique_ptr<Postprocessor>> postprocessors;
+    };
+  } // namespace dynamics
+} // namespace mbshell
+
+#endif

@@ -1,0 +1,41 @@
+#ifndef mbshell_dynamics_postprocessor_h
+#define mbshell_dynamics_postprocessor_h
+
+#include <mbshell/postprocess/time_series.h>
+
+namespace mbshell
+{
+  namespace dynamics
+  {
+    /**
+     * An observer of a dynamic run (as ASPECT's postprocessors): it is
+     * told of every state (the initial one and each accepted step), of the
+     * states at the output interval, and of the end of the run. A new
+     * output of a run is a new postprocessor, not a new loop. All ranks
+     * call every postprocessor; one that writes a replicated quantity
+     * writes on rank 0 only.
+     */
+    class Postprocessor
+    {
+    public:
+      virtual ~Postprocessor() = default;
+      virtual void
+      step(const postprocess::BubbleState & /*s*/)
+      {
+      }
+      /// After step() of the same state; index counts the outputs from 0.
+      virtual void
+      output(const postprocess::BubbleState & /*s*/,
+             const unsigned int /*index*/)
+      {
+      }
+      /// After the last step of a run that reached its end.
+      virtual void
+      finish(const postprocess::BubbleState & /*last*/)
+      {
+      }
+    };
+  } // namespace dynamics
+} // namespace mbshell
+
+#endif

@@ -1,0 +1,91 @@
+#ifndef mbshell_dynamics_postprocessors_h
+#define mbshell_dynamics_postprocessors_h
+
+#include <mbshell/core/progress.h>
+#include <mbshell/dynamics/postprocessor.h>
+#include <mbshell/postprocess/period_table.h>
+#include <mbshell/postprocess/time_series.h>
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mbshell
+{
+  namespace dynamics
+  {
+    class DynamicRun;
+
+    /// timeseries.csv: one row per state (rank 0).
+    class TimeSeriesOutput : public Postprocessor
+    {
+    public:
+      explicit TimeSeriesOutput(const DynamicRun &run);
+      void
+      step(const postprocess::BubbleState &s) override;
+
+    private:
+      std::unique_ptr<postprocess::TimeSeriesWriter> writer;
+    };
+
+    /// periods.csv: one row per completed forcing period (rank 0).
+    class PeriodTableOutput : public Postprocessor
+    {
+    public:
+      explicit PeriodTableOutput(const DynamicRun &run);
+      void
+      step(const postprocess::BubbleState &s) override;
+
+    private:
+      postprocess::PeriodStatistics                   statistics;
+      std::unique_ptr<postprocess::PeriodTableWriter> writer;
+    };
+
+    /// shell-NNNNN.vtu/.csv and shell.pvd at the output interval (rank 0).
+    class ShellCurveOutput : public Postprocessor
+    {
+    public:
+      explicit ShellCurveOutput(const DynamicRun &run);
+      void
+      output(const postprocess::BubbleState &s,
+             const unsigned int              index) override;
+
+    private:
+      const DynamicRun                           &run;
+      std::vector<std::pair<double, std::string>> records;
+    };
+
+    /// flow_NNNNN.pvtu (one .vtu per rank) and flow.pvd at the output
+    /// interval; collective (coupled runs only).
+    class FlowFieldOutput : public Postprocessor
+    {
+    public:
+      explicit FlowFieldOutput(const DynamicRun &run);
+      void
+      output(const postprocess::BubbleState &s,
+             const unsigned int              index) override;
+
+    private:
+      const DynamicRun                           &run;
+      std::vector<std::pair<double, std::string>> records;
+    };
+
+    /// One progress line per output (rank 0): percent, simulated time, wall
+    /// time and ETA (the last two not in test mode).
+    class ProgressOutput : public Postprocessor
+    {
+    public:
+      explicit ProgressOutput(const DynamicRun &run);
+      void
+      output(const postprocess::BubbleState &s,
+             const unsigned int              index) override;
+
+    private:
+      const bool                      root;
+      std::unique_ptr<ProgressReport> progress;
+    };
+  } // namespace dynamics
+} // namespace mbshell
+
+#endif

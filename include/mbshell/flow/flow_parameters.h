@@ -1,0 +1,54 @@
+#ifndef mbshell_flow_flow_parameters_h
+#define mbshell_flow_flow_parameters_h
+
+#include <mbshell/core/selection.h>
+
+#include <string>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace mbshell
+{
+  namespace flow
+  {
+    /// The condition on the outer sphere R_inf (doc/flow.md).
+    enum class FarFieldCondition
+    {
+      traction,            // -P_inf n
+      potential_correction // -(P_inf + dQ/dt / (4 pi R_inf)) n
+    };
+
+    /// How the Newton systems are solved (flow/linear_solvers.h).
+    enum class LinearSolverType
+    {
+      direct, // factorise every Newton iteration
+      gmres,  // GMRES preconditioned by a lagged factorisation
+      block   // GMRES with the block-triangular preconditioner
+    };
+
+    struct FlowParameters
+    {
+      static const SelectionNames<FarFieldCondition> far_field_names;
+      static const SelectionNames<LinearSolverType>  linear_solver_names;
+
+      double            Re            = 100.;
+      FarFieldCondition far_field     = FarFieldCondition::potential_correction;
+      LinearSolverType  linear_solver = LinearSolverType::direct;
+      /// The Trilinos Amesos package name, handed to Trilinos as it is.
+      std::string  direct_solver    = "Amesos_Klu"; // | Amesos_Mumps
+      double       newton_tolerance = 1e-9;         // max-norm of the update
+      unsigned int max_newton       = 12;
+      unsigned int max_gmres        = 30; // refactorise above this count
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+  } // namespace flow
+} // namespace mbshell
+
+#endif

@@ -1,0 +1,90 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <mbshell/core/command_line.h>
+#include <mbshell/core/exceptions.h>
+#include <mbshell/core/program.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace mbshell
+{
+  using namespace dealii;
+
+  void
+  OutputParameters::declare_parameters(ParameterHandler  &prm,
+                                       const std::string &default_directory)
+  {
+    prm.enter_subsection("Output");
+    prm.declare_entry("Directory",
+                      default_directory,
+                      Patterns::FileName(Patterns::FileName::output),
+                      "Everything is written here.");
+    prm.declare_entry("Test mode",
+                      "false",
+                      Patterns::Bool(),
+                      "Suppress wall times (deterministic output for tests).");
+    prm.leave_subsection();
+  }
+
+  void
+  OutputParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    directory = prm.get("Directory");
+    test_mode = prm.get_bool("Test mode");
+    prm.leave_subsection();
+    if (directory.empty())
+      throw BadParameter("Output/Directory", "", "a non-empty path");
+  }
+
+  int
+  run_program(Program &program, const std::string &name, int argc, char **argv)
+  {
+    Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+    const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    try
+      {
+        ParameterHandler prm;
+        program.declare_parameters(prm);
+        const CommandLine cl = parse_command_line(argc, argv, name, prm);
+        if (cl.action == CommandLine::Action::done)
+          return 0;
+        if (cl.action == CommandLine::Action::usage)
+          return 2;
+        program.parse_parameters(prm);
+        if (cl.action == CommandLine::Action::validate)
+          {
+            if (root)
+              std::cout << cl.file << ": valid" << std::endl;
+            return 0;
+          }
+        // Nothing is written before the whole file has been checked.
+        const std::string &directory = program.output().directory;
+        if (root)
+          {
+            std::filesystem::create_directories(directory);
+            std::ofstream used(directory + "/parameters.prm");
+            prm.print_parameters(used, ParameterHandler::PRM);
+            if (!used)
+              throw SolverFailure("cannot write " + directory +
+                                  "/parameters.prm");
+          }
+        MPI_Barrier(MPI_COMM_WORLD);
+        return program.run();
+      }
+    catch (const SolverFailure &e)
+      {
+        std::cerr << name << ": solver failure: " << e.what()
+                  << "\nThe output written so far is kept." << std::endl;
+        return 3;
+      }
+    catch (const std::exception &e)
+      {
+        std::cerr << name << ": error: " << e.what() << std::endl;
+        return 1;
+      }
+  }
+} // namespace mbshell

@@ -1,0 +1,373 @@
+#include <deal.II/base/timer.h>
+
+#include <mbshell/core/exceptions.h>
+#include <mbshell/core/timing.h>
+#include <mbshell/dynamics/dynamic_run.h>
+#include <mbshell/dynamics/postprocessors.h>
+#include <mbshell/flow/interface_postprocessing.h>
+#include <mbshell/time/coupled_bubble.h>
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+namespace mbshell
+{
+  namespace dynamics
+  {
+    using namespace dealii;
+
+    /// The model a run advances, behind one interface.
+    class DynamicRun::Scene
+    {
+    public:
+      virtual ~Scene() = default;
+      virtual double
+      time() const = 0;
+      virtual Vector<double>
+      shape() const = 0;
+      virtual double
+      gas_pressure() const = 0;
+      /// F_P, F_V of the last step (none before the first).
+      virtual void
+      add_forces(postprocess::BubbleState &) const
+      {
+      }
+      /// Steps to t_end; a step never passes next_stop() if the model can
+      /// land on it (the reduced model lands on the output times).
+      virtual void
+      advance(
+        const double                                         t_end,
+        const std::function<double()>                       &next_stop,
+        const std::function<void(const time::StepReport &)> &observer) = 0;
+      /// The closing line of the run.
+      virtual std::string
+      summary(const unsigned int n_steps,
+              const unsigned int n_rejected) const = 0;
+    };
+
+    /// The spherical Rayleigh-Plesset model; the shell curve is R q_ref.
+    class DynamicRun::ReducedScene : public DynamicRun::Scene
+    {
+    public:
+      ReducedScene(const DynamicRun &run)
+        : bubble(run.reduced_model())
+        , q_ref(run.scene().shape.q)
+        , integrator(bubble,
+                     run.prm.forcing,
+                     run.sc.P_st,
+                     initial_state(run),
+                     run.prm.reduced_tolerance)
+        , R0_um(run.prm.physical.R0_um)
+      {
+      }
+      double
+      time() const override
+      {
+        return integrator.state().t;
+      }
+      Vector<double>
+      shape() const override
+      {
+        Vector<double> q(q_ref);
+        q *= integrator.state().R; // the discrete sphere of radius R
+        return q;
+      }
+      double
+      gas_pressure() const override
+      {
+        return bubble.gas_pressure(integrator.state().R);
+      }
+      void
+      advance(
+        const double                                         t_end,
+        const std::function<double()>                       &next_stop,
+        const std::function<void(const time::StepReport &)> &observer) override
+      {
+        while (integrator.state().t < t_end)
+          {
+            time::StepReport r;
+            r.dt = integrator.step(std::min(t_end, next_stop()));
+            r.t  = integrator.state().t;
+            observer(r);
+          }
+      }
+      std::string
+      summary(const unsigned int, const unsigned int) const override
+      {
+        std::ostringstream s;
+        s << "reduced model: " << integrator.n_steps()
+          << " steps, final R = " << integrator.state().R * R0_um << " um";
+        return s.str();
+      }
+
+    private:
+      static reduced::RadialState
+      initial_state(const DynamicRun &run)
+      {
+        reduced::RadialState start;
+        if (run.prm.forcing.initial_overpressure() != 0.)
+          start.R = run.reduced_model().equilibrium_radius(
+            run.sc.P_st * (1. + run.prm.forcing.initial_overpressure()));
+        return start;
+      }
+
+      const reduced::SphericalBubble bubble;
+      const Vector<double>           q_ref;
+      reduced::RadialIntegrator      integrator;
+      const double                   R0_um;
+    };
+
+    /// The coupled flow-shell solver.
+    class DynamicRun::CoupledScene : public DynamicRun::Scene
+    {
+    public:
+      CoupledScene(const DynamicRun &run, time::CoupledBubble &bubble)
+        : run(run)
+        , bubble(bubble)
+      {
+      }
+      double
+      time() const override
+      {
+        return bubble.integrator().time();
+      }
+      Vector<double>
+      shape() const override
+      {
+        return bubble.shape();
+      }
+      double
+      gas_pressure() const override
+      {
+        return bubble.coupling().gas_pressure(bubble.shape());
+      }
+      void
+      add_forces(postprocess::BubbleState &s) const override
+      {
+        if (!stepped)
+          return;
+        const auto &solver = bubble.integrator();
+        const auto  forces = flow::interface_integrals(solver.navier_stokes(),
+                                                      solver.last_step_data(),
+                                                      solver.solution());
+        s.F_P              = forces.F_P;
+        s.F_V              = forces.F_V;
+      }
+      void
+      advance(
+        const double t_end,
+        const std::function<double()> &,
+        const std::function<void(const time::StepReport &)> &observer) override
+      {
+        bubble.integrator().run(t_end, [&](const time::StepReport &r) {
+          stepped = true;
+          observer(r);
+        });
+      }
+      std::string
+      summary(const unsigned int n_steps,
+              const unsigned int n_rejected) const override
+      {
+        const auto        &model = run.scene().model;
+        std::ostringstream s;
+        s << "coupled solver: " << n_steps << " steps (" << n_rejected
+          << " rejected), final V/V0 = "
+          << model.volume(bubble.shape()) / model.reference_volume();
+        return s.str();
+      }
+
+    private:
+      const DynamicRun    &run;
+      time::CoupledBubble &bubble;
+      bool                 stepped = false;
+    };
+
+    namespace
+    {
+      /// The static equilibrium at eps0, reached in load steps of 0.02.
+      Vector<double>
+      static_equilibrium(const statics::StaticScene &scene, const double eps0)
+      {
+        Vector<double>     q(scene.shape.q);
+        const unsigned int n =
+          std::max(1, static_cast<int>(std::ceil(std::abs(eps0) / 0.02)));
+        for (unsigned int k = 1; k <= n; ++k)
+          if (scene.problem.solve(q, eps0 * k / n, statics::NewtonSettings()) <=
+              0)
+            throw SolverFailure(
+              "no static equilibrium found on the way to the initial "
+              "overpressure Forcing/Initial eps = " +
+              std::to_string(eps0) +
+              " (at eps = " + std::to_string(eps0 * k / n) + ")");
+        return q;
+      }
+    } // namespace
+
+    DynamicRun::DynamicRun(const DynamicParameters &parameters,
+                           MPI_Comm                 comm,
+                           const InitialShape      &initial)
+      : prm(parameters)
+      , comm(comm)
+      , sc(parameters.physical)
+      , curve(parameters.shell.n_elements)
+    {
+      static_scene = std::make_unique<statics::StaticScene>(
+        curve, sc, prm.shape, prm.shell.n_quadrature);
+      const double eps0 = prm.forcing.initial_overpressure();
+      const Model  m    = prm.resolved_model();
+      if (initial)
+        q0 = initial(curve);
+      else if (m == Model::coupled && eps0 != 0.)
+        q0 = static_equilibrium(*static_scene, eps0);
+      else
+        q0 = static_scene->shape.q;
+      z_cm0 = static_scene->model.centroid_z(q0);
+      if (m == Model::reduced)
+        {
+          AssertThrow(!initial,
+                      ExcMessage("the reduced model starts from a sphere"));
+          model = std::make_unique<ReducedScene>(*this);
+          return;
+        }
+      timer = std::make_unique<TimerOutput>(
+        is_root() && !prm.output.test_mode ? std::cout : std::cerr,
+        prm.output.test_mode ? TimerOutput::never : TimerOutput::summary,
+        TimerOutput::wall_times);
+      coupled = std::make_unique<time::CoupledBubble>(static_scene->model,
+                                                      prm.shape,
+                                                      initial_gas_pressure(),
+                                                      sc,
+                                                      prm.forcing,
+                                                      prm.mesh,
+                                                      prm.flow,
+                                                      prm.steps,
+                                                      q0,
+                                                      comm);
+      coupled->integrator().set_timer(timer.get());
+      model = std::make_unique<CoupledScene>(*this, *coupled);
+      if (is_root())
+        std::cout
+          << "coupled solver: "
+          << coupled->integrator().navier_stokes().dof_handler().n_dofs()
+          << " fluid unknowns + " << coupled->coupling().n_extra()
+          << " shell unknowns" << std::endl;
+    }
+
+    DynamicRun::~DynamicRun() = default;
+
+    time::CoupledBubble &
+    DynamicRun::coupled_bubble() const
+    {
+      AssertThrow(coupled,
+                  ExcMessage("this dynamic run uses the reduced model"));
+      return *coupled;
+    }
+
+    reduced::SphericalBubble
+    DynamicRun::reduced_model() const
+    {
+      return reduced::SphericalBubble(static_scene->material,
+                                      sc.Re,
+                                      sc.gamma,
+                                      initial_gas_pressure());
+    }
+
+    double
+    DynamicRun::initial_gas_pressure() const
+    {
+      return static_scene->shape.initial_gas_pressure(sc.P_st,
+                                                      1. / sc.We,
+                                                      sc.gamma);
+    }
+
+    bool
+    DynamicRun::is_root() const
+    {
+      return Utilities::MPI::this_mpi_process(comm) == 0;
+    }
+
+    Vector<double>
+    DynamicRun::shape() const
+    {
+      return model->shape();
+    }
+
+    double
+    DynamicRun::time() const
+    {
+      return model->time();
+    }
+
+    postprocess::BubbleState
+    DynamicRun::state() const
+    {
+      postprocess::BubbleState s =
+        postprocess::shape_state(static_scene->model, model->shape(), z_cm0);
+      s.t   = model->time();
+      s.P_G = model->gas_pressure();
+      model->add_forces(s);
+      return s;
+    }
+
+    void
+    DynamicRun::add_postprocessor(std::unique_ptr<Postprocessor> p)
+    {
+      postprocessors.push_back(std::move(p));
+    }
+
+    void
+    DynamicRun::add_standard_postprocessors()
+    {
+      add_postprocessor(std::make_unique<TimeSeriesOutput>(*this));
+      add_postprocessor(std::make_unique<PeriodTableOutput>(*this));
+      add_postprocessor(std::make_unique<ShellCurveOutput>(*this));
+      if (is_coupled())
+        add_postprocessor(std::make_unique<FlowFieldOutput>(*this));
+      add_postprocessor(std::make_unique<ProgressOutput>(*this));
+    }
+
+    void
+    DynamicRun::run()
+    {
+      const double t_end    = prm.forcing.end_time();
+      const double interval = 2. * numbers::PI * prm.output_interval;
+      unsigned int n_output = 0, n_steps = 0, n_rejected = 0;
+      postprocess::BubbleState last;
+      auto                     notify = [&](const time::StepReport *report) {
+        const auto               scope = timed_section(timer.get(), "output");
+        postprocess::BubbleState s = state();
+        if (report)
+          {
+            s.dt         = report->dt;
+            s.newton_its = report->newton_iterations;
+            s.linear_its = report->linear_iterations;
+          }
+        for (const auto &p : postprocessors)
+          p->step(s);
+        // The coupled steps do not land on the output times: the first
+        // state at or after one is written.
+        if (s.t >= n_output * interval - 1e-9 * interval || s.t >= t_end)
+          {
+            for (const auto &p : postprocessors)
+              p->output(s, n_output);
+            ++n_output;
+          }
+        last = s;
+      };
+      notify(nullptr);
+      model->advance(
+        t_end,
+        [&]() { return n_output * interval; },
+        [&](const time::StepReport &r) {
+          ++n_steps;
+          n_rejected += r.rejections;
+          notify(&r);
+        });
+      for (const auto &p : postprocessors)
+        p->finish(last);
+      if (is_root())
+        std::cout << model->summary(n_steps, n_rejected) << std::endl;
+    }
+  } // namespace dynamics
+} // namespace mbshell

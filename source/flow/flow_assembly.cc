@@ -1,0 +1,324 @@
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_values.h>
+
+#include <mbshell/flow/exterior_mesh.h>
+#include <mbshell/flow/navier_stokes.h>
+
+// The local assembly kernel of the flow: cell terms (ALE Navier-Stokes with
+// the hoop terms), far-field face terms (with the coupled volume term of
+// the potential correction), the coupling's own equations in the rows of
+// its unknowns, and the block preconditioner's matrices.
+
+namespace mbshell
+{
+  namespace flow
+  {
+    using namespace dealii;
+    using TrilinosWrappers::MPI::Vector;
+
+    void
+    AxisymmetricNavierStokes::add_far_field_volume_jacobian(
+      const dealii::Vector<double>               &load,
+      const std::vector<types::global_dof_index> &indices,
+      const double                                weight,
+      const dealii::Vector<double>               &volume_gradient,
+      TrilinosWrappers::SparseMatrix             &jacobian) const
+    {
+      // d(-P_far load_i)/dY_j = -weight dV/dY_j load_i, unconstrained rows.
+      const unsigned int                   m = volume_gradient.size();
+      std::vector<types::global_dof_index> columns(m);
+      std::vector<double>                  values(m);
+      for (unsigned int j = 0; j < m; ++j)
+        columns[j] = extra_offset() + j;
+      for (unsigned int i = 0; i < load.size(); ++i)
+        if (load(i) != 0. && !homogeneous.is_constrained(indices[i]))
+          {
+            // rhs = -R: the Jacobian of R is + weight dV_j load_i.
+            for (unsigned int j = 0; j < m; ++j)
+              values[j] = weight * volume_gradient[j] * load(i);
+            jacobian.add(indices[i], m, columns.data(), values.data());
+          }
+    }
+
+    void
+    AxisymmetricNavierStokes::add_extra_terms(
+      const FlowStepData             &data,
+      const Vector                   &u,
+      Vector                         &rhs,
+      TrilinosWrappers::SparseMatrix *jacobian) const
+    {
+      const bool with_jacobian = jacobian != nullptr;
+      if (!owns_extra)
+        return;
+      // The condensed interface rows are a0 G^T r (per radian); the shell's
+      // equations E (whole surface) join them as a0 E / (2 pi).
+      const unsigned int     m  = coupling->n_extra();
+      const auto             n0 = extra_offset();
+      const double           a0 = data.bdf[0];
+      dealii::Vector<double> Y  = extra_values(u), Ydot(m), E;
+      for (unsigned int j = 0; j < m; ++j)
+        {
+          Ydot[j] = a0 * Y[j];
+          for (unsigned int k = 0; k < data.old.size(); ++k)
+            Ydot[j] += data.bdf[k + 1] * (*data.old[k])[n0 + j];
+        }
+      FullMatrix<double> dE_dY, dE_dYdot;
+      coupling->extra_residual(Y,
+                               Ydot,
+                               data.pressure_gauge,
+                               E,
+                               with_jacobian ? &dE_dY : nullptr,
+                               with_jacobian ? &dE_dYdot : nullptr);
+      const double                         scale = a0 / (2. * numbers::PI);
+      std::vector<types::global_dof_index> columns(m);
+      std::vector<double>                  values(m);
+      for (unsigned int j = 0; j < m; ++j)
+        columns[j] = n0 + j;
+      for (unsigned int i = 0; i < m; ++i)
+        {
+          rhs[n0 + i] -= scale * E[i];
+          if (!with_jacobian)
+            continue;
+          for (unsigned int j = 0; j < m; ++j)
+            values[j] = scale * (dE_dY(i, j) + a0 * dE_dYdot(i, j));
+          jacobian->add(n0 + i, m, columns.data(), values.data());
+        }
+    }
+
+
+    void
+    AxisymmetricNavierStokes::add_block_matrices(
+      const FEValues<2>                          &fev,
+      const FullMatrix<double>                   &A,
+      const std::vector<types::global_dof_index> &indices,
+      SystemMatrices                             &m) const
+    {
+      const unsigned int                   n = fe.dofs_per_cell;
+      std::vector<unsigned int>            u_local, p_local;
+      std::vector<types::global_dof_index> u_global, p_global;
+      for (unsigned int i = 0; i < n; ++i)
+        if (fe.system_to_component_index(i).first < 2)
+          {
+            u_local.push_back(i);
+            u_global.push_back(indices[i]);
+          }
+        else
+          {
+            p_local.push_back(i);
+            p_global.push_back(indices[i] - m.n_velocity);
+          }
+      FullMatrix<double> A_uu(u_local.size(), u_local.size());
+      for (unsigned int i = 0; i < u_local.size(); ++i)
+        for (unsigned int j = 0; j < u_local.size(); ++j)
+          A_uu(i, j) = A(u_local[i], u_local[j]);
+      homogeneous.distribute_local_to_global(A_uu, u_global, m.velocity_block);
+      const FEValuesExtractors::Scalar pressure(2);
+      FullMatrix<double>               M(p_local.size(), p_local.size()),
+        K(p_local.size(), p_local.size());
+      for (const unsigned int q : fev.quadrature_point_indices())
+        {
+          const double w = fev.quadrature_point(q)[0] * fev.JxW(q);
+          for (unsigned int i = 0; i < p_local.size(); ++i)
+            for (unsigned int j = 0; j < p_local.size(); ++j)
+              {
+                M(i, j) += w * fev[pressure].value(p_local[i], q) *
+                           fev[pressure].value(p_local[j], q);
+                K(i, j) += w * (fev[pressure].gradient(p_local[i], q) *
+                                fev[pressure].gradient(p_local[j], q));
+              }
+        }
+      // A small mass shift keeps K_p regular when the far field carries a
+      // velocity condition (no Dirichlet pressure dofs).
+      K.add(1e-6, M);
+      m.pressure_mass.add(p_global, M);
+      pressure_laplace_constraints.distribute_local_to_global(
+        K, p_global, m.pressure_laplace);
+    }
+
+    void
+    AxisymmetricNavierStokes::assemble(const FlowStepData              &data,
+                                       const Vector                    &u,
+                                       const AffineConstraints<double> &c,
+                                       Vector                          &rhs,
+                                       SystemMatrices *matrices) const
+    {
+      const bool        with_jacobian = matrices != nullptr;
+      const bool        with_blocks = with_jacobian && matrices->n_velocity > 0;
+      const QGauss<2>   quadrature(3);
+      const QGauss<1>   face_quadrature(3);
+      const Mapping<2> &mapping = mesh.mapping();
+      const auto       &mesh_fe = mesh.dof_handler().get_fe();
+      FEValues<2>       fev(mapping,
+                      fe,
+                      quadrature,
+                      update_values | update_gradients |
+                        update_quadrature_points | update_JxW_values);
+      FEValues<2>       mesh_fev(mapping, mesh_fe, quadrature, update_values);
+      FEFaceValues<2>   face_fev(mapping,
+                               fe,
+                               face_quadrature,
+                               update_values | update_normal_vectors |
+                                 update_quadrature_points | update_JxW_values);
+      const FEValuesExtractors::Vector velocity(0), mesh_velocity(0);
+      const FEValuesExtractors::Scalar pressure(2);
+      const unsigned int     n = fe.dofs_per_cell, nq = quadrature.size();
+      FullMatrix<double>     A(n, n);
+      dealii::Vector<double> b(n);
+      std::vector<types::global_dof_index> indices(n);
+      std::vector<Tensor<1, 2>>            u_q(nq), w_q(nq), u_t(nq), old_q(nq);
+      std::vector<Tensor<2, 2>>            grad_u(nq);
+      std::vector<double>                  p_q(nq);
+      std::vector<Tensor<1, 2>>            phi(n);
+      std::vector<Tensor<2, 2>>            grad_phi(n);
+      std::vector<SymmetricTensor<2, 2>>   D_phi(n);
+      std::vector<double>                  div_phi(n), psi(n);
+      const double                         nu2 = 2. / prm.Re;
+      const double a0 = data.bdf.empty() ? 0. : data.bdf[0];
+      // The far-field pressure, with the coupled volume term if any.
+      dealii::Vector<double> far_field_load(n), volume_gradient;
+      double P_far = data.far_field_pressure - data.pressure_gauge;
+      if (coupling && data.far_field_volume_weight != 0.)
+        P_far += data.far_field_volume_weight *
+                 coupling->volume(extra_values(u), &volume_gradient);
+
+      if (with_jacobian)
+        matrices->jacobian = 0.;
+      if (with_blocks)
+        for (auto *m : {&matrices->velocity_block,
+                        &matrices->pressure_mass,
+                        &matrices->pressure_laplace})
+          *m = 0.;
+      rhs = 0.;
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fev.reinit(cell);
+            const typename DoFHandler<2>::active_cell_iterator mesh_cell(
+              &tria, cell->level(), cell->index(), &mesh.dof_handler());
+            mesh_fev.reinit(mesh_cell);
+            fev[velocity].get_function_values(u, u_q);
+            fev[velocity].get_function_gradients(u, grad_u);
+            fev[pressure].get_function_values(u, p_q);
+            for (unsigned int q = 0; q < nq; ++q)
+              {
+                u_t[q] = a0 * u_q[q];
+                w_q[q] = Tensor<1, 2>();
+              }
+            for (unsigned int k = 0; k < data.old.size(); ++k)
+              {
+                fev[velocity].get_function_values(*data.old[k], old_q);
+                for (unsigned int q = 0; q < nq; ++q)
+                  u_t[q] += data.bdf[k + 1] * old_q[q];
+              }
+            if (data.mesh_velocity)
+              mesh_fev[mesh_velocity].get_function_values(*data.mesh_velocity,
+                                                          w_q);
+
+            A = 0.;
+            b = 0.;
+            for (unsigned int q = 0; q < nq; ++q)
+              {
+                const double                x     = fev.quadrature_point(q)[0];
+                const double                dx    = fev.JxW(q);
+                const Tensor<1, 2>          conv  = u_q[q] - w_q[q];
+                const SymmetricTensor<2, 2> D_u   = symmetrize(grad_u[q]);
+                const double                div_u = trace(grad_u[q]);
+                const Tensor<1, 2>          accel = u_t[q] + grad_u[q] * conv;
+                for (unsigned int i = 0; i < n; ++i)
+                  {
+                    phi[i]      = fev[velocity].value(i, q);
+                    grad_phi[i] = fev[velocity].gradient(i, q);
+                    D_phi[i]    = symmetrize(grad_phi[i]);
+                    div_phi[i]  = trace(grad_phi[i]);
+                    psi[i]      = fev[pressure].value(i, q);
+                  }
+                for (unsigned int i = 0; i < n; ++i)
+                  {
+                    const double R =
+                      x * (phi[i] * accel + nu2 * (D_u * D_phi[i]) -
+                           p_q[q] * div_phi[i]) +
+                      nu2 * u_q[q][0] * phi[i][0] / x - p_q[q] * phi[i][0] -
+                      psi[i] * (x * div_u + u_q[q][0]);
+                    b(i) -= R * dx;
+                    if (!with_jacobian)
+                      continue;
+                    for (unsigned int j = 0; j < n; ++j)
+                      {
+                        const double J =
+                          x * (phi[i] * (a0 * phi[j] + grad_phi[j] * conv +
+                                         grad_u[q] * phi[j]) +
+                               nu2 * (D_phi[j] * D_phi[i]) -
+                               psi[j] * div_phi[i]) +
+                          nu2 * phi[j][0] * phi[i][0] / x - psi[j] * phi[i][0] -
+                          psi[i] * (x * div_phi[j] + phi[j][0]);
+                        A(i, j) += J * dx;
+                      }
+                  }
+              }
+            cell->get_dof_indices(indices);
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() &&
+                  cell->face(f)->boundary_id() == boundary::far_field &&
+                  (!data.far_field_velocity || data.far_field_inflow_only))
+                {
+                  // load_i = int x phi_i.n, tested by the far-field pressure
+                  face_fev.reinit(cell, f);
+                  far_field_load = 0.;
+                  for (const unsigned int q :
+                       face_fev.quadrature_point_indices())
+                    {
+                      const double x = face_fev.quadrature_point(q)[0];
+                      for (unsigned int i = 0; i < n; ++i)
+                        far_field_load(i) += x *
+                                             (face_fev[velocity].value(i, q) *
+                                              face_fev.normal_vector(q)) *
+                                             face_fev.JxW(q);
+                    }
+                  b.add(-P_far, far_field_load);
+                  if (with_jacobian && data.far_field_volume_weight != 0. &&
+                      &c == &homogeneous)
+                    add_far_field_volume_jacobian(far_field_load,
+                                                  indices,
+                                                  data.far_field_volume_weight,
+                                                  volume_gradient,
+                                                  matrices->jacobian);
+                }
+            if (with_blocks)
+              add_block_matrices(fev, A, indices, *matrices);
+            if (with_jacobian)
+              c.distribute_local_to_global(
+                A, b, indices, matrices->jacobian, rhs);
+            else
+              c.distribute_local_to_global(b, indices, rhs);
+          }
+      // The coupling's own equations belong to the condensed system only.
+      if (coupling && &c == &homogeneous)
+        add_extra_terms(data,
+                        u,
+                        rhs,
+                        with_jacobian ? &matrices->jacobian : nullptr);
+      if (with_jacobian)
+        matrices->jacobian.compress(VectorOperation::add);
+      if (with_blocks)
+        for (auto *m : {&matrices->velocity_block,
+                        &matrices->pressure_mass,
+                        &matrices->pressure_laplace})
+          m->compress(VectorOperation::add);
+      rhs.compress(VectorOperation::add);
+    }
+
+
+    Vector
+    AxisymmetricNavierStokes::weak_residual(const FlowStepData &data,
+                                            const Vector       &solution) const
+    {
+      // The residual without constraints keeps the interface rows (the
+      // reactions).
+      AffineConstraints<double> none;
+      none.close();
+      Vector r(owned, comm);
+      assemble(data, solution, none, r, nullptr);
+      return r;
+    }
+  } // namespace flow
+} // namespace mbshell

@@ -1,0 +1,202 @@
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/trilinos_solver.h>
+
+#include <mbshell/flow/block_preconditioner.h>
+#include <mbshell/flow/linear_solvers.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mbshell
+{
+  namespace flow
+  {
+    using namespace dealii;
+    using TrilinosWrappers::MPI::Vector;
+
+    namespace
+    {
+      /// A sparse direct factorisation of the Jacobian that can be kept.
+      class Factorisation
+      {
+      public:
+        explicit Factorisation(const std::string &package)
+          : package(package)
+        {
+        }
+        void
+        factorise(const TrilinosWrappers::SparseMatrix &J, const double a0)
+        {
+          solver = std::make_unique<TrilinosWrappers::SolverDirect>(
+            control,
+            TrilinosWrappers::SolverDirect::AdditionalData(false, package));
+          solver->initialize(J);
+          factorised_a0 = a0;
+        }
+        bool
+        exists() const
+        {
+          return solver != nullptr;
+        }
+        void
+        drop()
+        {
+          solver.reset();
+        }
+        double
+        coefficient() const
+        {
+          return factorised_a0;
+        }
+        /// As a preconditioner.
+        void
+        vmult(Vector &dst, const Vector &src) const
+        {
+          solver->solve(dst, src);
+        }
+
+      private:
+        const std::string                               package;
+        SolverControl                                   control;
+        std::unique_ptr<TrilinosWrappers::SolverDirect> solver;
+        double                                          factorised_a0 = 0.;
+      };
+
+      class DirectSolve : public LinearSolverStrategy
+      {
+      public:
+        explicit DirectSolve(const FlowParameters &p)
+          : factorisation(p.direct_solver)
+        {
+        }
+        unsigned int
+        solve(const SystemMatrices &m,
+              Vector               &du,
+              const Vector         &rhs,
+              const double          a0) override
+        {
+          factorisation.factorise(m.jacobian, a0);
+          factorisation.vmult(du, rhs);
+          return 1;
+        }
+
+      private:
+        Factorisation factorisation;
+      };
+
+      /// GMRES preconditioned by a lagged factorisation, refactorised when
+      /// GMRES needs more than max_gmres iterations or the step changed.
+      class LaggedFactorisationGMRES : public LinearSolverStrategy
+      {
+      public:
+        explicit LaggedFactorisationGMRES(const FlowParameters &p)
+          : factorisation(p.direct_solver)
+          , max_iterations(p.max_gmres)
+        {
+        }
+        void
+        new_step(const double a0) override
+        {
+          if (factorisation.exists() &&
+              std::abs(a0 - factorisation.coefficient()) > 0.25 * std::abs(a0))
+            factorisation.drop();
+        }
+        unsigned int
+        solve(const SystemMatrices &m,
+              Vector               &du,
+              const Vector         &rhs,
+              const double          a0) override
+        {
+          if (!factorisation.exists())
+            {
+              factorisation.factorise(m.jacobian, a0);
+              factorisation.vmult(du, rhs);
+              return 1;
+            }
+          SolverControl       control(max_iterations, 1e-10 * rhs.l2_norm());
+          SolverGMRES<Vector> gmres(control);
+          try
+            {
+              du = 0.;
+              gmres.solve(m.jacobian, du, rhs, factorisation);
+              return control.last_step();
+            }
+          catch (const SolverControl::NoConvergence &)
+            {
+              factorisation.factorise(m.jacobian, a0);
+              factorisation.vmult(du, rhs);
+              return control.last_step() + 1;
+            }
+        }
+
+      private:
+        Factorisation      factorisation;
+        const unsigned int max_iterations;
+      };
+
+      /// GMRES with the block-triangular preconditioner (doc/flow.md),
+      /// with a factorisation as the fallback while it is not robust.
+      class BlockPreconditionedGMRES : public LinearSolverStrategy
+      {
+      public:
+        explicit BlockPreconditionedGMRES(const FlowParameters &p)
+          : factorisation(p.direct_solver)
+          , max_iterations(std::max(p.max_gmres, 300u))
+        {
+        }
+        unsigned int
+        solve(const SystemMatrices &m,
+              Vector               &du,
+              const Vector         &rhs,
+              const double          a0) override
+        {
+          const BlockSchurPreconditioner preconditioner(m.jacobian,
+                                                        m.velocity_block,
+                                                        m.pressure_mass,
+                                                        m.pressure_laplace,
+                                                        m.n_velocity,
+                                                        m.viscosity,
+                                                        a0,
+                                                        m.velocity_modes);
+          // Inexact Newton: 1e-8 relative is enough for the Newton update
+          // tolerance.
+          SolverControl control(max_iterations, 1e-8 * rhs.l2_norm());
+          SolverGMRES<Vector>::AdditionalData gmres_data(100);
+          SolverGMRES<Vector>                 gmres(control, gmres_data);
+          du = 0.;
+          try
+            {
+              gmres.solve(m.jacobian, du, rhs, preconditioner);
+              return control.last_step();
+            }
+          catch (const SolverControl::NoConvergence &)
+            {
+              factorisation.factorise(m.jacobian, a0);
+              factorisation.vmult(du, rhs);
+              return control.last_step() + 1;
+            }
+        }
+
+      private:
+        Factorisation      factorisation;
+        const unsigned int max_iterations;
+      };
+    } // namespace
+
+    std::unique_ptr<LinearSolverStrategy>
+    make_linear_solver(const FlowParameters &p)
+    {
+      switch (p.linear_solver)
+        {
+          case LinearSolverType::direct:
+            return std::make_unique<DirectSolve>(p);
+          case LinearSolverType::gmres:
+            return std::make_unique<LaggedFactorisationGMRES>(p);
+          case LinearSolverType::block:
+            return std::make_unique<BlockPreconditionedGMRES>(p);
+        }
+      return nullptr;
+    }
+  } // namespace flow
+} // namespace mbshell
