@@ -63,6 +63,36 @@ namespace mbshell
         double                                          factorised_a0 = 0.;
       };
 
+      /// GMRES to the control's tolerance with the preconditioner P; if it
+      /// does not converge, a fresh factorisation solves instead. Returns
+      /// the iterations (GMRES's, plus one for the fallback).
+      template <typename Preconditioner>
+      unsigned int
+      gmres_or_factorise(SolverControl              &control,
+                         const unsigned int          restart,
+                         const SystemMatrices       &m,
+                         Vector                     &du,
+                         const Vector               &rhs,
+                         const Preconditioner       &P,
+                         Factorisation              &fallback,
+                         const double                a0)
+      {
+        SolverGMRES<Vector> gmres(control,
+                                  SolverGMRES<Vector>::AdditionalData(restart));
+        du = 0.;
+        try
+          {
+            gmres.solve(m.jacobian, du, rhs, P);
+            return control.last_step();
+          }
+        catch (const SolverControl::NoConvergence &)
+          {
+            fallback.factorise(m.jacobian, a0);
+            fallback.vmult(du, rhs);
+            return control.last_step() + 1;
+          }
+      }
+
       class DirectSolve : public LinearSolverStrategy
       {
       public:
@@ -114,20 +144,10 @@ namespace mbshell
               factorisation.vmult(du, rhs);
               return 1;
             }
-          SolverControl       control(max_iterations, 1e-10 * rhs.l2_norm());
-          SolverGMRES<Vector> gmres(control);
-          try
-            {
-              du = 0.;
-              gmres.solve(m.jacobian, du, rhs, factorisation);
-              return control.last_step();
-            }
-          catch (const SolverControl::NoConvergence &)
-            {
-              factorisation.factorise(m.jacobian, a0);
-              factorisation.vmult(du, rhs);
-              return control.last_step() + 1;
-            }
+          SolverControl control(max_iterations, 1e-10 * rhs.l2_norm());
+          // deal.II's default restart length.
+          return gmres_or_factorise(
+            control, 30, m, du, rhs, factorisation, factorisation, a0);
         }
 
       private:
@@ -162,20 +182,8 @@ namespace mbshell
           // Inexact Newton: 1e-8 relative is enough for the Newton update
           // tolerance.
           SolverControl control(max_iterations, 1e-8 * rhs.l2_norm());
-          SolverGMRES<Vector>::AdditionalData gmres_data(100);
-          SolverGMRES<Vector>                 gmres(control, gmres_data);
-          du = 0.;
-          try
-            {
-              gmres.solve(m.jacobian, du, rhs, preconditioner);
-              return control.last_step();
-            }
-          catch (const SolverControl::NoConvergence &)
-            {
-              factorisation.factorise(m.jacobian, a0);
-              factorisation.vmult(du, rhs);
-              return control.last_step() + 1;
-            }
+          return gmres_or_factorise(
+            control, 100, m, du, rhs, preconditioner, factorisation, a0);
         }
 
       private:
