@@ -10,84 +10,63 @@ namespace mbshell
   using namespace dealii;
 
   void
-  PhysicalParameters::declare_parameters(ParameterHandler &prm)
+  PhysicalParameters::add_parameters(ParameterHandler &prm)
   {
-    const PhysicalParameters d;
-    const auto               positive = Patterns::Double(1e-300);
+    const auto positive = Patterns::Double(1e-300);
     prm.enter_subsection("Case");
-    prm.declare_entry("Equivalent radius R0 (um)",
-                      Patterns::Tools::to_string(d.R0_um),
-                      positive,
-                      "Radius of the sphere with the bubble's initial volume.");
-    prm.declare_entry("Area dilatation modulus chi (N/m)",
-                      Patterns::Tools::to_string(d.chi),
-                      positive,
-                      "Shell area dilatation modulus.");
-    prm.declare_entry("Bending modulus kb (N m)",
-                      Patterns::Tools::to_string(d.k_b),
-                      Patterns::Double(0.),
-                      "Shell bending modulus.");
-    prm.declare_entry("Shell dilatational viscosity mu_s (kg/s)",
-                      Patterns::Tools::to_string(d.mu_s),
-                      Patterns::Double(0.),
-                      "Used by the viscous membrane law (dynamics only).");
-    prm.declare_entry("Shell shear viscosity mu_sh (kg/s)",
-                      Patterns::Tools::to_string(d.mu_sh),
-                      Patterns::Double(0.),
-                      "Used by the viscous membrane law (dynamics only).");
-    prm.declare_entry("Mooney-Rivlin softness b",
-                      Patterns::Tools::to_string(d.softness_b),
-                      Patterns::Double(0., 1.),
-                      "b = 0 is neo-Hookean.");
-    prm.declare_entry("Bending Poisson ratio nu",
-                      Patterns::Tools::to_string(d.poisson_nu),
-                      Patterns::Double(-1., 1.),
-                      "Poisson ratio of the bending law.");
-    prm.declare_entry("Surface tension sigma (N/m)",
-                      Patterns::Tools::to_string(d.sigma),
-                      Patterns::Double(0.),
-                      "Gas-liquid surface tension.");
-    prm.declare_entry("Liquid density (kg/m3)",
-                      Patterns::Tools::to_string(d.rho),
-                      positive,
-                      "Liquid density rho.");
-    prm.declare_entry("Liquid viscosity (Pa s)",
-                      Patterns::Tools::to_string(d.mu),
-                      positive,
-                      "Liquid dynamic viscosity mu.");
-    prm.declare_entry("Ambient pressure (Pa)",
-                      Patterns::Tools::to_string(d.p_st),
-                      positive,
-                      "Static ambient pressure p_st.");
-    prm.declare_entry("Polytropic exponent gamma",
-                      Patterns::Tools::to_string(d.gamma),
-                      Patterns::Double(1., 5. / 3.),
-                      "Gas law P V^gamma = const.");
-    prm.declare_entry("Reference frequency (MHz)",
-                      Patterns::Tools::to_string(d.frequency_MHz),
-                      positive,
+    prm.add_parameter("Equivalent radius R0 (um)",
+                      R0_um,
+                      "Radius of the sphere with the bubble's initial volume.",
+                      positive);
+    prm.add_parameter("Area dilatation modulus chi (N/m)",
+                      chi,
+                      "Shell area dilatation modulus.",
+                      positive);
+    prm.add_parameter("Bending modulus kb (N m)",
+                      k_b,
+                      "Shell bending modulus.",
+                      Patterns::Double(0.));
+    prm.add_parameter("Shell dilatational viscosity mu_s (kg/s)",
+                      mu_s,
+                      "Used by the viscous membrane law (dynamics only).",
+                      Patterns::Double(0.));
+    prm.add_parameter("Shell shear viscosity mu_sh (kg/s)",
+                      mu_sh,
+                      "Used by the viscous membrane law (dynamics only).",
+                      Patterns::Double(0.));
+    prm.add_parameter("Mooney-Rivlin softness b",
+                      softness_b,
+                      "b = 0 is neo-Hookean.",
+                      Patterns::Double(0., 1.));
+    prm.add_parameter("Bending Poisson ratio nu",
+                      poisson_nu,
+                      "Poisson ratio of the bending law.",
+                      Patterns::Double(-1., 1.));
+    prm.add_parameter("Surface tension sigma (N/m)",
+                      sigma,
+                      "Gas-liquid surface tension.",
+                      Patterns::Double(0.));
+    prm.add_parameter("Liquid density (kg/m3)",
+                      rho,
+                      "Liquid density rho.",
+                      positive);
+    prm.add_parameter("Liquid viscosity (Pa s)",
+                      mu,
+                      "Liquid dynamic viscosity mu.",
+                      positive);
+    prm.add_parameter("Ambient pressure (Pa)",
+                      p_st,
+                      "Static ambient pressure p_st.",
+                      positive);
+    prm.add_parameter("Polytropic exponent gamma",
+                      gamma,
+                      "Gas law P V^gamma = const.",
+                      Patterns::Double(1., 5. / 3.));
+    prm.add_parameter("Reference frequency (MHz)",
+                      frequency_MHz,
                       "Time scale 1/omega, omega = 2 pi f. Statics: any value; "
-                      "results are reported dimensionally.");
-    prm.leave_subsection();
-  }
-
-  void
-  PhysicalParameters::parse_parameters(ParameterHandler &prm)
-  {
-    prm.enter_subsection("Case");
-    R0_um         = prm.get_double("Equivalent radius R0 (um)");
-    chi           = prm.get_double("Area dilatation modulus chi (N/m)");
-    k_b           = prm.get_double("Bending modulus kb (N m)");
-    mu_s          = prm.get_double("Shell dilatational viscosity mu_s (kg/s)");
-    mu_sh         = prm.get_double("Shell shear viscosity mu_sh (kg/s)");
-    softness_b    = prm.get_double("Mooney-Rivlin softness b");
-    poisson_nu    = prm.get_double("Bending Poisson ratio nu");
-    sigma         = prm.get_double("Surface tension sigma (N/m)");
-    rho           = prm.get_double("Liquid density (kg/m3)");
-    mu            = prm.get_double("Liquid viscosity (Pa s)");
-    p_st          = prm.get_double("Ambient pressure (Pa)");
-    gamma         = prm.get_double("Polytropic exponent gamma");
-    frequency_MHz = prm.get_double("Reference frequency (MHz)");
+                      "results are reported dimensionally.",
+                      positive);
     prm.leave_subsection();
   }
 

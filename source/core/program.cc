@@ -14,28 +14,22 @@ namespace mbshell
   using namespace dealii;
 
   void
-  OutputParameters::declare_parameters(ParameterHandler  &prm,
-                                       const std::string &default_directory)
+  OutputParameters::add_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Output");
-    prm.declare_entry("Directory",
-                      default_directory,
-                      Patterns::FileName(Patterns::FileName::output),
-                      "Everything is written here.");
-    prm.declare_entry("Test mode",
-                      "false",
-                      Patterns::Bool(),
+    prm.add_parameter("Directory",
+                      directory,
+                      "Everything is written here.",
+                      Patterns::FileName(Patterns::FileName::output));
+    prm.add_parameter("Test mode",
+                      test_mode,
                       "Suppress wall times (deterministic output for tests).");
     prm.leave_subsection();
   }
 
   void
-  OutputParameters::parse_parameters(ParameterHandler &prm)
+  OutputParameters::check() const
   {
-    prm.enter_subsection("Output");
-    directory = prm.get("Directory");
-    test_mode = prm.get_bool("Test mode");
-    prm.leave_subsection();
     if (directory.empty())
       throw BadParameter("Output/Directory", "", "a non-empty path");
   }
@@ -48,13 +42,13 @@ namespace mbshell
     try
       {
         ParameterHandler prm;
-        program.declare_parameters(prm);
+        program.add_parameters(prm);
         const CommandLine cl = parse_command_line(argc, argv, name, prm);
         if (cl.action == CommandLine::Action::done)
           return 0;
         if (cl.action == CommandLine::Action::usage)
           return 2;
-        program.parse_parameters(prm);
+        program.check_parameters();
         if (cl.action == CommandLine::Action::validate)
           {
             if (root)

@@ -1,6 +1,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/parameters.h>
 #include <mbshell/dynamics/dynamic_parameters.h>
 
 namespace mbshell
@@ -15,59 +16,48 @@ namespace mbshell
       {Model::coupled, "coupled"}};
 
     void
-    DynamicParameters::declare_parameters(ParameterHandler &prm)
+    DynamicParameters::add_parameters(ParameterHandler &prm)
     {
-      const DynamicParameters d;
-      PhysicalParameters::declare_parameters(prm);
-      shell::ReferenceShapeParameters::declare_parameters(prm, true);
-      shell::ShellDiscretisation::declare_parameters(prm);
-      Forcing::declare_parameters(prm);
-      flow::ExteriorMeshParameters::declare_parameters(prm);
-      flow::FlowParameters::declare_parameters(prm);
-      time::StepControl::declare_parameters(prm);
-      OutputParameters::declare_parameters(prm, d.output.directory);
+      physical.add_parameters(prm);
+      shape.add_parameters(prm, true);
+      shell.add_parameters(prm);
+      forcing.add_parameters(prm);
+      mesh.add_parameters(prm);
+      flow.add_parameters(prm);
+      steps.add_parameters(prm);
+      output.add_parameters(prm);
       prm.enter_subsection("Model");
-      prm.declare_entry(
+      add_selection(
+        prm,
         "Solver",
-        selection_name(d.model, model_names),
-        Patterns::Selection(selection_pattern(model_names)),
+        model,
+        model_names,
         "reduced: the spherical Rayleigh-Plesset model with the shell's laws "
         "(only for a perfect sphere); coupled: the axisymmetric flow solver "
         "coupled to the B-spline shell; auto: reduced when Imperfection/"
         "Location is none, coupled otherwise.");
-      prm.declare_entry("Reduced model tolerance",
-                        Patterns::Tools::to_string(d.reduced_tolerance),
-                        Patterns::Double(1e-15, 1e-3),
+      prm.add_parameter("Reduced model tolerance",
+                        reduced_tolerance,
                         "Local error per step of the reduced model's "
-                        "Dormand-Prince integrator.");
+                        "Dormand-Prince integrator.",
+                        Patterns::Double(1e-15, 1e-3));
       prm.leave_subsection();
       prm.enter_subsection("Output");
-      prm.declare_entry("Interval in periods",
-                        Patterns::Tools::to_string(d.output_interval),
-                        Patterns::Double(1e-6),
+      prm.add_parameter("Interval in periods",
+                        output_interval,
                         "Shapes, fields and a progress line are written at "
-                        "this interval (in forcing periods).");
+                        "this interval (in forcing periods).",
+                        Patterns::Double(1e-6));
       prm.leave_subsection();
     }
 
     void
-    DynamicParameters::parse_parameters(ParameterHandler &prm)
+    DynamicParameters::check()
     {
-      physical.parse_parameters(prm);
-      shape.parse_parameters(prm, true);
-      shell.parse_parameters(prm);
-      forcing.parse_parameters(prm);
-      mesh.parse_parameters(prm);
-      flow.parse_parameters(prm);
-      steps.parse_parameters(prm);
-      output.parse_parameters(prm);
-      prm.enter_subsection("Model");
-      model = parse_selection(prm.get("Solver"), model_names, "Model/Solver");
-      reduced_tolerance = prm.get_double("Reduced model tolerance");
-      prm.leave_subsection();
-      prm.enter_subsection("Output");
-      output_interval = prm.get_double("Interval in periods");
-      prm.leave_subsection();
+      forcing.check();
+      mesh.check();
+      steps.check();
+      output.check();
       using Location = shell::ReferenceShapeParameters::Location;
       if (model == Model::reduced && shape.location != Location::none)
         throw BadParameter(

@@ -17,45 +17,37 @@ namespace mbshell
     using namespace dealii;
 
     void
-    ExteriorMeshParameters::declare_parameters(ParameterHandler &prm)
+    ExteriorMeshParameters::add_parameters(ParameterHandler &prm)
     {
-      const ExteriorMeshParameters d;
       prm.enter_subsection("Mesh");
-      prm.declare_entry("Outer radius",
-                        Patterns::Tools::to_string(d.outer_radius),
-                        Patterns::Double(1.5, 1e4),
-                        "Truncation radius R_inf in units of R0.");
-      prm.declare_entry("First cell thickness",
-                        Patterns::Tools::to_string(d.first_cell),
-                        Patterns::Double(1e-5, 1.),
+      prm.add_parameter("Outer radius",
+                        outer_radius,
+                        "Truncation radius R_inf in units of R0.",
+                        Patterns::Double(1.5, 1e4));
+      prm.add_parameter("First cell thickness",
+                        first_cell,
                         "Radial size of the cells at the bubble (units of R0); "
-                        "the Stokes layer is sqrt(2/Re).");
-      prm.declare_entry("Growth ratio",
-                        Patterns::Tools::to_string(d.growth),
-                        Patterns::Double(1., 2.),
-                        "Ratio of the radial sizes of neighbouring cells.");
-      prm.declare_entry("Interface faces",
-                        Patterns::Tools::to_string(d.interface_faces),
-                        Patterns::Integer(2, 4096),
+                        "the Stokes layer is sqrt(2/Re).",
+                        Patterns::Double(1e-5, 1.));
+      prm.add_parameter("Growth ratio",
+                        growth,
+                        "Ratio of the radial sizes of neighbouring cells.",
+                        Patterns::Double(1., 2.));
+      prm.add_parameter("Interface faces",
+                        interface_faces,
                         "Cells along the bubble from pole to pole (before "
-                        "refinement), uniform in the polar angle.");
-      prm.declare_entry("Global refinements",
-                        Patterns::Tools::to_string(d.refinements),
-                        Patterns::Integer(0, 10),
-                        "Each halves every cell in both directions.");
+                        "refinement), uniform in the polar angle.",
+                        Patterns::Integer(2, 4096));
+      prm.add_parameter("Global refinements",
+                        refinements,
+                        "Each halves every cell in both directions.",
+                        Patterns::Integer(0, 10));
       prm.leave_subsection();
     }
 
     void
-    ExteriorMeshParameters::parse_parameters(ParameterHandler &prm)
+    ExteriorMeshParameters::check() const
     {
-      prm.enter_subsection("Mesh");
-      outer_radius    = prm.get_double("Outer radius");
-      first_cell      = prm.get_double("First cell thickness");
-      growth          = prm.get_double("Growth ratio");
-      interface_faces = prm.get_integer("Interface faces");
-      refinements     = prm.get_integer("Global refinements");
-      prm.leave_subsection();
       if (!(first_cell < outer_radius - 1.))
         throw BadParameter("Mesh/First cell thickness",
                            std::to_string(first_cell),

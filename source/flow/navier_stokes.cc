@@ -128,18 +128,6 @@ namespace mbshell
       return Y;
     }
 
-    Vector
-    AxisymmetricNavierStokes::fluid_part(const Vector &v) const
-    {
-      Vector owned_fluid(dofs.locally_owned_dofs(), comm);
-      for (const auto i : owned_fluid.locally_owned_elements())
-        owned_fluid[i] = v[i];
-      owned_fluid.compress(VectorOperation::insert);
-      Vector ghosted(dofs.locally_owned_dofs(), relevant_fluid, comm);
-      ghosted = owned_fluid;
-      return ghosted;
-    }
-
     void
     AxisymmetricNavierStokes::set_extra_values(const dealii::Vector<double> &Y,
                                                Vector &v) const

@@ -1,3 +1,4 @@
+#include <deal.II/dofs/dof_handler.h>
 #include <deal.II/numerics/data_out.h>
 
 #include <mbshell/postprocess/flow_output.h>
@@ -8,6 +9,38 @@ namespace mbshell
   {
     using namespace dealii;
 
+    namespace
+    {
+      /**
+       * The fluid solution on a DoFHandler of the same element with deal.II's
+       * default numbering (contiguous per rank), in a full-length serial
+       * vector holding this rank's cells' values: all DataOut reads. The
+       * flow's own numbering is component-wise (velocity block first), and
+       * DataOut's conversion of a vector on it to a distributed vector
+       * deadlocked in deal.II 9.4's index-owner consensus under mpirun -np 2
+       * (issue 15); a vector on the default numbering converts fine.
+       */
+      dealii::Vector<double>
+      on_default_numbering(const DoFHandler<2>                 &dofs,
+                           const TrilinosWrappers::MPI::Vector &v,
+                           const DoFHandler<2>                 &plain)
+      {
+        dealii::Vector<double> values(plain.n_dofs());
+        dealii::Vector<double> local(dofs.get_fe().n_dofs_per_cell());
+        auto                   plain_cell = plain.begin_active();
+        for (const auto &cell : dofs.active_cell_iterators())
+          {
+            if (cell->is_locally_owned())
+              {
+                cell->get_dof_values(v, local);
+                plain_cell->set_dof_values(local, values);
+              }
+            ++plain_cell;
+          }
+        return values;
+      }
+    } // namespace
+
     std::string
     write_flow_fields(const flow::AxisymmetricNavierStokes &ns,
                       const flow::MeshMotion               &mesh,
@@ -16,11 +49,14 @@ namespace mbshell
                       const unsigned int                    counter)
     {
       using DCI = DataComponentInterpretation::DataComponentInterpretation;
-      const TrilinosWrappers::MPI::Vector fluid = ns.fluid_part(solution);
-      DataOut<2>                          out;
+      DoFHandler<2> plain(ns.dof_handler().get_triangulation());
+      plain.distribute_dofs(ns.dof_handler().get_fe());
+      const dealii::Vector<double> fluid =
+        on_default_numbering(ns.dof_handler(), solution, plain);
+      DataOut<2> out;
       out.attach_triangulation(ns.dof_handler().get_triangulation());
       out.add_data_vector(
-        ns.dof_handler(),
+        plain,
         fluid,
         std::vector<std::string>{"velocity",
                                  "velocity",

@@ -20,14 +20,14 @@ namespace
   {
   public:
     void
-    declare_parameters(dealii::ParameterHandler &prm) const override
+    add_parameters(dealii::ParameterHandler &prm) override
     {
-      dynamics::DynamicParameters::declare_parameters(prm);
+      p.add_parameters(prm);
     }
     void
-    parse_parameters(dealii::ParameterHandler &prm) override
+    check_parameters() override
     {
-      p.parse_parameters(prm);
+      p.check();
     }
     const OutputParameters &
     output() const override

@@ -6,6 +6,7 @@
 #include <deal.II/base/timer.h>
 
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/parameters.h>
 #include <mbshell/core/physical_parameters.h>
 #include <mbshell/core/program.h>
 #include <mbshell/postprocess/shape_output.h>
@@ -37,89 +38,76 @@ namespace
     unsigned int                    n_post    = 2;
     std::vector<Location> imperfect = {Location::north, Location::both};
     statics::BranchLimits limits;
-    std::vector<double>   shape_eps;
+    std::vector<double>   shape_eps = {0.5, 1., 1.5};
     OutputParameters      output{"output-static"};
+
+    /// Every entry of mbshell-static's file, bound to the members.
+    void
+    add_parameters(ParameterHandler &prm)
+    {
+      physical.add_parameters(prm);
+      shape.add_parameters(prm);
+      settings.add_parameters(prm);
+      shell.add_parameters(prm);
+      output.add_parameters(prm);
+      prm.enter_subsection("Study");
+      prm.add_parameter("Spherical branch",
+                        spherical,
+                        "Follow the perfect sphere's spherical branch.");
+      prm.add_parameter("Number of post-buckling branches",
+                        n_post,
+                        "Branches switched onto at the first bifurcation "
+                        "points of the spherical branch (named P<mode>).",
+                        Patterns::Integer(0, 10));
+      prm.declare_entry("Imperfect branches",
+                        "north, both",
+                        Patterns::List(Patterns::Selection("north|both"), 0, 2),
+                        "Dimple at the north pole and/or at both poles.");
+      prm.add_action("Imperfect branches", [this](const std::string &list) {
+        imperfect.clear();
+        for (const std::string &where : Utilities::split_string_list(list))
+          imperfect.push_back(
+            parse_selection(where,
+                            shell::ReferenceShapeParameters::location_names,
+                            "Study/Imperfect branches"));
+      });
+      prm.add_parameter("Maximum eps",
+                        limits.eps_max,
+                        "A branch stops beyond this overpressure.",
+                        Patterns::Double(0.));
+      prm.add_parameter("Minimum eps",
+                        limits.eps_min,
+                        "A branch stops below this overpressure.",
+                        Patterns::Double(-1.));
+      prm.add_parameter("Minimum V/V0",
+                        limits.V_ratio_min,
+                        "A branch stops below this volume ratio.",
+                        Patterns::Double(0.05, 1.));
+      prm.add_parameter(
+        "Shape eps values",
+        shape_eps,
+        "Shapes are written wherever a branch crosses these eps.",
+        Patterns::List(Patterns::Double(-1.), 0, 100));
+      prm.leave_subsection();
+    }
+
+    /// Cross-checks after reading (throws BadParameter).
+    void
+    check() const
+    {
+      settings.check();
+      output.check();
+      if (n_post > 0 && !spherical)
+        throw BadParameter("Study/Number of post-buckling branches",
+                           std::to_string(n_post),
+                           "0 unless 'Spherical branch' is true (post-"
+                           "buckling branches start on the spherical branch)");
+      if (!(limits.eps_min < limits.eps_max))
+        throw BadParameter("Study/Minimum eps",
+                           std::to_string(limits.eps_min),
+                           "a value below Maximum eps");
+    }
   };
-
-  void
-  declare(ParameterHandler &prm)
-  {
-    PhysicalParameters::declare_parameters(prm);
-    shell::ReferenceShapeParameters::declare_parameters(prm);
-    statics::ContinuationSettings::declare_parameters(prm);
-    shell::ShellDiscretisation::declare_parameters(prm);
-    OutputParameters::declare_parameters(prm,
-                                         StudyParameters().output.directory);
-    prm.enter_subsection("Study");
-    prm.declare_entry("Spherical branch",
-                      "true",
-                      Patterns::Bool(),
-                      "Follow the perfect sphere's spherical branch.");
-    prm.declare_entry("Number of post-buckling branches",
-                      "2",
-                      Patterns::Integer(0, 10),
-                      "Branches switched onto at the first bifurcation points "
-                      "of the spherical branch (named P<mode>).");
-    prm.declare_entry("Imperfect branches",
-                      "north, both",
-                      Patterns::List(Patterns::Selection("north|both"), 0, 2),
-                      "Dimple at the north pole and/or at both poles.");
-    prm.declare_entry("Maximum eps",
-                      "2",
-                      Patterns::Double(0.),
-                      "A branch stops beyond this overpressure.");
-    prm.declare_entry("Minimum eps",
-                      "-0.5",
-                      Patterns::Double(-1.),
-                      "A branch stops below this overpressure.");
-    prm.declare_entry("Minimum V/V0",
-                      "0.5",
-                      Patterns::Double(0.05, 1.),
-                      "A branch stops below this volume ratio.");
-    prm.declare_entry(
-      "Shape eps values",
-      "0.5, 1, 1.5",
-      Patterns::List(Patterns::Double(-1.), 0, 100),
-      "Shapes are written wherever a branch crosses these eps.");
-    prm.leave_subsection();
-  }
-
-  StudyParameters
-  parse(ParameterHandler &prm)
-  {
-    StudyParameters p;
-    p.physical.parse_parameters(prm);
-    p.shape.parse_parameters(prm);
-    p.settings.parse_parameters(prm);
-    p.shell.parse_parameters(prm);
-    p.output.parse_parameters(prm);
-    prm.enter_subsection("Study");
-    p.spherical = prm.get_bool("Spherical branch");
-    p.n_post    = prm.get_integer("Number of post-buckling branches");
-    p.imperfect.clear();
-    for (const std::string &where :
-         Utilities::split_string_list(prm.get("Imperfect branches")))
-      p.imperfect.push_back(
-        parse_selection(where,
-                        shell::ReferenceShapeParameters::location_names,
-                        "Study/Imperfect branches"));
-    p.limits.eps_max     = prm.get_double("Maximum eps");
-    p.limits.eps_min     = prm.get_double("Minimum eps");
-    p.limits.V_ratio_min = prm.get_double("Minimum V/V0");
-    p.shape_eps          = Utilities::string_to_double(
-      Utilities::split_string_list(prm.get("Shape eps values")));
-    prm.leave_subsection();
-    if (p.n_post > 0 && !p.spherical)
-      throw BadParameter("Study/Number of post-buckling branches",
-                         std::to_string(p.n_post),
-                         "0 unless 'Spherical branch' is true (post-buckling "
-                         "branches start on the spherical branch)");
-    if (!(p.limits.eps_min < p.limits.eps_max))
-      throw BadParameter("Study/Minimum eps",
-                         std::to_string(p.limits.eps_min),
-                         "a value below Maximum eps");
-    return p;
-  }
 
   /// The point at eps = target between two consecutive points a, b.
   using PointAtEps =
@@ -197,14 +185,14 @@ namespace
   {
   public:
     void
-    declare_parameters(ParameterHandler &prm) const override
+    add_parameters(ParameterHandler &prm) override
     {
-      declare(prm);
+      p.add_parameters(prm);
     }
     void
-    parse_parameters(ParameterHandler &prm) override
+    check_parameters() override
     {
-      p = parse(prm);
+      p.check();
     }
     const OutputParameters &
     output() const override

@@ -9,28 +9,19 @@ namespace mbshell
     using namespace dealii;
 
     void
-    ShellDiscretisation::declare_parameters(ParameterHandler &prm)
+    ShellDiscretisation::add_parameters(ParameterHandler &prm)
     {
-      const ShellDiscretisation d;
       prm.enter_subsection("Shell");
-      prm.declare_entry("Number of elements",
-                        Patterns::Tools::to_string(d.n_elements),
-                        Patterns::Integer(4, 1024),
-                        "Cubic B-spline elements from pole to pole.");
-      prm.declare_entry("Quadrature points per element",
-                        Patterns::Tools::to_string(d.n_quadrature),
-                        Patterns::Integer(3, 12),
-                        "Gauss points per element.");
+      prm.add_parameter("Number of elements",
+                        n_elements,
+                        "Cubic B-spline elements from pole to pole.",
+                        Patterns::Integer(4, 1024));
+      prm.add_parameter("Quadrature points per element",
+                        n_quadrature,
+                        "Gauss points per element.",
+                        Patterns::Integer(3, 12));
       prm.leave_subsection();
     }
 
-    void
-    ShellDiscretisation::parse_parameters(ParameterHandler &prm)
-    {
-      prm.enter_subsection("Shell");
-      n_elements   = prm.get_integer("Number of elements");
-      n_quadrature = prm.get_integer("Quadrature points per element");
-      prm.leave_subsection();
-    }
   } // namespace shell
 } // namespace mbshell

@@ -2,6 +2,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/parameters.h>
 #include <mbshell/shell/reference_shape.h>
 #include <mbshell/shell/shell_model.h>
 
@@ -27,49 +28,48 @@ namespace mbshell
         {WidthFrom::theta0, "theta0"}};
 
     void
-    ReferenceShapeParameters::declare_parameters(ParameterHandler &prm,
-                                                 const bool with_location)
+    ReferenceShapeParameters::add_parameters(ParameterHandler &prm,
+                                             const bool        with_location)
     {
-      const ReferenceShapeParameters d;
       prm.enter_subsection("Imperfection");
       if (with_location)
-        prm.declare_entry("Location",
-                          selection_name(d.location, location_names),
-                          Patterns::Selection(
-                            selection_pattern(location_names)),
-                          "none: the perfect sphere; north: a dimple at the "
-                          "north pole (asymmetric); both: dimples at both "
-                          "poles.");
-      prm.declare_entry("Profile",
-                        selection_name(d.profile, profile_names),
-                        Patterns::Selection(selection_pattern(profile_names)),
-                        "w = w0 exp(-theta/theta0) (exponential, the "
-                        "reference study's) or w0 exp(-(theta/theta0)^2).");
-      prm.declare_entry("Amplitude w0",
-                        Patterns::Tools::to_string(d.w0),
-                        Patterns::Double(0., 0.5),
-                        "Depth of the dimple relative to R_sph.");
-      prm.declare_entry("Width from",
-                        selection_name(d.width_from, width_from_names),
-                        Patterns::Selection(
-                          selection_pattern(width_from_names)),
-                        "Give theta0 directly, or solve theta0 so that the "
-                        "discrete shape has R0/R_sph = target ratio.");
-      prm.declare_entry("Width theta0",
-                        Patterns::Tools::to_string(d.theta0),
-                        Patterns::Double(1e-3, 1.5),
-                        "Dimple width (rad), used if Width from = theta0.");
-      prm.declare_entry("Target R0/R_sph",
-                        Patterns::Tools::to_string(d.target_ratio),
-                        Patterns::Double(0.5, 1.),
-                        "Equivalent radius over reference sphere radius.");
-      prm.declare_entry(
+        add_selection(prm,
+                      "Location",
+                      location,
+                      location_names,
+                      "none: the perfect sphere; north: a dimple at the "
+                      "north pole (asymmetric); both: dimples at both poles.");
+      add_selection(prm,
+                    "Profile",
+                    profile,
+                    profile_names,
+                    "w = w0 exp(-theta/theta0) (exponential, the reference "
+                    "study's) or w0 exp(-(theta/theta0)^2).");
+      prm.add_parameter("Amplitude w0",
+                        w0,
+                        "Depth of the dimple relative to R_sph.",
+                        Patterns::Double(0., 0.5));
+      add_selection(prm,
+                    "Width from",
+                    width_from,
+                    width_from_names,
+                    "Give theta0 directly, or solve theta0 so that the "
+                    "discrete shape has R0/R_sph = target ratio.");
+      prm.add_parameter("Width theta0",
+                        theta0,
+                        "Dimple width (rad), used if Width from = theta0.",
+                        Patterns::Double(1e-3, 1.5));
+      prm.add_parameter("Target R0/R_sph",
+                        target_ratio,
+                        "Equivalent radius over reference sphere radius.",
+                        Patterns::Double(0.5, 1.));
+      prm.add_parameter(
         "Pole grading",
-        Patterns::Tools::to_string(d.pole_grading),
-        Patterns::Double(0., 0.8),
+        pole_grading,
         "c in theta(xi) = pi xi - (c/2) sin(2 pi xi): the shell "
         "elements are (1-c) pi/N long at the poles and "
-        "(1+c) pi/N at the equator (0: uniform in theta).");
+        "(1+c) pi/N at the equator (0: uniform in theta).",
+        Patterns::Double(0., 0.8));
       prm.leave_subsection();
     }
 
@@ -96,28 +96,6 @@ namespace mbshell
             break;
         }
       return std::min(std::max(xi, 0.), 1.);
-    }
-
-    void
-    ReferenceShapeParameters::parse_parameters(ParameterHandler &prm,
-                                               const bool        with_location)
-    {
-      prm.enter_subsection("Imperfection");
-      if (with_location)
-        location = parse_selection(prm.get("Location"),
-                                   location_names,
-                                   "Imperfection/Location");
-      profile      = parse_selection(prm.get("Profile"),
-                                profile_names,
-                                "Imperfection/Profile");
-      w0           = prm.get_double("Amplitude w0");
-      width_from   = parse_selection(prm.get("Width from"),
-                                   width_from_names,
-                                   "Imperfection/Width from");
-      theta0       = prm.get_double("Width theta0");
-      target_ratio = prm.get_double("Target R0/R_sph");
-      pole_grading = prm.get_double("Pole grading");
-      prm.leave_subsection();
     }
 
     double

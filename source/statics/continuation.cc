@@ -2,6 +2,7 @@
 #include <deal.II/lac/lapack_full_matrix.h>
 
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/parameters.h>
 #include <mbshell/shell/shape_modes.h>
 #include <mbshell/statics/continuation.h>
 
@@ -16,69 +17,62 @@ namespace mbshell
   {
     using namespace dealii;
 
+    const SelectionNames<ContinuationSettings::Method>
+      ContinuationSettings::method_names = {{Method::pseudo_arclength,
+                                             "pseudo-arclength"},
+                                            {Method::natural, "natural"}};
+
     void
-    ContinuationSettings::declare_parameters(ParameterHandler &prm)
+    ContinuationSettings::add_parameters(ParameterHandler &prm)
     {
-      const ContinuationSettings d;
       prm.enter_subsection("Continuation");
-      prm.declare_entry("Method",
-                        d.method,
-                        Patterns::Selection("pseudo-arclength|natural"),
-                        "Natural continuation in eps cannot pass limit points.");
-      prm.declare_entry("Initial step",
-                        Patterns::Tools::to_string(d.initial_step),
-                        Patterns::Double(1e-8, 1.),
-                        "First step (arclength, or eps for natural).");
-      prm.declare_entry("Minimum step",
-                        Patterns::Tools::to_string(d.min_step),
-                        Patterns::Double(1e-12, 1.),
-                        "A branch stops with a diagnosis below this step.");
-      prm.declare_entry("Maximum step",
-                        Patterns::Tools::to_string(d.max_step),
-                        Patterns::Double(1e-8, 1.),
-                        "Largest step.");
-      prm.declare_entry("Target Newton iterations",
-                        Patterns::Tools::to_string(d.target_iterations),
-                        Patterns::Integer(1, 20),
-                        "The step grows or shrinks to meet this count.");
-      prm.declare_entry("Maximum points per branch",
-                        Patterns::Tools::to_string(d.max_points),
-                        Patterns::Integer(2, 100000),
-                        "Safety bound.");
-      prm.declare_entry("Location tolerance",
-                        Patterns::Tools::to_string(d.location_tolerance),
-                        Patterns::Double(1e-12, 1e-3),
-                        "Critical points are located to this accuracy in eps.");
-      prm.declare_entry("Branch switching step",
-                        Patterns::Tools::to_string(d.switch_step),
-                        Patterns::Double(1e-6, 0.5),
-                        "Size of the first step off a bifurcation point.");
-      prm.declare_entry("Newton tolerance",
-                        Patterns::Tools::to_string(d.newton.tolerance),
-                        Patterns::Double(1e-15, 1e-4),
-                        "Max-norm of the Newton update.");
-      prm.declare_entry("Maximum Newton iterations",
-                        Patterns::Tools::to_string(d.newton.max_iterations),
-                        Patterns::Integer(1, 100),
-                        "Per corrector.");
+      add_selection(prm,
+                    "Method",
+                    method,
+                    method_names,
+                    "Natural continuation in eps cannot pass limit points.");
+      prm.add_parameter("Initial step",
+                        initial_step,
+                        "First step (arclength, or eps for natural).",
+                        Patterns::Double(1e-8, 1.));
+      prm.add_parameter("Minimum step",
+                        min_step,
+                        "A branch stops with a diagnosis below this step.",
+                        Patterns::Double(1e-12, 1.));
+      prm.add_parameter("Maximum step",
+                        max_step,
+                        "Largest step.",
+                        Patterns::Double(1e-8, 1.));
+      prm.add_parameter("Target Newton iterations",
+                        target_iterations,
+                        "The step grows or shrinks to meet this count.",
+                        Patterns::Integer(1, 20));
+      prm.add_parameter("Maximum points per branch",
+                        max_points,
+                        "Safety bound.",
+                        Patterns::Integer(2, 100000));
+      prm.add_parameter("Location tolerance",
+                        location_tolerance,
+                        "Critical points are located to this accuracy in eps.",
+                        Patterns::Double(1e-12, 1e-3));
+      prm.add_parameter("Branch switching step",
+                        switch_step,
+                        "Size of the first step off a bifurcation point.",
+                        Patterns::Double(1e-6, 0.5));
+      prm.add_parameter("Newton tolerance",
+                        newton.tolerance,
+                        "Max-norm of the Newton update.",
+                        Patterns::Double(1e-15, 1e-4));
+      prm.add_parameter("Maximum Newton iterations",
+                        newton.max_iterations,
+                        "Per corrector.",
+                        Patterns::Integer(1, 100));
       prm.leave_subsection();
     }
 
     void
-    ContinuationSettings::parse_parameters(ParameterHandler &prm)
+    ContinuationSettings::check() const
     {
-      prm.enter_subsection("Continuation");
-      method             = prm.get("Method");
-      initial_step       = prm.get_double("Initial step");
-      min_step           = prm.get_double("Minimum step");
-      max_step           = prm.get_double("Maximum step");
-      target_iterations  = prm.get_integer("Target Newton iterations");
-      max_points         = prm.get_integer("Maximum points per branch");
-      location_tolerance = prm.get_double("Location tolerance");
-      switch_step        = prm.get_double("Branch switching step");
-      newton.tolerance   = prm.get_double("Newton tolerance");
-      newton.max_iterations = prm.get_integer("Maximum Newton iterations");
-      prm.leave_subsection();
       if (!(min_step <= initial_step && initial_step <= max_step))
         throw BadParameter("Continuation/Initial step",
                            std::to_string(initial_step),
@@ -87,7 +81,7 @@ namespace mbshell
                              std::to_string(max_step) + ")");
     }
 
-    Continuation::Continuation(const StaticProblem &       problem,
+    Continuation::Continuation(const StaticProblem        &problem,
                                const ContinuationSettings &s)
       : problem(problem)
       , settings(s)
@@ -119,7 +113,7 @@ namespace mbshell
     }
 
     void
-    Continuation::finish_point(BranchPoint &         p,
+    Continuation::finish_point(BranchPoint          &p,
                                const Vector<double> &prev_tq,
                                const double          prev_te) const
     {
@@ -132,7 +126,7 @@ namespace mbshell
       metric.vmult(Mt, prev_tq);
       LAPACKFullMatrix<double> A =
         problem.bordered_jacobian(J, &R_eps, &Mt, prev_te);
-      rhs[n + 1]      = 1.;
+      rhs[n + 1] = 1.;
       A.compute_lu_factorization();
       A.solve(rhs);
       p.tangent_q.reinit(n);
@@ -152,8 +146,8 @@ namespace mbshell
     Continuation::start(const Vector<double> &guess, const double eps) const
     {
       BranchPoint p;
-      p.q       = guess;
-      p.eps     = eps;
+      p.q           = guess;
+      p.eps         = eps;
       const int its = problem.solve(p.q, eps, settings.newton);
       if (its < 0)
         throw SolverFailure("Newton did not converge for the starting point "
@@ -167,24 +161,23 @@ namespace mbshell
     bool
     Continuation::step(const BranchPoint &p,
                        const double       ds,
-                       BranchPoint &      r,
+                       BranchPoint       &r,
                        const bool         check_distance) const
     {
       const unsigned int n = problem.n_dofs();
       r                    = p;
-      if (settings.method == "natural")
+      if (settings.method == ContinuationSettings::Method::natural)
         {
           const double deps = (p.tangent_eps >= 0 ? ds : -ds);
           r.q.add(deps / p.tangent_eps, p.tangent_q);
-          r.eps   = p.eps + deps;
+          r.eps         = p.eps + deps;
           const int its = problem.solve(r.q, r.eps, settings.newton);
           if (its < 0)
             return false;
           r.newton_iterations = its;
           Vector<double> dq(r.q);
           dq -= p.q;
-          r.arclength =
-            p.arclength + std::sqrt(metric_dot(dq, deps, dq, deps));
+          r.arclength = p.arclength + std::sqrt(metric_dot(dq, deps, dq, deps));
           finish_point(r, p.tangent_q, p.tangent_eps);
           return true;
         }
@@ -227,8 +220,8 @@ namespace mbshell
               dq_pred.add(-ds, p.tangent_q);
               const double deps_pred = r.eps - p.eps - ds * p.tangent_eps;
               if (check_distance &&
-                  std::sqrt(metric_dot(dq_pred, deps_pred, dq_pred, deps_pred)) >
-                    ds)
+                  std::sqrt(
+                    metric_dot(dq_pred, deps_pred, dq_pred, deps_pred)) > ds)
                 return false;
               r.newton_iterations = it + 1;
               r.arclength         = p.arclength + ds;
@@ -240,11 +233,11 @@ namespace mbshell
     }
 
     BranchPoint
-    Continuation::locate(const BranchPoint &                              p,
-                         const double                                     ds,
+    Continuation::locate(const BranchPoint                                &p,
+                         const double                                      ds,
                          const std::function<double(const BranchPoint &)> &g,
-                         double                                           ga,
-                         double                                           gb) const
+                         double                                            ga,
+                         double gb) const
     {
       // The bracket [a, b] in step length from p. Each trial corrector starts
       // from the bracket end on p's side, so that its predictor stays close
@@ -313,16 +306,18 @@ namespace mbshell
     }
 
     Branch
-    Continuation::follow(const BranchPoint &                              first,
-                         const BranchLimits &                             limits,
-                         const std::function<void(const BranchPoint &)> &on_point) const
+    Continuation::follow(
+      const BranchPoint                              &first,
+      const BranchLimits                             &limits,
+      const std::function<void(const BranchPoint &)> &on_point) const
     {
       Branch b;
       b.points.push_back(first);
       on_point(first);
       // A branch leaving a bifurcation point starts with the switching step.
       bool   skip_detection = (first.eigenvalues.empty());
-      double ds = (skip_detection ? settings.switch_step : settings.initial_step);
+      double ds =
+        (skip_detection ? settings.switch_step : settings.initial_step);
       while (b.points.size() < settings.max_points)
         {
           const BranchPoint p = b.points.back();
@@ -399,7 +394,7 @@ namespace mbshell
                   for (unsigned int i = 1; i < s.eigenvalues.size(); ++i)
                     if (std::abs(s.eigenvalues[i]) < std::abs(s.eigenvalues[k]))
                       k = i;
-                                    c.eigenvector = s.eigenvectors[k];
+                  c.eigenvector = s.eigenvectors[k];
                   c.mode        = mode_of(c.point, c.eigenvector);
                   b.critical.push_back(c);
                 }
@@ -419,8 +414,9 @@ namespace mbshell
           else if (V_ratio(r) < limits.V_ratio_min)
             msg << "V/V0 < " << limits.V_ratio_min;
           else if (b.points.size() > 10 &&
-                   std::sqrt(metric_dot(dq_first, deps_first, dq_first,
-                                        deps_first)) < 0.5 * ds_taken)
+                   std::sqrt(
+                     metric_dot(dq_first, deps_first, dq_first, deps_first)) <
+                     0.5 * ds_taken)
             msg << "returned to its first point (closed loop)";
           if (!msg.str().empty())
             {

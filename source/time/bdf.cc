@@ -86,44 +86,36 @@ namespace mbshell
     }
 
     void
-    StepControl::declare_parameters(ParameterHandler &prm)
+    StepControl::add_parameters(ParameterHandler &prm)
     {
-      const StepControl d;
       prm.enter_subsection("Time stepping");
-      prm.declare_entry("Adaptive",
-                        d.adaptive ? "true" : "false",
-                        Patterns::Bool(),
+      prm.add_parameter("Adaptive",
+                        adaptive,
                         "Choose the step from the local error estimate; "
-                        "otherwise every step is Initial step.");
-      prm.declare_entry("Tolerance",
-                        Patterns::Tools::to_string(d.tolerance),
-                        Patterns::Double(1e-12, 1.),
-                        "Relative local error per step.");
-      prm.declare_entry("Initial step",
-                        Patterns::Tools::to_string(d.initial),
-                        Patterns::Double(1e-12, 10.),
-                        "First step (dimensionless time 1/omega).");
-      prm.declare_entry("Minimum step",
-                        Patterns::Tools::to_string(d.minimum),
-                        Patterns::Double(1e-14, 1.),
-                        "A run stops with a diagnosis below this step.");
-      prm.declare_entry("Maximum step",
-                        Patterns::Tools::to_string(d.maximum),
-                        Patterns::Double(1e-12, 10.),
-                        "Largest step.");
+                        "otherwise every step is Initial step.",
+                        Patterns::Bool());
+      prm.add_parameter("Tolerance",
+                        tolerance,
+                        "Relative local error per step.",
+                        Patterns::Double(1e-12, 1.));
+      prm.add_parameter("Initial step",
+                        initial,
+                        "First step (dimensionless time 1/omega).",
+                        Patterns::Double(1e-12, 10.));
+      prm.add_parameter("Minimum step",
+                        minimum,
+                        "A run stops with a diagnosis below this step.",
+                        Patterns::Double(1e-14, 1.));
+      prm.add_parameter("Maximum step",
+                        maximum,
+                        "Largest step.",
+                        Patterns::Double(1e-12, 10.));
       prm.leave_subsection();
     }
 
     void
-    StepControl::parse_parameters(ParameterHandler &prm)
+    StepControl::check() const
     {
-      prm.enter_subsection("Time stepping");
-      adaptive  = prm.get_bool("Adaptive");
-      tolerance = prm.get_double("Tolerance");
-      initial   = prm.get_double("Initial step");
-      minimum   = prm.get_double("Minimum step");
-      maximum   = prm.get_double("Maximum step");
-      prm.leave_subsection();
       if (!(minimum <= initial && initial <= maximum))
         throw BadParameter("Time stepping/Initial step",
                            std::to_string(initial),

@@ -26,9 +26,9 @@ namespace
 {
   struct Result
   {
-    flow::AxisymmetricNavierStokes::Errors errors;
-    double                                 interface_pressure;
-    unsigned int                           steps;
+    flow::FlowErrors errors;
+    double           interface_pressure;
+    unsigned int     steps;
   };
 
   Result

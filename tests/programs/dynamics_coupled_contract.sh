@@ -7,7 +7,9 @@
 # centroid displacement, the mean speed = dz/T, the volume extremes, the
 # time of maximum compression and the trapezoidal mean of F_P), and the
 # shell and flow PVD records with their files; progress lines without wall
-# times in test mode.
+# times in test mode. Then the same run on two MPI ranks: it must finish (it
+# used to hang at the first flow output), write one flow piece per rank and
+# the same time series as one rank.
 set -u
 exe=$1; prm=$2; dir=$3
 rm -rf "$dir"; mkdir -p "$dir"; cd "$dir"
@@ -79,4 +81,17 @@ grep -q 'flow_00004' out/flow.pvd || fail "flow.pvd does not name flow_00004"
 [ "$(grep -c ' %  t = ' log)" -eq 5 ] || { cat log; fail "progress lines"; }
 grep -q wall log && fail "wall time printed in test mode"
 [ -f out/parameters.prm ] || fail "no parameters.prm"
+# Two ranks (mpirun refuses root unless told; CI runs as root).
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+export OMPI_MCA_rmaps_base_oversubscribe=1
+sed 's/Directory           = out/Directory = out-mpi/' short.prm > mpi.prm
+timeout 300 mpirun -np 2 "$exe" mpi.prm > mpi.log 2>&1 || { cat mpi.log; fail "mpirun -np 2 failed or hung"; }
+[ -f out-mpi/flow_00004.1.vtu ] || fail "no piece of rank 1"
+[ "$(grep -c 'Piece' out-mpi/flow_00004.pvtu)" -eq 2 ] || fail "pvtu pieces: $(grep -c 'Piece' out-mpi/flow_00004.pvtu)"
+# The physics columns (the iteration counts may differ).
+cut -d, -f1-16 out/timeseries.csv > one.csv; cut -d, -f1-16 out-mpi/timeseries.csv > two.csv
+numdiff -q -s ' \t\n,' -r 1e-7 -a 1e-12 one.csv two.csv > /dev/null ||
+  { numdiff -s ' \t\n,' -r 1e-7 -a 1e-12 one.csv two.csv | head; fail "two ranks differ from one"; }
+numdiff -q -s ' \t\n,' -r 1e-7 -a 1e-12 out/periods.csv out-mpi/periods.csv > /dev/null || fail "periods.csv differs on two ranks"
+[ "$(grep -c ' %  t = ' mpi.log)" -eq 5 ] || { cat mpi.log; fail "progress lines on two ranks (printed once)"; }
 echo ALL OK

@@ -56,10 +56,12 @@ namespace mbshell
     double
     end_time() const;
 
-    static void
-    declare_parameters(dealii::ParameterHandler &prm);
+    /// The Forcing subsection, bound to the members.
     void
-    parse_parameters(dealii::ParameterHandler &prm);
+    add_parameters(dealii::ParameterHandler &prm);
+    /// Cross-checks after reading (throws BadParameter).
+    void
+    check() const;
   };
 } // namespace mbshell
 

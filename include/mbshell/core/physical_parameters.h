@@ -30,10 +30,9 @@ namespace mbshell
     double gamma         = 1.07;     // polytropic exponent
     double frequency_MHz = 1.0;      // reference (forcing) frequency (MHz)
 
-    static void
-    declare_parameters(dealii::ParameterHandler &prm);
+    /// The Case subsection, bound to the members (read by parse_input).
     void
-    parse_parameters(dealii::ParameterHandler &prm);
+    add_parameters(dealii::ParameterHandler &prm);
   };
 
   /**

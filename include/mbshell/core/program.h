@@ -14,14 +14,15 @@ namespace mbshell
   /// wall times are suppressed (deterministic output for tests).
   struct OutputParameters
   {
-    std::string directory;
+    std::string directory; // the program's default
     bool        test_mode = false;
 
-    static void
-    declare_parameters(dealii::ParameterHandler &prm,
-                       const std::string        &default_directory);
+    /// Directory and Test mode in the Output subsection, bound.
     void
-    parse_parameters(dealii::ParameterHandler &prm);
+    add_parameters(dealii::ParameterHandler &prm);
+    /// Cross-checks after reading (throws BadParameter).
+    void
+    check() const;
   };
 
   /**
@@ -36,11 +37,14 @@ namespace mbshell
   {
   public:
     virtual ~Program() = default;
+    /// Declare every parameter, bound to the program's parameter structs
+    /// (ParameterHandler::add_parameter and add_selection), so that reading
+    /// the file sets them.
     virtual void
-    declare_parameters(dealii::ParameterHandler &prm) const = 0;
-    /// Read and cross-check everything (throws BadParameter).
+    add_parameters(dealii::ParameterHandler &prm) = 0;
+    /// Cross-check what was read (throws BadParameter).
     virtual void
-    parse_parameters(dealii::ParameterHandler &prm) = 0;
+    check_parameters() = 0;
     virtual const OutputParameters &
     output() const = 0;
     /// The run itself; returns the exit code.

@@ -40,19 +40,20 @@ namespace mbshell
       flow::ExteriorMeshParameters    mesh;
       flow::FlowParameters            flow;
       time::StepControl               steps;
-      /// After parse_parameters: reduced or coupled.
+      /// After check(): reduced or coupled.
       Model            model             = Model::automatic;
       double           reduced_tolerance = 1e-11;
       OutputParameters output{"output-dynamics"};
       /// Shapes, fields and progress lines, in forcing periods.
       double output_interval = 0.1;
 
-      static void
-      declare_parameters(dealii::ParameterHandler &prm);
-      /// Reads the file and resolves Model::automatic; a reduced model for
-      /// a dimpled scene is refused.
+      /// Every entry of mbshell-dynamics' file, bound to the members.
       void
-      parse_parameters(dealii::ParameterHandler &prm);
+      add_parameters(dealii::ParameterHandler &prm);
+      /// Cross-checks after reading, and Model::automatic resolved; a
+      /// reduced model for a dimpled scene is refused.
+      void
+      check();
       /// The model the run uses (automatic resolved from the scene).
       Model
       resolved_model() const;

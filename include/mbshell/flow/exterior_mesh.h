@@ -41,10 +41,12 @@ namespace mbshell
       unsigned int interface_faces = 32;   // from pole to pole
       unsigned int refinements     = 0;    // global refinements
 
-      static void
-      declare_parameters(dealii::ParameterHandler &prm);
+      /// The Mesh subsection, bound to the members.
       void
-      parse_parameters(dealii::ParameterHandler &prm);
+      add_parameters(dealii::ParameterHandler &prm);
+      /// Cross-checks after reading (throws BadParameter).
+      void
+      check() const;
     };
 
     /// The radial cell sizes from r = 1 to the outer radius.

@@ -43,10 +43,9 @@ namespace mbshell
       unsigned int max_newton       = 12;
       unsigned int max_gmres        = 30; // refactorise above this count
 
-      static void
-      declare_parameters(dealii::ParameterHandler &prm);
+      /// The Flow subsection, bound to the members.
       void
-      parse_parameters(dealii::ParameterHandler &prm);
+      add_parameters(dealii::ParameterHandler &prm);
     };
   } // namespace flow
 } // namespace mbshell

@@ -118,10 +118,6 @@ namespace mbshell
       /// The coupling unknowns of a ghosted solution vector.
       dealii::Vector<double>
       extra_values(const dealii::TrilinosWrappers::MPI::Vector &v) const;
-      /// The fluid part of a solution vector in the DoFHandler's own layout
-      /// (ghosted), e.g. for DataOut.
-      dealii::TrilinosWrappers::MPI::Vector
-      fluid_part(const dealii::TrilinosWrappers::MPI::Vector &v) const;
       /// Set the coupling unknowns of an owned vector (compresses it).
       void
       set_extra_values(const dealii::Vector<double>          &Y,

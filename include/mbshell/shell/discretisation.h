@@ -16,10 +16,9 @@ namespace mbshell
       unsigned int n_elements   = 32;
       unsigned int n_quadrature = 5;
 
-      static void
-      declare_parameters(dealii::ParameterHandler &prm);
+      /// The Shell subsection, bound to the members.
       void
-      parse_parameters(dealii::ParameterHandler &prm);
+      add_parameters(dealii::ParameterHandler &prm);
     };
   } // namespace shell
 } // namespace mbshell

@@ -73,16 +73,13 @@ namespace mbshell
       double
       xi_of_theta(const double theta) const;
 
-      /// The Imperfection subsection: the dimple's profile, depth, width and
-      /// the pole grading; with with_location also its Location (a program
-      /// that runs one scene; a static study names its dimpled branches
-      /// instead).
-      static void
-      declare_parameters(dealii::ParameterHandler &prm,
-                         const bool                with_location = false);
+      /// The Imperfection subsection, bound to the members: the dimple's
+      /// profile, depth, width and the pole grading; with with_location
+      /// also its Location (a program that runs one scene; a static study
+      /// names its dimpled branches instead).
       void
-      parse_parameters(dealii::ParameterHandler &prm,
-                       const bool                with_location = false);
+      add_parameters(dealii::ParameterHandler &prm,
+                     const bool                with_location = false);
     };
 
     struct ReferenceShape

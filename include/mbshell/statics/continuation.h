@@ -3,6 +3,7 @@
 
 #include <deal.II/lac/vector.h>
 
+#include <mbshell/core/selection.h>
 #include <mbshell/statics/static_problem.h>
 
 #include <cmath>
@@ -21,7 +22,15 @@ namespace mbshell
   {
     struct ContinuationSettings
     {
-      std::string    method             = "pseudo-arclength"; // | natural
+      /// Steps in arclength (through folds) or in eps (stops at a fold).
+      enum class Method
+      {
+        pseudo_arclength,
+        natural
+      };
+      static const SelectionNames<Method> method_names;
+
+      Method         method             = Method::pseudo_arclength;
       double         initial_step       = 0.02;
       double         min_step           = 1e-6;
       double         max_step           = 0.05;
@@ -31,10 +40,12 @@ namespace mbshell
       double         switch_step        = 0.002; // first step off a bifurcation
       NewtonSettings newton;
 
-      static void
-      declare_parameters(dealii::ParameterHandler &prm);
+      /// The Continuation subsection, bound to the members.
       void
-      parse_parameters(dealii::ParameterHandler &prm);
+      add_parameters(dealii::ParameterHandler &prm);
+      /// Cross-checks after reading (throws BadParameter).
+      void
+      check() const;
     };
 
     /// One equilibrium on a branch.
@@ -130,8 +141,9 @@ namespace mbshell
       double
       step_between(const BranchPoint &a, const BranchPoint &b) const
       {
-        return settings.method == "natural" ? std::abs(b.eps - a.eps) :
-                                              b.arclength - a.arclength;
+        return settings.method == ContinuationSettings::Method::natural ?
+                 std::abs(b.eps - a.eps) :
+                 b.arclength - a.arclength;
       }
 
       /// Legendre index of the largest normal component of a mode.

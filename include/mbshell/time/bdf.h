@@ -84,10 +84,12 @@ namespace mbshell
       double       safety         = 0.9;
       unsigned int max_rejections = 20; // in a row
 
-      static void
-      declare_parameters(dealii::ParameterHandler &prm);
+      /// The Time stepping subsection, bound to the members.
       void
-      parse_parameters(dealii::ParameterHandler &prm);
+      add_parameters(dealii::ParameterHandler &prm);
+      /// Cross-checks after reading (throws BadParameter).
+      void
+      check() const;
 
       /// Local error estimate from the corrector-predictor difference.
       static double
