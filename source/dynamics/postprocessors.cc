@@ -53,45 +53,53 @@ namespace mbshell
           writer->write(period);
     }
 
-    ShellCurveOutput::ShellCurveOutput(const DynamicRun &run)
+    CollectionOutput::CollectionOutput(const DynamicRun  &run,
+                                       const std::string &pvd_name)
       : run(run)
+      , pvd_name(pvd_name)
     {
     }
 
     void
-    ShellCurveOutput::output(const postprocess::BubbleState &s,
+    CollectionOutput::output(const postprocess::BubbleState &s,
                              const unsigned int              index)
     {
-      if (!run.is_root())
-        return;
+      records.emplace_back(s.t * run.scales().time * 1e6, write(index));
+      if (run.is_root())
+        postprocess::write_pvd(in_output_directory(run, pvd_name), records);
+    }
+
+    ShellCurveOutput::ShellCurveOutput(const DynamicRun &run)
+      : CollectionOutput(run, "shell.pvd")
+    {
+    }
+
+    std::string
+    ShellCurveOutput::write(const unsigned int index)
+    {
       const std::string base = "shell-" + Utilities::int_to_string(index, 5);
-      postprocess::write_shape(run.scene().model,
-                               run.shape(),
-                               run.scales().length * 1e6,
-                               in_output_directory(run, base));
-      records.emplace_back(s.t * run.scales().time * 1e6, base + ".vtu");
-      postprocess::write_pvd(in_output_directory(run, "shell.pvd"), records);
+      if (run.is_root())
+        postprocess::write_shape(run.scene().model,
+                                 run.shape(),
+                                 run.scales().length * 1e6,
+                                 in_output_directory(run, base));
+      return base + ".vtu";
     }
 
     FlowFieldOutput::FlowFieldOutput(const DynamicRun &run)
-      : run(run)
+      : CollectionOutput(run, "flow.pvd")
     {
     }
 
-    void
-    FlowFieldOutput::output(const postprocess::BubbleState &s,
-                            const unsigned int              index)
+    std::string
+    FlowFieldOutput::write(const unsigned int index)
     {
       const auto &solver = run.coupled_bubble().integrator();
-      records.emplace_back(
-        s.t * run.scales().time * 1e6,
-        postprocess::write_flow_fields(solver.navier_stokes(),
-                                       solver.mesh_motion(),
-                                       solver.solution(),
-                                       run.parameters().output.directory,
-                                       index));
-      if (run.is_root())
-        postprocess::write_pvd(in_output_directory(run, "flow.pvd"), records);
+      return postprocess::write_flow_fields(solver.navier_stokes(),
+                                            solver.mesh_motion(),
+                                            solver.solution(),
+                                            run.parameters().output.directory,
+                                            index);
     }
 
     ProgressOutput::ProgressOutput(const DynamicRun &run)

@@ -16,27 +16,13 @@ using namespace mbshell;
 
 namespace
 {
-  class DynamicsProgram : public Program
+  class DynamicsProgram : public ProgramWith<dynamics::DynamicParameters>
   {
   public:
-    void
-    add_parameters(dealii::ParameterHandler &prm) override
-    {
-      p.add_parameters(prm);
-    }
-    void
-    check_parameters() override
-    {
-      p.check();
-    }
-    const OutputParameters &
-    output() const override
-    {
-      return p.output;
-    }
     int
     run() override
     {
+      const auto &p = parameters;
       if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
         std::cout << "mbshell-dynamics: "
                   << selection_name(p.model,
@@ -51,9 +37,6 @@ namespace
       run.run();
       return 0;
     }
-
-  private:
-    dynamics::DynamicParameters p;
   };
 } // namespace
 

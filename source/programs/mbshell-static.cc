@@ -181,27 +181,13 @@ namespace
     postprocess::write_pvd(p.output.directory + "/shapes-" + name + ".pvd",
                            records);
   }
-  class StudyProgram : public Program
+  class StudyProgram : public ProgramWith<StudyParameters>
   {
   public:
-    void
-    add_parameters(ParameterHandler &prm) override
-    {
-      p.add_parameters(prm);
-    }
-    void
-    check_parameters() override
-    {
-      p.check();
-    }
-    const OutputParameters &
-    output() const override
-    {
-      return p.output;
-    }
     int
     run() override
     {
+      const StudyParameters    &p = parameters;
       const Scales              scales(p.physical);
       const shell::BSplineCurve curve(p.shell.n_elements);
       Timer                     timer;
@@ -300,9 +286,6 @@ namespace
         }
       return 0;
     }
-
-  private:
-    StudyParameters p;
   };
 } // namespace
 

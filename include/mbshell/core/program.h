@@ -52,6 +52,35 @@ namespace mbshell
     run() = 0;
   };
 
+  /**
+   * A program whose parameters are one struct with add_parameters(prm),
+   * check() and an OutputParameters member output: the program adds only
+   * its run().
+   */
+  template <typename Parameters>
+  class ProgramWith : public Program
+  {
+  public:
+    void
+    add_parameters(dealii::ParameterHandler &prm) override
+    {
+      parameters.add_parameters(prm);
+    }
+    void
+    check_parameters() override
+    {
+      parameters.check();
+    }
+    const OutputParameters &
+    output() const override
+    {
+      return parameters.output;
+    }
+
+  protected:
+    Parameters parameters;
+  };
+
   int
   run_program(Program &program, const std::string &name, int argc, char **argv);
 } // namespace mbshell

@@ -42,33 +42,48 @@ namespace mbshell
       std::unique_ptr<postprocess::PeriodTableWriter> writer;
     };
 
+    /// A file per output and the PVD collection of them (rank 0).
+    class CollectionOutput : public Postprocessor
+    {
+    public:
+      void
+      output(const postprocess::BubbleState &s, const unsigned int index) final;
+
+    protected:
+      CollectionOutput(const DynamicRun &run, const std::string &pvd_name);
+      /// Write the output index; returns its file name (relative to the
+      /// output directory).
+      virtual std::string
+      write(const unsigned int index) = 0;
+
+      const DynamicRun &run;
+
+    private:
+      const std::string                           pvd_name;
+      std::vector<std::pair<double, std::string>> records;
+    };
+
     /// shell-NNNNN.vtu/.csv and shell.pvd at the output interval (rank 0).
-    class ShellCurveOutput : public Postprocessor
+    class ShellCurveOutput : public CollectionOutput
     {
     public:
       explicit ShellCurveOutput(const DynamicRun &run);
-      void
-      output(const postprocess::BubbleState &s,
-             const unsigned int              index) override;
 
     private:
-      const DynamicRun                           &run;
-      std::vector<std::pair<double, std::string>> records;
+      std::string
+      write(const unsigned int index) override;
     };
 
     /// flow_NNNNN.pvtu (one .vtu per rank) and flow.pvd at the output
     /// interval; collective (coupled runs only).
-    class FlowFieldOutput : public Postprocessor
+    class FlowFieldOutput : public CollectionOutput
     {
     public:
       explicit FlowFieldOutput(const DynamicRun &run);
-      void
-      output(const postprocess::BubbleState &s,
-             const unsigned int              index) override;
 
     private:
-      const DynamicRun                           &run;
-      std::vector<std::pair<double, std::string>> records;
+      std::string
+      write(const unsigned int index) override;
     };
 
     /// One progress line per output (rank 0): percent, simulated time, wall
