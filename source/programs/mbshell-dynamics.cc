@@ -43,6 +43,5 @@ namespace
 int
 main(int argc, char **argv)
 {
-  DynamicsProgram program;
-  return run_program(program, "mbshell-dynamics", argc, argv);
+  return run_program<DynamicsProgram>("mbshell-dynamics", argc, argv);
 }

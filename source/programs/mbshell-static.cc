@@ -292,6 +292,5 @@ namespace
 int
 main(int argc, char **argv)
 {
-  StudyProgram program;
-  return run_program(program, "mbshell-static", argc, argv);
+  return run_program<StudyProgram>("mbshell-static", argc, argv);
 }

@@ -83,6 +83,15 @@ namespace mbshell
 
   int
   run_program(Program &program, const std::string &name, int argc, char **argv);
+
+  /// main() of a program: run_program<ItsProgram>("name", argc, argv).
+  template <typename ProgramType>
+  int
+  run_program(const std::string &name, int argc, char **argv)
+  {
+    ProgramType program;
+    return run_program(program, name, argc, argv);
+  }
 } // namespace mbshell
 
 #endif
