@@ -7,6 +7,7 @@
 
 #include <mbshell/core/exceptions.h>
 #include <mbshell/flow/exterior_mesh.h>
+#include <mbshell/shell/reference_shape.h>
 
 #include <cmath>
 
@@ -38,6 +39,15 @@ namespace mbshell
                         "Cells along the bubble from pole to pole (before "
                         "refinement), uniform in the polar angle.",
                         Patterns::Integer(2, 4096));
+      prm.add_parameter(
+        "Pole grading",
+        pole_grading,
+        "c in theta(xi) = pi xi - (c/2) sin(2 pi xi) for the interface faces, "
+        "uniform in xi: faces (1-c) pi/N wide at the poles and (1+c) pi/N at "
+        "the equator. With the value of Imperfection/Pole grading every "
+        "shell element has Interface faces / Number of elements faces; 0 is "
+        "uniform in theta.",
+        Patterns::Double(0., 0.8));
       prm.add_parameter("Global refinements",
                         refinements,
                         "Each halves every cell in both directions.",
@@ -80,9 +90,14 @@ namespace mbshell
       // Reference coordinates (theta, r), so that the map to (x, z) keeps
       // the orientation; colorized: theta = 0 (id 0), theta = pi (1),
       // r = 1 (2), r = R_inf (3).
-      const std::vector<double> h_theta(p.interface_faces,
-                                        numbers::PI / p.interface_faces);
-      Triangulation<2>          polar;
+      // Face widths uniform in xi of the graded polar angle theta(xi).
+      const unsigned int  M = p.interface_faces;
+      std::vector<double> h_theta(M, numbers::PI / M);
+      if (p.pole_grading != 0.)
+        for (unsigned int i = 0; i < M; ++i)
+          h_theta[i] = shell::graded_polar_angle((i + 1.) / M, p.pole_grading) -
+                       shell::graded_polar_angle(double(i) / M, p.pole_grading);
+      Triangulation<2> polar;
       GridGenerator::subdivided_hyper_rectangle(polar,
                                                 {h_theta, radial_cell_sizes(p)},
                                                 Point<2>(0., 1.),

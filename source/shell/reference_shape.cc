@@ -74,10 +74,15 @@ namespace mbshell
     }
 
     double
+    graded_polar_angle(const double xi, const double c)
+    {
+      return numbers::PI * xi - 0.5 * c * std::sin(2. * numbers::PI * xi);
+    }
+
+    double
     ReferenceShapeParameters::theta_of_xi(const double xi) const
     {
-      return numbers::PI * xi -
-             0.5 * pole_grading * std::sin(2. * numbers::PI * xi);
+      return graded_polar_angle(xi, pole_grading);
     }
 
     double

@@ -27,9 +27,11 @@ namespace mbshell
     /**
      * The liquid between the bubble (the unit sphere in the reference
      * configuration) and the truncation sphere r = R_inf, in the meridian
-     * half-plane x >= 0: a polar grid of quadrilaterals, uniform in the polar
-     * angle theta (the interface faces; theta = pi xi matches the shell's
-     * material label), geometrically graded in r from a first cell of given
+     * half-plane x >= 0: a polar grid of quadrilaterals whose interface faces
+     * are uniform in xi with theta(xi) = pi xi - (c/2) sin(2 pi xi), c the
+     * mesh's pole grading (0: uniform in theta; equal to the shell's pole
+     * grading, every shell element gets the same number of faces),
+     * geometrically graded in r from a first cell of given
      * thickness, so that the Stokes layer sqrt(2/Re) is resolved. All cells
      * carry a polar manifold, so a MappingQ(2) describes the curved cells.
      */
@@ -40,6 +42,7 @@ namespace mbshell
       double       growth          = 1.15; // ratio of neighbouring radial sizes
       unsigned int interface_faces = 32;   // from pole to pole
       unsigned int refinements     = 0;    // global refinements
+      double       pole_grading    = 0.;   // c of the interface faces
 
       /// The Mesh subsection, bound to the members.
       void

@@ -33,6 +33,11 @@ namespace mbshell
      * (1 + c) pi/N at the equator. theta(xi) is odd about both poles, so the
      * pole regularity of the curve is kept.
      */
+    /// theta(xi) = pi xi - (c/2) sin(2 pi xi): the polar angle of the
+    /// label xi on a meridian graded toward the poles by c (0: uniform).
+    double
+    graded_polar_angle(const double xi, const double c);
+
     struct ReferenceShapeParameters
     {
       /// Where the dimples are: none (the perfect sphere), at the north
