@@ -26,8 +26,9 @@ namespace mbshell
       time() const = 0;
       virtual Vector<double>
       shape() const = 0;
+      /// P_G of the shell coefficients q (those of shape()).
       virtual double
-      gas_pressure() const = 0;
+      gas_pressure(const Vector<double> &q) const = 0;
       /// F_P, F_V of the last step (none before the first).
       virtual void
       add_forces(postprocess::BubbleState &) const
@@ -56,7 +57,7 @@ namespace mbshell
         , integrator(bubble,
                      run.prm.forcing,
                      run.sc.P_st,
-                     initial_state(run),
+                     initial_state(bubble, run),
                      run.prm.reduced_tolerance)
         , R0_um(run.prm.physical.R0_um)
       {
@@ -74,7 +75,7 @@ namespace mbshell
         return q;
       }
       double
-      gas_pressure() const override
+      gas_pressure(const Vector<double> &) const override
       {
         return bubble.gas_pressure(integrator.state().R);
       }
@@ -103,11 +104,12 @@ namespace mbshell
 
     private:
       static reduced::RadialState
-      initial_state(const DynamicRun &run)
+      initial_state(const reduced::SphericalBubble &bubble,
+                    const DynamicRun               &run)
       {
         reduced::RadialState start;
         if (run.prm.forcing.initial_overpressure() != 0.)
-          start.R = run.reduced_model().equilibrium_radius(
+          start.R = bubble.equilibrium_radius(
             run.sc.P_st * (1. + run.prm.forcing.initial_overpressure()));
         return start;
       }
@@ -138,9 +140,9 @@ namespace mbshell
         return bubble.shape();
       }
       double
-      gas_pressure() const override
+      gas_pressure(const Vector<double> &q) const override
       {
-        return bubble.coupling().gas_pressure(bubble.shape());
+        return bubble.coupling().gas_pressure(q);
       }
       void
       add_forces(postprocess::BubbleState &s) const override
@@ -214,8 +216,9 @@ namespace mbshell
     {
       static_scene = std::make_unique<statics::StaticScene>(
         curve, sc, prm.shape, prm.shell.n_quadrature);
-      const double eps0 = prm.forcing.initial_overpressure();
-      const Model  m    = prm.resolved_model();
+      const double   eps0 = prm.forcing.initial_overpressure();
+      const Model    m    = prm.resolved_model();
+      Vector<double> q0;
       if (initial)
         q0 = initial(curve);
       else if (m == Model::coupled && eps0 != 0.)
@@ -293,19 +296,14 @@ namespace mbshell
       return model->shape();
     }
 
-    double
-    DynamicRun::time() const
-    {
-      return model->time();
-    }
-
     postprocess::BubbleState
     DynamicRun::state() const
     {
+      const Vector<double>     q = model->shape();
       postprocess::BubbleState s =
-        postprocess::shape_state(static_scene->model, model->shape(), z_cm0);
+        postprocess::shape_state(static_scene->model, q, z_cm0);
       s.t   = model->time();
-      s.P_G = model->gas_pressure();
+      s.P_G = model->gas_pressure(q);
       model->add_forces(s);
       return s;
     }
@@ -333,8 +331,7 @@ namespace mbshell
       const double t_end    = prm.forcing.end_time();
       const double interval = 2. * numbers::PI * prm.output_interval;
       unsigned int n_output = 0, n_steps = 0, n_rejected = 0;
-      postprocess::BubbleState last;
-      auto                     notify = [&](const time::StepReport *report) {
+      auto         notify = [&](const time::StepReport *report) {
         const auto               scope = timed_section(timer.get(), "output");
         postprocess::BubbleState s = state();
         if (report)
@@ -353,7 +350,6 @@ namespace mbshell
               p->output(s, n_output);
             ++n_output;
           }
-        last = s;
       };
       notify(nullptr);
       model->advance(
@@ -364,8 +360,6 @@ namespace mbshell
           n_rejected += r.rejections;
           notify(&r);
         });
-      for (const auto &p : postprocessors)
-        p->finish(last);
       if (is_root())
         std::cout << model->summary(n_steps, n_rejected) << std::endl;
     }

@@ -44,6 +44,7 @@ namespace mbshell
       // (owned by the last rank, ghosted on all).
       const types::global_dof_index n_fluid = dofs.n_dofs();
       const unsigned int n_extra = coupling ? coupling->n_extra() : 0;
+      IndexSet           relevant_fluid;
       DoFTools::extract_locally_relevant_dofs(dofs, relevant_fluid);
       owned    = IndexSet(n_fluid + n_extra);
       relevant = IndexSet(n_fluid + n_extra);

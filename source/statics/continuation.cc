@@ -73,12 +73,7 @@ namespace mbshell
     void
     ContinuationSettings::check() const
     {
-      if (!(min_step <= initial_step && initial_step <= max_step))
-        throw BadParameter("Continuation/Initial step",
-                           std::to_string(initial_step),
-                           "a value between Minimum step (" +
-                             std::to_string(min_step) + ") and Maximum step (" +
-                             std::to_string(max_step) + ")");
+      check_initial_step("Continuation", min_step, initial_step, max_step);
     }
 
     Continuation::Continuation(const StaticProblem        &problem,

@@ -116,12 +116,7 @@ namespace mbshell
     void
     StepControl::check() const
     {
-      if (!(minimum <= initial && initial <= maximum))
-        throw BadParameter("Time stepping/Initial step",
-                           std::to_string(initial),
-                           "a value between Minimum step (" +
-                             std::to_string(minimum) + ") and Maximum step (" +
-                             std::to_string(maximum) + ")");
+      check_initial_step("Time stepping", minimum, initial, maximum);
     }
 
     double

@@ -203,8 +203,10 @@ namespace mbshell
       // Newton iteration (far_field_volume_weight).
       report.volume                 = bubble_volume();
       const double        P_forcing = P_inf(t1);
-      std::vector<double> w2;
-      if (volumes.size() >= 2)
+      std::vector<double> w2; // d2/dt2 weights of the potential correction
+      if (far_field.condition() ==
+            flow::FarFieldCondition::potential_correction &&
+          volumes.size() >= 2)
         {
           std::vector<double> times{t1};
           for (unsigned int i = 0; i < std::min<std::size_t>(3, volumes.size());

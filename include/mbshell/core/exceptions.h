@@ -19,6 +19,22 @@ namespace mbshell
     }
   };
 
+  /// A subsection's Initial step must lie between its Minimum step and its
+  /// Maximum step (continuation and time stepping alike).
+  inline void
+  check_initial_step(const std::string &subsection,
+                     const double       minimum,
+                     const double       initial,
+                     const double       maximum)
+  {
+    if (!(minimum <= initial && initial <= maximum))
+      throw BadParameter(subsection + "/Initial step",
+                         std::to_string(initial),
+                         "a value between Minimum step (" +
+                           std::to_string(minimum) + ") and Maximum step (" +
+                           std::to_string(maximum) + ")");
+  }
+
   /// A solver could not continue (Newton divergence, step too small, ...).
   class SolverFailure : public std::runtime_error
   {

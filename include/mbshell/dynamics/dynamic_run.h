@@ -96,27 +96,13 @@ namespace mbshell
       /// sphere).
       double
       initial_gas_pressure() const;
-      /// The shell coefficients the run started from.
-      const dealii::Vector<double> &
-      initial_shape() const
-      {
-        return q0;
-      }
       /// The shell coefficients now.
       dealii::Vector<double>
       shape() const;
-      /// Simulated time now (units 1/omega).
-      double
-      time() const;
       /// The state now (time, shape, gas pressure and, after a coupled
       /// step, the forces).
       postprocess::BubbleState
       state() const;
-      MPI_Comm
-      communicator() const
-      {
-        return comm;
-      }
       bool
       is_root() const;
 
@@ -130,7 +116,6 @@ namespace mbshell
       const Scales                                sc;
       const shell::BSplineCurve                   curve;
       std::unique_ptr<statics::StaticScene>       static_scene;
-      dealii::Vector<double>                      q0;
       double                                      z_cm0 = 0.;
       std::unique_ptr<dealii::TimerOutput>        timer;
       std::unique_ptr<time::CoupledBubble>        coupled;

@@ -9,8 +9,8 @@ namespace mbshell
   {
     /**
      * An observer of a dynamic run (as ASPECT's postprocessors): it is
-     * told of every state (the initial one and each accepted step), of the
-     * states at the output interval, and of the end of the run. A new
+     * told of every state (the initial one and each accepted step) and of
+     * the states at the output interval. A new
      * output of a run is a new postprocessor, not a new loop. All ranks
      * call every postprocessor; one that writes a replicated quantity
      * writes on rank 0 only.
@@ -27,11 +27,6 @@ namespace mbshell
       virtual void
       output(const postprocess::BubbleState & /*s*/,
              const unsigned int /*index*/)
-      {
-      }
-      /// After the last step of a run that reached its end.
-      virtual void
-      finish(const postprocess::BubbleState & /*last*/)
       {
       }
     };

@@ -237,8 +237,6 @@ namespace mbshell
       dealii::FESystem<2>                                    fe;
       dealii::DoFHandler<2>                                  dofs;
       dealii::IndexSet owned, relevant, velocity_dofs;
-      /// The locally relevant fluid dofs alone (the DoFHandler's layout).
-      dealii::IndexSet relevant_fluid;
       /// With a coupling: its weights at each locally relevant interface
       /// velocity dof, and whether this rank owns the extra rows.
       std::map<dealii::types::global_dof_index,
