@@ -16,6 +16,9 @@ namespace mbshell
       {{LinearSolverType::direct, "direct"},
        {LinearSolverType::gmres, "gmres"},
        {LinearSolverType::block, "block"}};
+    const SelectionNames<MeshMotionType> FlowParameters::mesh_motion_names = {
+      {MeshMotionType::laplace, "laplace"},
+      {MeshMotionType::winslow, "winslow"}};
 
     void
     FlowParameters::add_parameters(ParameterHandler &prm)
@@ -52,6 +55,21 @@ namespace mbshell
                         max_gmres,
                         "With the gmres solver: refactorise beyond this.",
                         Patterns::Integer(1, 1000));
+      add_selection(prm,
+                    "Mesh motion",
+                    mesh_motion,
+                    mesh_motion_names,
+                    "How the liquid mesh follows the bubble: laplace, a "
+                    "linear stiffened Laplace extension (factorised once); "
+                    "winslow, the nonlinear Winslow (inverse-harmonic) "
+                    "functional, which keeps the cells' shapes and cannot "
+                    "fold a cell (doc/flow.md).");
+      prm.add_parameter("Mesh stiffening",
+                        mesh_stiffening,
+                        "Cells weighted by |K_ref|^-stiffening in the mesh "
+                        "motion, so that the small cells at the bubble deform "
+                        "least (0: unweighted).",
+                        Patterns::Double(0., 3.));
       prm.leave_subsection();
     }
   } // namespace flow

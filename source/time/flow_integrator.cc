@@ -105,8 +105,10 @@ namespace mbshell
       , history(0.)
       , dt_next(step_control.initial)
     {
-      mesh =
-        std::make_unique<flow::MeshMotion>(tria, flow_parameters.direct_solver);
+      mesh = std::make_unique<flow::MeshMotion>(tria,
+                                                flow_parameters.mesh_motion,
+                                                flow_parameters.mesh_stiffening,
+                                                flow_parameters.direct_solver);
       ns = std::make_unique<flow::AxisymmetricNavierStokes>(tria,
                                                             *mesh,
                                                             flow_parameters,

@@ -29,10 +29,18 @@ namespace mbshell
       block   // GMRES with the block-triangular preconditioner
     };
 
+    /// How the interior of the mesh follows the interface (doc/flow.md).
+    enum class MeshMotionType
+    {
+      laplace, // linear, Jacobian-stiffened Laplace extension
+      winslow  // nonlinear: the Winslow functional, Newton (flow/winslow.h)
+    };
+
     struct FlowParameters
     {
       static const SelectionNames<FarFieldCondition> far_field_names;
       static const SelectionNames<LinearSolverType>  linear_solver_names;
+      static const SelectionNames<MeshMotionType>    mesh_motion_names;
 
       double            Re            = 100.;
       FarFieldCondition far_field     = FarFieldCondition::potential_correction;
@@ -42,6 +50,8 @@ namespace mbshell
       double       newton_tolerance = 1e-9;         // max-norm of the update
       unsigned int max_newton       = 12;
       unsigned int max_gmres        = 30; // refactorise above this count
+      MeshMotionType mesh_motion    = MeshMotionType::laplace;
+      double mesh_stiffening = 1.; // cells weighted by |K_ref|^-stiffening
 
       /// The Flow subsection, bound to the members.
       void

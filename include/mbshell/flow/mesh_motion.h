@@ -14,36 +14,63 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <mbshell/flow/flow_parameters.h>
+
 #include <memory>
 
 namespace mbshell
 {
   namespace flow
   {
+    /// Shape measures of the deformed mesh.
+    struct MeshQuality
+    {
+      /// min over cells and Gauss-Lobatto points of det(dx/dX): 1 for the
+      /// reference mesh, 0 when a cell folds.
+      double min_jacobian_ratio = 1.;
+      /// max over cells and Gauss-Lobatto points of s_max / s_min, the
+      /// singular values of the map from the unit square to the deformed
+      /// cell (1 for a square cell).
+      double max_aspect_ratio = 1.;
+      /// The same for the map dx/dX from the reference cell: 1 where the
+      /// motion is locally conformal, whatever the reference aspect ratio.
+      double max_distortion = 1.;
+    };
+
     /**
      * The ALE mesh: a Q2 displacement field d on the reference mesh, the
-     * deformed domain being x = X + d (MappingQEulerian), obtained from the
-     * interface displacement by a Jacobian-stiffened Laplace problem
-     *   div(kappa grad d) = 0,  kappa = |K_ref|^-1 per cell,
-     * so that the small cells at the interface move nearly rigidly and the
-     * large ones absorb the deformation. d is prescribed on the interface,
-     * d = (0, shift) on the outer sphere (the whole mesh follows the
-     * bubble's translation rigidly), d_x = 0 on the axis (d_z slides). The
-     * matrix does not change: it is factorised once.
+     * deformed domain being x = X + d (MappingQEulerian). d is prescribed
+     * on the interface, d = (0, shift) on the outer sphere (the whole mesh
+     * follows the bubble's translation rigidly), d_x = 0 on the axis (d_z
+     * slides). Both motions weight the cells by kappa = |K_ref|^-stiffening,
+     * so that the small cells at the interface deform least.
      *
-     * Limits: a harmonic extension can fold cells when the interface
-     * deformation is large compared with the first cells' thickness over
-     * short distances (a deep, narrow bowl); min_jacobian_ratio() is the
-     * monitor that stops a run before that happens.
+     * laplace: div(kappa grad d) = 0. The matrix does not change: it is
+     * factorised once. A linear extension can fold cells when the interface
+     * deforms strongly over short distances (a deep, narrow bowl).
+     *
+     * winslow: d minimises sum_K kappa_K int_K W(I + grad d) dX, W the
+     * Winslow functional (flow/winslow.h): cells keep their reference
+     * shape as well as the boundary allows, and det F -> 0 costs an
+     * infinite energy. Newton with a backtracking line search that keeps
+     * det F > 0 at every quadrature point, from the previous displacement
+     * plus the Laplace extension of the change of the boundary data; the
+     * Hessian's factorisation is reused while it contracts (modified
+     * Newton). A boundary change whose Laplace guess would fold a cell is
+     * applied in load steps.
      */
     class MeshMotion
     {
     public:
       MeshMotion(const dealii::parallel::distributed::Triangulation<2> &tria,
-                 const std::string &direct_solver = "Amesos_Klu");
+                 const MeshMotionType type          = MeshMotionType::laplace,
+                 const double         stiffening    = 1.,
+                 const std::string   &direct_solver = "Amesos_Klu");
+      ~MeshMotion();
 
       /// Solve for the displacement with the given interface displacement
       /// (a 2-component function of the reference point) and shift in z.
+      /// Throws SolverFailure if the Winslow iteration fails.
       void
       update(const dealii::Function<2> &interface_displacement,
              const double               shift_z);
@@ -81,21 +108,72 @@ namespace mbshell
       double
       enclosed_volume() const;
 
-      /// min over cells and Gauss-Lobatto points of det(dx/dX): 1 for the
-      /// reference mesh, 0 when a cell folds.
+      /// min det(dx/dX) (MeshQuality::min_jacobian_ratio).
       double
       min_jacobian_ratio() const;
 
+      MeshQuality
+      quality() const;
+
+      /// The Winslow functional of the current displacement (also for the
+      /// Laplace motion, as a measure): sum_K kappa_K int_K W dX.
+      double
+      winslow_energy() const;
+
+      /// Newton iterations and Hessian factorisations of the Winslow
+      /// motion so far (0 for laplace).
+      unsigned int
+      newton_iterations() const
+      {
+        return total_newton_iterations;
+      }
+      unsigned int
+      factorisations() const
+      {
+        return total_factorisations;
+      }
+
     private:
+      struct ReferenceCells;
+      using Vector = dealii::TrilinosWrappers::MPI::Vector;
+
+      /// d_owned = the Laplace extension of the boundary data of c.
+      void
+      harmonic_extension(const dealii::AffineConstraints<double> &c,
+                         Vector                                  &d_owned) const;
+      /// Minimise the Winslow functional for the boundary data of c.
+      void
+      winslow_solve(const dealii::AffineConstraints<double> &c);
+      /// Newton from d_owned (valid, with the boundary data); false if
+      /// the line search or the iteration count fails.
+      bool
+      winslow_newton(Vector &d_owned);
+      /// Residual (and, if matrix, the Hessian) at d (ghosted).
+      void
+      assemble_winslow(const Vector &d,
+                       Vector       &residual,
+                       const bool    matrix);
+      double
+      winslow_energy(const Vector &d) const;
+
       const dealii::parallel::distributed::Triangulation<2>  &tria;
       MPI_Comm                                                comm;
+      const MeshMotionType                                    type;
+      const double                                            stiffening;
+      const std::string                                       direct_solver;
       dealii::FESystem<2>                                     fe;
       dealii::DoFHandler<2>                                   dofs;
       dealii::MappingQ<2>                                     reference;
       dealii::IndexSet                                        owned, relevant;
+      std::unique_ptr<ReferenceCells>                         cells;
+      dealii::AffineConstraints<double>                       homogeneous;
       dealii::TrilinosWrappers::SparseMatrix                  matrix;
       dealii::SolverControl                                   solver_control;
       std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> solver;
+      dealii::TrilinosWrappers::SparseMatrix                  hessian;
+      std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> hessian_solver;
+      bool                                                    hessian_current = false;
+      unsigned int total_newton_iterations = 0, total_factorisations = 0;
       dealii::TrilinosWrappers::MPI::Vector displacement_ghosted;
       /// MappingQEulerian adds its vector to the straight (Q1) cells: the
       /// mapping vector is d + (X_curved - X_Q1), X_curved the Q2
