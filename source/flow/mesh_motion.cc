@@ -62,9 +62,8 @@ namespace mbshell
         const double det = determinant(M);
         if (!(det > 0.))
           return std::numeric_limits<double>::infinity();
-        const double A = scalar_product(M, M);
-        const double root =
-          std::sqrt(std::max(0., A * A - 4. * det * det));
+        const double A    = scalar_product(M, M);
+        const double root = std::sqrt(std::max(0., A * A - 4. * det * det));
         return std::sqrt((A + root) / std::max(A - root, 1e-300));
       }
     } // namespace
@@ -237,15 +236,16 @@ namespace mbshell
     {
       // Only the right-hand side changes: the boundary values enter through
       // the cell matrices (the condensed matrix is the one factorised).
-      Vector             rhs(owned, comm);
-      FullMatrix<double> A(fe.dofs_per_cell, fe.dofs_per_cell);
+      Vector                 rhs(owned, comm);
+      FullMatrix<double>     A(fe.dofs_per_cell, fe.dofs_per_cell);
       dealii::Vector<double> zero(fe.dofs_per_cell);
       for (const auto &cell : cells->list)
         {
           // Cells without an inhomogeneous constraint contribute nothing.
           bool inhomogeneous = false;
           for (const auto i : cell.indices)
-            inhomogeneous = inhomogeneous || c.is_inhomogeneously_constrained(i);
+            inhomogeneous =
+              inhomogeneous || c.is_inhomogeneously_constrained(i);
           if (!inhomogeneous)
             continue;
           cells->laplace_matrix(cell, A);
@@ -284,9 +284,9 @@ namespace mbshell
       const Vector d_start = displacement_ghosted;
       Vector       current(owned, comm), ghosted(owned, relevant, comm);
       add_owned(1., d_start, current);
-      double             s = 0., ds = 1.;
-      const double       smallest_load_step = 1. / 1024.;
-      unsigned int       load_steps         = 0;
+      double       s = 0., ds = 1.;
+      const double smallest_load_step = 1. / 1024.;
+      unsigned int load_steps         = 0;
       while (s < 1.)
         {
           const double s_next = std::min(1., s + ds);
@@ -298,11 +298,11 @@ namespace mbshell
               increment.add_line(line.index);
               increment.add_entries(line.index, line.entries);
               if (line.entries.empty())
-                increment.set_inhomogeneity(
-                  line.index,
-                  d_start[line.index] +
-                    s_next * (line.inhomogeneity - d_start[line.index]) -
-                    ghosted[line.index]);
+                increment.set_inhomogeneity(line.index,
+                                            d_start[line.index] +
+                                              s_next * (line.inhomogeneity -
+                                                        d_start[line.index]) -
+                                              ghosted[line.index]);
             }
           increment.close();
           Vector guess;
@@ -324,8 +324,8 @@ namespace mbshell
                   std::ostringstream msg;
                   msg << "mesh motion: the Winslow iteration failed for the "
                          "new boundary position after "
-                      << load_steps << " load steps (reached "
-                      << s << " of the change; a load step below "
+                      << load_steps << " load steps (reached " << s
+                      << " of the change; a load step below "
                       << smallest_load_step
                       << " would fold a cell): the boundary deformation is "
                          "too large for one mesh";
@@ -339,7 +339,7 @@ namespace mbshell
     bool
     MeshMotion::winslow_newton(Vector &d_owned)
     {
-      const double       tolerance = 1e-10; // max-norm of the update, R0
+      const double       tolerance      = 1e-10; // max-norm of the update, R0
       const unsigned int max_iterations = 30;
       Vector             d(owned, relevant, comm), trial(owned, relevant, comm);
       d        = d_owned;
@@ -445,8 +445,8 @@ namespace mbshell
               // The tangent is linear in the direction: apply it to the
               // shape gradients once each.
               for (unsigned int j = 0; j < n; ++j)
-                DG[j] = winslow::stress_derivative(F[q],
-                                                   cells->gradient(cell, q, j));
+                DG[j] =
+                  winslow::stress_derivative(F[q], cells->gradient(cell, q, j));
               for (unsigned int i = 0; i < n; ++i)
                 for (unsigned int j = 0; j < n; ++j)
                   A(i, j) +=
@@ -524,9 +524,9 @@ namespace mbshell
     MeshMotion::quality() const
     {
       const QGaussLobatto<2> quadrature(3);
-      FEValues<2> ref(reference, fe, quadrature, update_jacobians);
-      FEValues<2> def(*eulerian, fe, quadrature, update_jacobians);
-      MeshQuality m;
+      FEValues<2>            ref(reference, fe, quadrature, update_jacobians);
+      FEValues<2>            def(*eulerian, fe, quadrature, update_jacobians);
+      MeshQuality            m;
       m.min_jacobian_ratio = std::numeric_limits<double>::max();
       for (const auto &cell : dofs.active_cell_iterators())
         if (cell->is_locally_owned())

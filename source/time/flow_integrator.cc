@@ -104,6 +104,8 @@ namespace mbshell
       , far_field(flow_parameters.far_field, flow::outer_radius(tria))
       , history(0.)
       , dt_next(step_control.initial)
+      , laplace_motion(flow_parameters.mesh_motion ==
+                       flow::MeshMotionType::laplace)
     {
       mesh = std::make_unique<flow::MeshMotion>(tria,
                                                 flow_parameters.mesh_motion,
@@ -175,7 +177,16 @@ namespace mbshell
     {
       {
         const auto scope = timed_section(timer, "mesh motion");
-        move_mesh(t1);
+        try
+          {
+            move_mesh(t1);
+          }
+        catch (const SolverFailure &e)
+          {
+            mesh->set_displacement(d.front());
+            throw SolverFailure(std::string(e.what()) + " (at t = " +
+                                std::to_string(t1) + ")");
+          }
         report.min_jacobian_ratio = mesh->min_jacobian_ratio();
       }
       if (report.min_jacobian_ratio < minimum_jacobian_ratio_allowed())
@@ -185,7 +196,11 @@ namespace mbshell
               << " (min det(dx/dX) = " << report.min_jacobian_ratio << " < "
               << minimum_jacobian_ratio_allowed()
               << "); the boundary deformation is too large for the mesh "
-                 "extension";
+                 "extension"
+              << (laplace_motion ?
+                    " (Flow/Mesh motion = winslow keeps the cells valid "
+                    "through buckling, doc/flow.md)" :
+                    "");
           mesh->set_displacement(d.front());
           throw SolverFailure(msg.str());
         }

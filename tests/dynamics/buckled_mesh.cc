@@ -39,13 +39,12 @@ namespace
     Tensor<2, 2> F, G;
     F[0][0] = 1.3, F[0][1] = 0.4, F[1][0] = -0.2, F[1][1] = 0.7;
     G[0][0] = 0.3, G[0][1] = -0.5, G[1][0] = 0.8, G[1][1] = 0.1;
-    const double h = 1e-6;
-    double       error =
-      std::abs((flow::winslow::energy_density(F + h * G) -
-                flow::winslow::energy_density(F - h * G)) /
-                 (2. * h) -
-               scalar_product(flow::winslow::stress(F), G)) /
-      flow::winslow::stress(F).norm();
+    const double h     = 1e-6;
+    double       error = std::abs((flow::winslow::energy_density(F + h * G) -
+                             flow::winslow::energy_density(F - h * G)) /
+                              (2. * h) -
+                            scalar_product(flow::winslow::stress(F), G)) /
+                   flow::winslow::stress(F).norm();
     const Tensor<2, 2> fd =
       (flow::winslow::stress(F + h * G) - flow::winslow::stress(F - h * G)) /
       (2. * h);
@@ -126,9 +125,9 @@ main(int argc, char **argv)
 
   for (const bool case_II : {false, true})
     {
-      const std::string name = case_II ? "Case II" : "Case I";
+      const std::string               name = case_II ? "Case II" : "Case I";
       shell::ReferenceShapeParameters shape;
-      shape.location               = shell::ReferenceShapeParameters::Location::north;
+      shape.location = shell::ReferenceShapeParameters::Location::north;
       mesh_parameters.pole_grading = shape.pole_grading;
       const Scales                  sc(case_parameters(case_II));
       const shell::BSplineCurve     curve(32);
@@ -155,10 +154,12 @@ main(int argc, char **argv)
           }
       std::cout << name << ": " << branch.points.size()
                 << " static shapes to V/V0 = "
-                << cont.V_ratio(branch.points.back()) << ", snap at eps = "
-                << snap_eps << ", V/V0 = " << snap_V << std::endl;
-      out << name << ": branch reaches V/V0 < 0.52 past the snap: "
-          << (snap_V > 0.) << std::endl;
+                << cont.V_ratio(branch.points.back())
+                << ", snap at eps = " << snap_eps << ", V/V0 = " << snap_V
+                << std::endl;
+      out << name
+          << ": branch reaches V/V0 < 0.52 past the snap: " << (snap_V > 0.)
+          << std::endl;
       MBSHELL_CHECK(snap_V > 0., name << ": no limit point on the branch");
 
       const flow::ShellCoupling coupling(scene.model, shape, 1., sc.gamma);
@@ -173,7 +174,7 @@ main(int argc, char **argv)
                   << std::setw(8) << "distort";
       std::cout << std::endl;
 
-      std::map<flow::MeshMotionType, Worst> worst;
+      std::map<flow::MeshMotionType, Worst>                             worst;
       std::map<flow::MeshMotionType, std::unique_ptr<flow::MeshMotion>> meshes;
       for (const auto type :
            {flow::MeshMotionType::laplace, flow::MeshMotionType::winslow})
@@ -181,8 +182,8 @@ main(int argc, char **argv)
       const double z_pole0 = north_pole_z(curve, scene.shape.q);
       for (unsigned int k = 0; k < branch.points.size(); ++k)
         {
-          const auto  &p = branch.points[k];
-          const double V = cont.V_ratio(p);
+          const auto                 &p = branch.points[k];
+          const double                V = cont.V_ratio(p);
           const InterfaceDisplacement d(motion, p.q);
           std::ostringstream          row;
           row << std::fixed << std::setprecision(4) << std::setw(8) << V
@@ -223,13 +224,15 @@ main(int argc, char **argv)
                     << " updates" << std::endl;
         }
       const Worst &w = worst[flow::MeshMotionType::winslow];
-      std::cout << name << ", winslow: " << meshes[flow::MeshMotionType::winslow]->newton_iterations()
+      std::cout << name << ", winslow: "
+                << meshes[flow::MeshMotionType::winslow]->newton_iterations()
                 << " Newton iterations, "
                 << meshes[flow::MeshMotionType::winslow]->factorisations()
                 << " factorisations" << std::endl;
       out << name << ", winslow: min det = " << w.min_det << std::endl;
-      out << name << ", winslow: no cell folds, min det >= 0.2: "
-          << (w.min_det >= 0.2) << std::endl;
+      out << name
+          << ", winslow: no cell folds, min det >= 0.2: " << (w.min_det >= 0.2)
+          << std::endl;
       MBSHELL_CHECK(w.min_det >= 0.2,
                     name << ": min det " << w.min_det << " at V/V0 "
                          << w.V_at_min);

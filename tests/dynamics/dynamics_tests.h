@@ -28,6 +28,7 @@ namespace dynamics_tests
     double       outer_radius    = 10.;
     double       first_cell      = 0.05;
     double       growth          = 1.3;
+    double       pole_grading    = 0.; // of the interface faces
   };
 
   /// The initial shell coefficients on a curve (default: the reference
@@ -77,6 +78,7 @@ namespace dynamics_tests
       p.mesh.growth          = r.growth;
       p.mesh.interface_faces = r.interface_faces;
       p.mesh.refinements     = r.refinements;
+      p.mesh.pole_grading    = r.pole_grading;
       p.flow.linear_solver   = linear_solver;
       p.steps                = steps;
       p.model                = dynamics::Model::coupled;

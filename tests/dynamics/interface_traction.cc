@@ -22,6 +22,14 @@
 // not), and the normal component's is below 1 % of the dynamic part on the
 // finest mesh. (The tangential component's vertex/mid-side alternation
 // falls only at first order: doc/coupling.md.)
+// The same again on the narrow dimple of the Case I studies (exponential,
+// w0 = 0.1, R0/R_sph = 0.999), on shells graded toward the poles (c = 0.6)
+// with the interface faces graded alike, two per shell element (16, 32, 64
+// elements). Its profile w0 exp(-theta/theta0) has a conical tip, which the
+// pole-regular shell rounds within its first element: the curvature there,
+// and with it the traction, grows as the elements shrink, so the checks
+// apply outside the coarsest shell's two pole elements (theta > 0.181), and
+// the oscillation at the tip is reported.
 
 #include <deal.II/base/convergence_table.h>
 
@@ -45,12 +53,15 @@ namespace
   /// Level 0, 1, 2: shell elements and interface faces doubled, first cell
   /// halved.
   Resolution
-  level_resolution(const unsigned int level)
+  level_resolution(const unsigned int level,
+                   const unsigned int coarsest_elements = 8,
+                   const double       pole_grading      = 0.)
   {
     Resolution r;
-    r.shell_elements  = 8u << level;
-    r.interface_faces = 16u << level;
+    r.shell_elements  = coarsest_elements << level;
+    r.interface_faces = (2 * coarsest_elements) << level;
     r.first_cell      = 0.05 / (1u << level);
+    r.pole_grading    = pole_grading;
     return r;
   }
 
@@ -69,12 +80,16 @@ namespace
     return nodes;
   }
 
-  /// max over the inner entries of |v_i - (v_(i-1) + v_(i+1))/2|.
+  /// max over the inner entries i with first <= i < last of
+  /// |v_i - (v_(i-1) + v_(i+1))/2|.
   double
-  node_to_node_oscillation(const std::vector<double> &v)
+  node_to_node_oscillation(const std::vector<double> &v,
+                           const unsigned int         first = 1,
+                           const unsigned int last = static_cast<unsigned>(-1))
   {
     double osc = 0.;
-    for (unsigned int i = 1; i + 1 < v.size(); ++i)
+    for (unsigned int i = std::max(first, 1u); i + 1 < v.size() && i < last;
+         ++i)
       osc = std::max(osc, std::abs(v[i] - 0.5 * (v[i - 1] + v[i + 1])));
     return osc;
   }
@@ -96,6 +111,137 @@ namespace
       }
     table.write_text(std::cout);
     table.write_text(out);
+  }
+
+  /**
+   * The traction of a dented bubble on three meshes (level_resolution)
+   * against the finest, at the material points the meshes share (inner
+   * nodes, surface frame), outside the polar angle tip_region: true if it
+   * converges, both components' node-to-node oscillation shrinks at least
+   * like h^0.8 (a spurious multiplier mode would not), and the normal one
+   * is below 1 % of the dynamic part on the finest mesh.
+   */
+  bool
+  dented_convergence(const PhysicalParameters              &physical,
+                     const Forcing                         &forcing,
+                     const shell::ReferenceShapeParameters &shape,
+                     const unsigned int                     coarsest_elements,
+                     const double                           pole_grading,
+                     const double                           tip_region,
+                     const std::string                     &name,
+                     std::ostream                          &out)
+  {
+    struct Levels
+    {
+      std::array<std::vector<double>, 2> t; // t_n, t_t at the inner nodes
+      std::vector<double>                theta;
+    };
+    std::vector<Levels> levels;
+    for (unsigned int level = 0; level < 3; ++level)
+      {
+        SphereRun run(physical,
+                      forcing,
+                      level_resolution(level, coarsest_elements, pole_grading),
+                      fixed_steps(2. * M_PI / 100.),
+                      MPI_COMM_WORLD,
+                      shape);
+        run.bubble->integrator().run(forcing.end_time(),
+                                     [](const time::StepReport &) {});
+        const Nodes nodes = sorted_interface_tractions(run);
+        // Inner nodes only; the surface tangent from the two neighbours.
+        Levels l;
+        for (unsigned int i = 1; i + 1 < nodes.size(); ++i)
+          {
+            const double tx = nodes[i + 1][0] - nodes[i - 1][0],
+                         tz = nodes[i + 1][1] - nodes[i - 1][1],
+                         h  = std::hypot(tx, tz);
+            // Along the interface from north to south; n out of the bubble.
+            const double nx = -tz / h, nz = tx / h;
+            l.t[0].push_back(nodes[i][2] * nx + nodes[i][3] * nz);
+            l.t[1].push_back(-nodes[i][2] * nz + nodes[i][3] * nx);
+            l.theta.push_back(std::atan2(nodes[i][0], nodes[i][1]));
+          }
+        levels.push_back(l);
+      }
+    const Levels &finest = levels.back();
+    // The dynamic part and the tip region's end on the finest mesh.
+    double dynamic = 0.;
+    for (const double t_n : finest.t[0])
+      dynamic = std::max(dynamic, std::abs(t_n + Scales(physical).P_st));
+    dealii::ConvergenceTable           table;
+    std::vector<double>                difference;
+    std::array<std::vector<double>, 2> oscillation; // normal, tangential
+    const char *oscillation_column[2] = {"max oscillation t_n",
+                                         "max oscillation t_t"};
+    for (unsigned int level = 0; level < 3; ++level)
+      {
+        const Levels &l = levels[level];
+        // Inner node k of this level is inner node 2^(2-level)(k+1) - 1 of the
+        // finest (every mesh labels its nodes by the same material points).
+        const unsigned int stride = 1u << (2 - level);
+        AssertThrow(stride * (l.theta.size() + 1) == finest.theta.size() + 1,
+                    dealii::ExcInternalError());
+        // The inner nodes outside the tip region on both hemispheres' ends.
+        unsigned int first = 0, last = l.theta.size();
+        while (first < last && l.theta[first] < tip_region)
+          ++first;
+        while (last > first && l.theta[last - 1] > M_PI - tip_region)
+          --last;
+        double diff = 0.;
+        for (unsigned int k = first; k < last; ++k)
+          for (unsigned int c = 0; c < 2; ++c)
+            diff =
+              std::max(diff,
+                       std::abs(l.t[c][k] - finest.t[c][stride * (k + 1) - 1]));
+        difference.push_back(diff);
+        table.add_value("interface faces", (2 * coarsest_elements) << level);
+        table.add_value("max difference to the finest", diff);
+        for (unsigned int c = 0; c < 2; ++c)
+          {
+            oscillation[c].push_back(
+              node_to_node_oscillation(l.t[c], first, last));
+            table.add_value(oscillation_column[c], oscillation[c].back());
+          }
+        if (tip_region > 0.)
+          table.add_value("tip: max oscillation t_n",
+                          node_to_node_oscillation(l.t[0], 1, first + 1));
+      }
+    const std::string        title = name == "dented" ? "dented bubble" : name;
+    std::vector<std::string> columns{"max difference to the finest",
+                                     oscillation_column[0],
+                                     oscillation_column[1]};
+    if (tip_region > 0.)
+      columns.push_back("tip: max oscillation t_n");
+    for (std::ostream *s : {static_cast<std::ostream *>(&std::cout),
+                            static_cast<std::ostream *>(&out)})
+      {
+        *s << title << " (surface frame";
+        if (tip_region > 0.)
+          *s << ", theta > " << tip_region << " outside the tip";
+        *s << "):" << std::endl;
+      }
+    write_with_rates(table, columns, out);
+    for (std::ostream *s : {static_cast<std::ostream *>(&std::cout),
+                            static_cast<std::ostream *>(&out)})
+      *s << "dynamic part of the " << name
+         << " traction max |t_n + P_st| = " << dynamic << std::endl;
+    const bool converges = difference[1] < difference[0];
+    bool       shrinks   = true;
+    for (const auto &o : oscillation)
+      for (unsigned int level = 0; level + 1 < 3; ++level)
+        shrinks = shrinks && o[level + 1] < 0.57 * o[level];
+    const bool smooth = oscillation[0][2] < 1e-2 * dynamic;
+    out << name << ": traction converges to the finest mesh's: " << converges
+        << std::endl
+        << name
+        << ": node-to-node oscillation of both components shrinks at "
+           "least like h^0.8: "
+        << shrinks << std::endl
+        << name
+        << ": normal component's oscillation below 1 % of the dynamic "
+           "traction: "
+        << smooth << std::endl;
+    return converges && shrinks && smooth;
   }
 } // namespace
 
@@ -180,97 +326,18 @@ main(int argc, char **argv)
   dent.profile    = shell::ReferenceShapeParameters::Profile::gaussian;
   dent.width_from = shell::ReferenceShapeParameters::WidthFrom::theta0;
   dent.theta0     = 0.5;
-  std::vector<std::vector<std::array<double, 2>>> levels; // t_n, t_t
-  for (unsigned int level = 0; level < 3; ++level)
-    {
-      SphereRun run(physical,
-                    forcing,
-                    level_resolution(level),
-                    fixed_steps(2. * M_PI / 100.),
-                    MPI_COMM_WORLD,
-                    dent);
-      run.bubble->integrator().run(forcing.end_time(),
-                                   [](const time::StepReport &) {});
-      const Nodes nodes = sorted_interface_tractions(run);
-      // Inner nodes only; the surface tangent from the two neighbours.
-      std::vector<std::array<double, 2>> t;
-      for (unsigned int i = 1; i + 1 < nodes.size(); ++i)
-        {
-          const double tx = nodes[i + 1][0] - nodes[i - 1][0],
-                       tz = nodes[i + 1][1] - nodes[i - 1][1],
-                       l  = std::hypot(tx, tz);
-          // Along the interface from north to south; n out of the bubble.
-          const double nx = -tz / l, nz = tx / l;
-          t.push_back({{nodes[i][2] * nx + nodes[i][3] * nz,
-                        -nodes[i][2] * nz + nodes[i][3] * nx}});
-        }
-      levels.push_back(t);
-    }
-  dealii::ConvergenceTable           dented;
-  std::vector<double>                difference;
-  std::array<std::vector<double>, 2> dented_oscillation; // normal, tangential
-  double                             dented_dynamic = 0.;
-  for (const auto &t : levels.back())
-    dented_dynamic =
-      std::max(dented_dynamic, std::abs(t[0] + Scales(physical).P_st));
-  const char *oscillation_column[2] = {"max oscillation t_n",
-                                       "max oscillation t_t"};
-  for (unsigned int level = 0; level < 3; ++level)
-    {
-      const auto &t = levels[level];
-      // Inner node k of this level is inner node 2^(2-level)(k+1) - 1 of the
-      // finest (every mesh labels its nodes by the same material points).
-      const unsigned int stride = 1u << (2 - level);
-      AssertThrow(stride * (t.size() + 1) == levels.back().size() + 1,
-                  dealii::ExcInternalError());
-      double                             diff = 0.;
-      std::array<std::vector<double>, 2> component;
-      for (unsigned int k = 0; k < t.size(); ++k)
-        for (unsigned int c = 0; c < 2; ++c)
-          {
-            diff = std::max(diff,
-                            std::abs(t[k][c] -
-                                     levels.back()[stride * (k + 1) - 1][c]));
-            component[c].push_back(t[k][c]);
-          }
-      difference.push_back(diff);
-      dented.add_value("interface faces", 16u << level);
-      dented.add_value("max difference to the finest", diff);
-      for (unsigned int c = 0; c < 2; ++c)
-        {
-          dented_oscillation[c].push_back(
-            node_to_node_oscillation(component[c]));
-          dented.add_value(oscillation_column[c], dented_oscillation[c].back());
-        }
-    }
-  std::cout << "dented bubble (surface frame):" << std::endl;
-  out << "dented bubble (surface frame):" << std::endl;
-  write_with_rates(dented,
-                   {"max difference to the finest",
-                    oscillation_column[0],
-                    oscillation_column[1]},
-                   out);
-  out << "dynamic part of the dented traction max |t_n + P_st| = "
-      << dented_dynamic << std::endl;
-  std::cout << "dynamic part of the dented traction max |t_n + P_st| = "
-            << dented_dynamic << std::endl;
-  const bool dented_converges = difference[1] < difference[0];
-  // A spurious multiplier mode would not shrink: both components' node-to-
-  // node oscillation must fall at least like h^0.8 on each refinement.
-  bool dented_shrinks = true;
-  for (const auto &o : dented_oscillation)
-    for (unsigned int level = 0; level + 1 < 3; ++level)
-      dented_shrinks = dented_shrinks && o[level + 1] < 0.57 * o[level];
-  const bool dented_smooth = dented_oscillation[0][2] < 1e-2 * dented_dynamic;
-  out << "dented: traction converges to the finest mesh's: " << dented_converges
-      << std::endl
-      << "dented: node-to-node oscillation of both components shrinks at "
-         "least like h^0.8: "
-      << dented_shrinks << std::endl
-      << "dented: normal component's oscillation below 1 % of the dynamic "
-         "traction: "
-      << dented_smooth << std::endl;
-  MBSHELL_CHECK(converges && smooth && dented_converges && dented_shrinks &&
-                  dented_smooth,
-                "traction");
+  const bool broad_dent =
+    dented_convergence(physical, forcing, dent, 8, 0., 0., "dented", out);
+  shell::ReferenceShapeParameters dimple;
+  dimple.location            = shell::ReferenceShapeParameters::Location::north;
+  const double tip_region    = dimple.theta_of_xi(2. / 16.);
+  const bool   narrow_dimple = dented_convergence(physical,
+                                                forcing,
+                                                dimple,
+                                                16,
+                                                dimple.pole_grading,
+                                                tip_region,
+                                                "Case I dimple",
+                                                out);
+  MBSHELL_CHECK(converges && smooth && broad_dent && narrow_dimple, "traction");
 }

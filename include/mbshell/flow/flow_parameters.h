@@ -46,11 +46,11 @@ namespace mbshell
       FarFieldCondition far_field     = FarFieldCondition::potential_correction;
       LinearSolverType  linear_solver = LinearSolverType::direct;
       /// The Trilinos Amesos package name, handed to Trilinos as it is.
-      std::string  direct_solver    = "Amesos_Klu"; // | Amesos_Mumps
-      double       newton_tolerance = 1e-9;         // max-norm of the update
-      unsigned int max_newton       = 12;
-      unsigned int max_gmres        = 30; // refactorise above this count
-      MeshMotionType mesh_motion    = MeshMotionType::laplace;
+      std::string    direct_solver    = "Amesos_Klu"; // | Amesos_Mumps
+      double         newton_tolerance = 1e-9;         // max-norm of the update
+      unsigned int   max_newton       = 12;
+      unsigned int   max_gmres        = 30; // refactorise above this count
+      MeshMotionType mesh_motion      = MeshMotionType::laplace;
       double mesh_stiffening = 1.; // cells weighted by |K_ref|^-stiffening
 
       /// The Flow subsection, bound to the members.

@@ -140,7 +140,7 @@ namespace mbshell
       /// d_owned = the Laplace extension of the boundary data of c.
       void
       harmonic_extension(const dealii::AffineConstraints<double> &c,
-                         Vector                                  &d_owned) const;
+                         Vector &d_owned) const;
       /// Minimise the Winslow functional for the boundary data of c.
       void
       winslow_solve(const dealii::AffineConstraints<double> &c);
@@ -150,9 +150,7 @@ namespace mbshell
       winslow_newton(Vector &d_owned);
       /// Residual (and, if matrix, the Hessian) at d (ghosted).
       void
-      assemble_winslow(const Vector &d,
-                       Vector       &residual,
-                       const bool    matrix);
+      assemble_winslow(const Vector &d, Vector &residual, const bool matrix);
       double
       winslow_energy(const Vector &d) const;
 
@@ -172,7 +170,7 @@ namespace mbshell
       std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> solver;
       dealii::TrilinosWrappers::SparseMatrix                  hessian;
       std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> hessian_solver;
-      bool                                                    hessian_current = false;
+      bool         hessian_current         = false;
       unsigned int total_newton_iterations = 0, total_factorisations = 0;
       dealii::TrilinosWrappers::MPI::Vector displacement_ghosted;
       /// MappingQEulerian adds its vector to the straight (Q1) cells: the
