@@ -339,6 +339,7 @@ namespace mbshell
             s.dt         = report->dt;
             s.newton_its = report->newton_iterations;
             s.linear_its = report->linear_iterations;
+            s.min_det    = report->min_jacobian_ratio;
           }
         for (const auto &p : postprocessors)
           p->step(s);

@@ -31,7 +31,7 @@ namespace mbshell
       , scales(scales)
     {
       out << "t,t_us,V_over_V0,P_G_Pa,R_eq_um,z_cm_um,a0,a1,a2,a3,a4,a5,a6,"
-             "F_P,F_V,dt,newton_its,linear_its\n"
+             "F_P,F_V,dt,newton_its,linear_its,min_det\n"
           << std::setprecision(12);
     }
 
@@ -45,7 +45,7 @@ namespace mbshell
       for (const double a : s.a)
         out << ',' << a;
       out << ',' << s.F_P << ',' << s.F_V << ',' << s.dt << ',' << s.newton_its
-          << ',' << s.linear_its << '\n'
+          << ',' << s.linear_its << ',' << s.min_det << '\n'
           << std::flush; // an interrupted run keeps whole rows
     }
   } // namespace postprocess

@@ -13,7 +13,7 @@ sed -e 's/Duration in periods = 3/Duration in periods = 0.5/' \
     -e 's#Directory *= .*#Directory = out#' "$prm" > short.prm
 printf 'subsection Output\n  set Test mode = true\nend\n' >> short.prm
 "$exe" short.prm > log 2>&1 || { cat log; fail "run failed"; }
-header='t,t_us,V_over_V0,P_G_Pa,R_eq_um,z_cm_um,a0,a1,a2,a3,a4,a5,a6,F_P,F_V,dt,newton_its,linear_its'
+header='t,t_us,V_over_V0,P_G_Pa,R_eq_um,z_cm_um,a0,a1,a2,a3,a4,a5,a6,F_P,F_V,dt,newton_its,linear_its,min_det'
 [ "$(head -1 out/timeseries.csv)" = "$header" ] || fail "header: $(head -1 out/timeseries.csv)"
 awk -F, -v R0=3.996 'NR > 1 {
     if (NR > 2 && $1 <= t) { print "time not increasing at row " NR; exit 1 }

@@ -41,7 +41,7 @@ end
 PRM
 "$exe" short.prm > log 2>&1 || { cat log; fail "run failed"; }
 grep -q "coupled solver: .* fluid unknowns" log || { cat log; fail "not the coupled solver"; }
-header='t,t_us,V_over_V0,P_G_Pa,R_eq_um,z_cm_um,a0,a1,a2,a3,a4,a5,a6,F_P,F_V,dt,newton_its,linear_its'
+header='t,t_us,V_over_V0,P_G_Pa,R_eq_um,z_cm_um,a0,a1,a2,a3,a4,a5,a6,F_P,F_V,dt,newton_its,linear_its,min_det'
 [ "$(head -1 out/timeseries.csv)" = "$header" ] || fail "timeseries header: $(head -1 out/timeseries.csv)"
 [ "$(tail -n +2 out/timeseries.csv | wc -l)" -eq 41 ] || fail "timeseries rows: $(tail -n +2 out/timeseries.csv | wc -l)"
 awk -F, 'NR > 2 && $1 <= t { print "time not increasing at row " NR; exit 1 }

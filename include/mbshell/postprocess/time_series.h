@@ -28,6 +28,7 @@ namespace mbshell
       double                dt         = 0.;
       unsigned int          newton_its = 0;
       unsigned int          linear_its = 0;
+      double min_det = 1.; // mesh quality min det(dx/dX) (1: no mesh)
     };
 
     /**
