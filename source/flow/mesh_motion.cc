@@ -25,6 +25,25 @@ namespace mbshell
 
     namespace
     {
+      /// A point -> vector callable as a 2-component Function.
+      class FunctionFromTensor : public Function<2>
+      {
+      public:
+        explicit FunctionFromTensor(const MeshMotion::InterfaceDisplacement &d)
+          : Function<2>(2)
+          , d(d)
+        {
+        }
+        double
+        value(const Point<2> &X, const unsigned int c) const override
+        {
+          return d(X)[c];
+        }
+
+      private:
+        const MeshMotion::InterfaceDisplacement &d;
+      };
+
       /// Boundary data of the mesh motion: interface function, rigid shift
       /// on the far field, d_x = 0 on the axis.
       void
@@ -258,12 +277,16 @@ namespace mbshell
     }
 
     void
-    MeshMotion::update(const Function<2> &interface_displacement,
-                       const double       shift_z)
+    MeshMotion::update(const InterfaceDisplacement &interface_displacement,
+                       const double                 shift_z)
     {
       AffineConstraints<double> c;
-      make_constraints(
-        dofs, reference, relevant, interface_displacement, shift_z, c);
+      make_constraints(dofs,
+                       reference,
+                       relevant,
+                       FunctionFromTensor(interface_displacement),
+                       shift_z,
+                       c);
       if (type == MeshMotionType::winslow)
         {
           winslow_solve(c);
@@ -382,20 +405,21 @@ namespace mbshell
           // step through once the energy change is below it.
           double alpha    = 1.;
           bool   accepted = false;
-          if (slope < 0.)
-            for (unsigned int k = 0; k < 30 && !accepted; ++k, alpha *= 0.5)
-              {
-                trial_owned = d_owned;
-                add_owned(alpha, update, trial_owned);
-                trial            = trial_owned;
-                const double E_t = winslow_energy(trial);
-                if (std::isfinite(E_t) &&
-                    E_t <= E + 1e-4 * alpha * slope + 1e-13 * std::abs(E))
-                  {
-                    accepted = true;
-                    E        = E_t;
-                  }
-              }
+          for (unsigned int k = 0; slope < 0. && k < 30; ++k)
+            {
+              trial_owned = d_owned;
+              add_owned(alpha, update, trial_owned);
+              trial            = trial_owned;
+              const double E_t = winslow_energy(trial);
+              if (std::isfinite(E_t) &&
+                  E_t <= E + 1e-4 * alpha * slope + 1e-13 * std::abs(E))
+                {
+                  accepted = true;
+                  E        = E_t;
+                  break;
+                }
+              alpha *= 0.5;
+            }
           if (!accepted)
             {
               if (fresh)
@@ -403,7 +427,6 @@ namespace mbshell
               hessian_current = false; // retry with the exact Hessian
               continue;
             }
-          alpha *= 2.; // undo the last halving of the loop
           d_owned = trial_owned;
           d       = d_owned;
           // A lagged Hessian that contracts slowly is refreshed.
@@ -483,12 +506,6 @@ namespace mbshell
             E += cell.weight * cell.JxW[q] * winslow::energy_density(F[q]);
         }
       return Utilities::MPI::sum(E, comm);
-    }
-
-    double
-    MeshMotion::winslow_energy() const
-    {
-      return winslow_energy(displacement_ghosted);
     }
 
     double

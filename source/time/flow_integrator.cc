@@ -17,26 +17,6 @@ namespace mbshell
 
     namespace
     {
-      /// An interface displacement X -> d(X) as a Function.
-      class InterfaceDisplacement : public Function<2>
-      {
-      public:
-        explicit InterfaceDisplacement(
-          const std::function<Tensor<1, 2>(const Point<2> &)> &d)
-          : Function<2>(2)
-          , d(d)
-        {
-        }
-        double
-        value(const Point<2> &X, const unsigned int c) const override
-        {
-          return d(X)[c];
-        }
-
-      private:
-        const std::function<Tensor<1, 2>(const Point<2> &)> d;
-      };
-
       /// sum_i w_i v_i into an owned vector.
       void
       combine(const std::vector<double>         &w,
@@ -104,14 +84,12 @@ namespace mbshell
       , far_field(flow_parameters.far_field, flow::outer_radius(tria))
       , history(0.)
       , dt_next(step_control.initial)
-      , laplace_motion(flow_parameters.mesh_motion ==
-                       flow::MeshMotionType::laplace)
     {
       mesh = std::make_unique<flow::MeshMotion>(tria,
                                                 flow_parameters.mesh_motion,
                                                 flow_parameters.mesh_stiffening,
                                                 flow_parameters.direct_solver);
-      ns = std::make_unique<flow::AxisymmetricNavierStokes>(tria,
+      ns   = std::make_unique<flow::AxisymmetricNavierStokes>(tria,
                                                             *mesh,
                                                             flow_parameters,
                                                             coupling);
@@ -159,15 +137,15 @@ namespace mbshell
     FlowIntegrator::move_mesh(const double t1)
     {
       if (following)
-        mesh->update(InterfaceDisplacement([&](const Point<2> &X) {
-                       return following->displacement(shape_iterate, X);
-                     }),
-                     following->shift(shape_iterate));
+        mesh->update(
+          [&](const Point<2> &X) {
+            return following->displacement(shape_iterate, X);
+          },
+          following->shift(shape_iterate));
       else
-        mesh->update(InterfaceDisplacement([&](const Point<2> &X) {
-                       return prescribed->displacement(X, t1);
-                     }),
-                     prescribed->shift(t1));
+        mesh->update(
+          [&](const Point<2> &X) { return prescribed->displacement(X, t1); },
+          prescribed->shift(t1));
     }
 
     void
@@ -184,8 +162,8 @@ namespace mbshell
         catch (const SolverFailure &e)
           {
             mesh->set_displacement(d.front());
-            throw SolverFailure(std::string(e.what()) + " (at t = " +
-                                std::to_string(t1) + ")");
+            throw SolverFailure(std::string(e.what()) +
+                                " (at t = " + std::to_string(t1) + ")");
           }
         report.min_jacobian_ratio = mesh->min_jacobian_ratio();
       }
@@ -197,7 +175,7 @@ namespace mbshell
               << minimum_jacobian_ratio_allowed()
               << "); the boundary deformation is too large for the mesh "
                  "extension"
-              << (laplace_motion ?
+              << (mesh->motion_type() == flow::MeshMotionType::laplace ?
                     " (Flow/Mesh motion = winslow keeps the cells valid "
                     "through buckling, doc/flow.md)" :
                     "");

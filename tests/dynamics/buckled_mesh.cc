@@ -53,26 +53,6 @@ namespace
     return error;
   }
 
-  class InterfaceDisplacement : public Function<2>
-  {
-  public:
-    InterfaceDisplacement(const flow::ShellMotion &m, const Vector<double> &q)
-      : Function<2>(2)
-      , motion(m)
-      , q(q)
-    {
-    }
-    double
-    value(const Point<2> &X, const unsigned int c) const override
-    {
-      return motion.displacement(q, X)[c];
-    }
-
-  private:
-    const flow::ShellMotion &motion;
-    const Vector<double>    &q;
-  };
-
   struct Worst
   {
     double min_det = 1., max_aspect = 1., max_distortion = 1., V_at_min = 1.;
@@ -182,10 +162,12 @@ main(int argc, char **argv)
       const double z_pole0 = north_pole_z(curve, scene.shape.q);
       for (unsigned int k = 0; k < branch.points.size(); ++k)
         {
-          const auto                 &p = branch.points[k];
-          const double                V = cont.V_ratio(p);
-          const InterfaceDisplacement d(motion, p.q);
-          std::ostringstream          row;
+          const auto  &p = branch.points[k];
+          const double V = cont.V_ratio(p);
+          const auto   d = [&](const Point<2> &X) {
+            return motion.displacement(p.q, X);
+          };
+          std::ostringstream row;
           row << std::fixed << std::setprecision(4) << std::setw(8) << V
               << std::setw(9) << p.eps << std::setw(8)
               << north_pole_z(curve, p.q) - z_pole0;

@@ -16,6 +16,7 @@
 
 #include <mbshell/flow/flow_parameters.h>
 
+#include <functional>
 #include <memory>
 
 namespace mbshell
@@ -68,12 +69,21 @@ namespace mbshell
                  const std::string   &direct_solver = "Amesos_Klu");
       ~MeshMotion();
 
+      /// The displacement of the interface point with reference position X.
+      using InterfaceDisplacement =
+        std::function<dealii::Tensor<1, 2>(const dealii::Point<2> &X)>;
+
       /// Solve for the displacement with the given interface displacement
-      /// (a 2-component function of the reference point) and shift in z.
-      /// Throws SolverFailure if the Winslow iteration fails.
+      /// and shift in z. Throws SolverFailure if the Winslow iteration fails.
       void
-      update(const dealii::Function<2> &interface_displacement,
-             const double               shift_z);
+      update(const InterfaceDisplacement &interface_displacement,
+             const double                 shift_z);
+
+      MeshMotionType
+      motion_type() const
+      {
+        return type;
+      }
 
       const dealii::DoFHandler<2> &
       dof_handler() const
@@ -114,11 +124,6 @@ namespace mbshell
 
       MeshQuality
       quality() const;
-
-      /// The Winslow functional of the current displacement (also for the
-      /// Laplace motion, as a measure): sum_K kappa_K int_K W dX.
-      double
-      winslow_energy() const;
 
       /// Newton iterations and Hessian factorisations of the Winslow
       /// motion so far (0 for laplace).

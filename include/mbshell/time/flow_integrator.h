@@ -171,7 +171,6 @@ namespace mbshell
       dealii::TrilinosWrappers::MPI::Vector mesh_velocity;
       flow::FlowStepData                    step_data;
       double                                dt_next;
-      const bool                            laplace_motion; // for the diagnosis
       dealii::Function<2>                  *far_field_velocity    = nullptr;
       dealii::TimerOutput                  *timer                 = nullptr;
       bool                                  far_field_inflow_only = false;
