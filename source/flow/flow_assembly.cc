@@ -168,12 +168,13 @@ namespace mbshell
       std::vector<Tensor<1, 2>>            u_q(nq), w_q(nq), u_t(nq), old_q(nq);
       std::vector<Tensor<2, 2>>            grad_u(nq);
       std::vector<double>                  p_q(nq);
-      std::vector<Tensor<1, 2>>            phi(n);
-      std::vector<Tensor<2, 2>>            grad_phi(n);
-      std::vector<SymmetricTensor<2, 2>>   D_phi(n);
-      std::vector<double>                  div_phi(n), psi(n);
-      const double                         nu2 = 2. / prm.Re;
-      const double a0 = data.bdf.empty() ? 0. : data.bdf[0];
+      std::vector<double>                  value(n), transport(n);
+      std::vector<Tensor<1, 2>>            gradient(n);
+      std::vector<unsigned int>            component(n);
+      for (unsigned int i = 0; i < n; ++i)
+        component[i] = fe.system_to_component_index(i).first;
+      const double nu2 = 2. / prm.Re;
+      const double a0  = data.bdf.empty() ? 0. : data.bdf[0];
       // The far-field pressure, with the coupled volume term if any.
       dealii::Vector<double> far_field_load(n), volume_gradient;
       double P_far = data.far_field_pressure - data.pressure_gauge;
@@ -216,6 +217,10 @@ namespace mbshell
 
             A = 0.;
             b = 0.;
+            // Every shape function of the Taylor-Hood element has one
+            // nonzero component (component[i]: 0, 1 velocity, 2 pressure),
+            // so the products below are written per component instead of
+            // with vector- and tensor-valued shape functions.
             for (unsigned int q = 0; q < nq; ++q)
               {
                 const double                x     = fev.quadrature_point(q)[0];
@@ -224,33 +229,61 @@ namespace mbshell
                 const SymmetricTensor<2, 2> D_u   = symmetrize(grad_u[q]);
                 const double                div_u = trace(grad_u[q]);
                 const Tensor<1, 2>          accel = u_t[q] + grad_u[q] * conv;
+                const Tensor<2, 2>         &G     = grad_u[q];
+                const double                p     = p_q[q];
                 for (unsigned int i = 0; i < n; ++i)
                   {
-                    phi[i]      = fev[velocity].value(i, q);
-                    grad_phi[i] = fev[velocity].gradient(i, q);
-                    D_phi[i]    = symmetrize(grad_phi[i]);
-                    div_phi[i]  = trace(grad_phi[i]);
-                    psi[i]      = fev[pressure].value(i, q);
+                    value[i]    = fev.shape_value(i, q);
+                    gradient[i] = fev.shape_grad(i, q);
+                    // a0 phi_j + conv . grad phi_j, the time derivative and
+                    // the convection of a velocity shape function
+                    transport[i] = a0 * value[i] + gradient[i] * conv;
                   }
                 for (unsigned int i = 0; i < n; ++i)
                   {
-                    const double R =
-                      x * (phi[i] * accel + nu2 * (D_u * D_phi[i]) -
-                           p_q[q] * div_phi[i]) +
-                      nu2 * u_q[q][0] * phi[i][0] / x - p_q[q] * phi[i][0] -
-                      psi[i] * (x * div_u + u_q[q][0]);
+                    const unsigned int  ci = component[i];
+                    const double        vi = value[i];
+                    const Tensor<1, 2> &gi = gradient[i];
+                    double              R;
+                    if (ci == 2)
+                      R = -vi * (x * div_u + u_q[q][0]);
+                    else
+                      {
+                        R =
+                          x * (vi * accel[ci] +
+                               nu2 * (D_u[ci][0] * gi[0] + D_u[ci][1] * gi[1]) -
+                               p * gi[ci]);
+                        if (ci == 0)
+                          R += nu2 * u_q[q][0] * vi / x - p * vi;
+                      }
                     b(i) -= R * dx;
                     if (!with_jacobian)
                       continue;
                     for (unsigned int j = 0; j < n; ++j)
                       {
-                        const double J =
-                          x * (phi[i] * (a0 * phi[j] + grad_phi[j] * conv +
-                                         grad_u[q] * phi[j]) +
-                               nu2 * (D_phi[j] * D_phi[i]) -
-                               psi[j] * div_phi[i]) +
-                          nu2 * phi[j][0] * phi[i][0] / x - psi[j] * phi[i][0] -
-                          psi[i] * (x * div_phi[j] + phi[j][0]);
+                        const unsigned int  cj = component[j];
+                        const double        vj = value[j];
+                        const Tensor<1, 2> &gj = gradient[j];
+                        double              J  = 0.;
+                        if (ci == 2)
+                          {
+                            if (cj != 2)
+                              J = -vi * (x * gj[cj] + (cj == 0 ? vj : 0.));
+                          }
+                        else if (cj == 2)
+                          J = -vj * (x * gi[ci] + (ci == 0 ? vi : 0.));
+                        else
+                          {
+                            // phi_i.(a0 phi_j + grad phi_j conv + grad u
+                            // phi_j) + nu2 D(phi_j) : D(phi_i)
+                            J = x * (vi * G[ci][cj] * vj +
+                                     0.5 * nu2 * gj[ci] * gi[cj]);
+                            if (ci == cj)
+                              J +=
+                                x * (vi * transport[j] + 0.5 * nu2 * (gj * gi));
+                            if (ci == 0 && cj == 0)
+                              J += nu2 * vj * vi / x;
+                          }
                         A(i, j) += J * dx;
                       }
                   }

@@ -55,6 +55,14 @@ namespace mbshell
                         max_gmres,
                         "With the gmres solver: refactorise beyond this.",
                         Patterns::Integer(1, 1000));
+      prm.add_parameter("GMRES tolerance",
+                        gmres_tolerance,
+                        "With the gmres solver: the linear residual of each "
+                        "Newton update relative to the nonlinear residual "
+                        "(an inexact Newton method: the Newton iteration "
+                        "contracts by about this factor, or by its own rate "
+                        "if that is slower).",
+                        Patterns::Double(1e-14, 0.5));
       add_selection(prm,
                     "Mesh motion",
                     mesh_motion,

@@ -123,6 +123,7 @@ namespace mbshell
         explicit LaggedFactorisationGMRES(const FlowParameters &p)
           : factorisation(p.direct_solver)
           , max_iterations(p.max_gmres)
+          , tolerance(p.gmres_tolerance)
         {
         }
         void
@@ -144,7 +145,7 @@ namespace mbshell
               factorisation.vmult(du, rhs);
               return 1;
             }
-          SolverControl control(max_iterations, 1e-10 * rhs.l2_norm());
+          SolverControl control(max_iterations, tolerance * rhs.l2_norm());
           // deal.II's default restart length.
           return gmres_or_factorise(
             control, 30, m, du, rhs, factorisation, factorisation, a0);
@@ -153,6 +154,7 @@ namespace mbshell
       private:
         Factorisation      factorisation;
         const unsigned int max_iterations;
+        const double       tolerance;
       };
 
       /// GMRES with the block-triangular preconditioner (doc/flow.md),

@@ -351,9 +351,9 @@ namespace mbshell
                   c.point = locate(
                     p,
                     ds_taken,
-                    [k](const BranchPoint &x) { return x.eigenvalues[k]; },
-                    p.eigenvalues[k],
-                    r.eigenvalues[k]);
+                    [k](const BranchPoint &x) { return x.eigenvalues.at(k); },
+                    p.eigenvalues.at(k),
+                    r.eigenvalues.at(k));
                   found.push_back(c);
                 }
               if (limit)

@@ -108,7 +108,7 @@ namespace mbshell
             {
               // Illinois regula falsi on the k-th eigenvalue in eps.
               BranchPoint a = p, c = r, x = r;
-              double      fa = p.eigenvalues[k], fc = r.eigenvalues[k];
+              double      fa = p.eigenvalues.at(k), fc = r.eigenvalues.at(k);
               int         side = 0;
               for (unsigned int it = 0;
                    it < 100 && c.eps - a.eps > settings.location_tolerance;
@@ -118,7 +118,7 @@ namespace mbshell
                   if (!(e > a.eps && e < c.eps))
                     e = 0.5 * (a.eps + c.eps);
                   x               = point(e, R);
-                  const double fx = x.eigenvalues[k];
+                  const double fx = x.eigenvalues.at(k);
                   if (fx == 0.)
                     break;
                   if ((fx > 0) == (fc > 0))

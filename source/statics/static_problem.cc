@@ -1,4 +1,5 @@
 #include <deal.II/lac/lapack_full_matrix.h>
+#include <deal.II/lac/lapack_templates.h>
 
 #include <mbshell/statics/static_problem.h>
 
@@ -59,9 +60,9 @@ namespace mbshell
     void
     StaticProblem::residual(const Vector<double> &q,
                             const double          eps,
-                            Vector<double> &      R,
-                            FullMatrix<double> *  J,
-                            Vector<double> *      R_eps) const
+                            Vector<double>       &R,
+                            FullMatrix<double>   *J,
+                            Vector<double>       *R_eps) const
     {
       shell_model.internal_residual(q, R, J);
       Vector<double>     dV;
@@ -98,12 +99,12 @@ namespace mbshell
 
     LAPACKFullMatrix<double>
     StaticProblem::bordered_jacobian(const FullMatrix<double> &J,
-                                     const Vector<double> *    R_eps,
-                                     const Vector<double> *    last_row,
+                                     const Vector<double>     *R_eps,
+                                     const Vector<double>     *last_row,
                                      const double              corner) const
     {
-      const unsigned int n = n_dofs();
-      const unsigned int m = (R_eps ? n + 2 : n + 1);
+      const unsigned int       n = n_dofs();
+      const unsigned int       m = (R_eps ? n + 2 : n + 1);
       LAPACKFullMatrix<double> A(m, m);
       for (unsigned int i = 0; i < n; ++i)
         {
@@ -122,7 +123,7 @@ namespace mbshell
     }
 
     int
-    StaticProblem::solve(Vector<double> &      q,
+    StaticProblem::solve(Vector<double>       &q,
                          const double          eps,
                          const NewtonSettings &settings) const
     {
@@ -139,8 +140,8 @@ namespace mbshell
           residual(qi, eps, R, &J, nullptr);
           for (unsigned int i = 0; i < n; ++i)
             rhs[i] = -(R[i] + y[n] * ell[i]);
-          rhs[n]             = -(ell * qi - ell_value);
-          const double res   = rhs.linfty_norm();
+          rhs[n]           = -(ell * qi - ell_value);
+          const double res = rhs.linfty_norm();
           if (!std::isfinite(res))
             return -1;
           LAPACKFullMatrix<double> A = bordered_jacobian(J);
@@ -170,25 +171,75 @@ namespace mbshell
       for (unsigned int i = 0; i < n - 1; ++i)
         for (unsigned int j = 0; j < i; ++j)
           C(i, j) = C(j, i) = 0.5 * (C(i, j) + C(j, i));
-      LAPACKFullMatrix<double> A(n - 1, n - 1);
-      A = C;
-      Vector<double>     lambda;
-      FullMatrix<double> vectors;
-      A.compute_eigenvalues_symmetric(-1e300, 1e300, 0., lambda, vectors);
-      Stability s;
-      s.eigenvalues.assign(lambda.begin(), lambda.end());
-      for (const double l : s.eigenvalues)
-        if (l < 0.)
-          ++s.n_negative;
-      if (want_vectors)
-        for (unsigned int k = 0; k < lambda.size(); ++k)
-          {
-            Vector<double> v(n);
-            for (unsigned int r = 0; r < n; ++r)
-              for (unsigned int i = 0; i < n - 1; ++i)
-                v[r] += W(r, i) * vectors(i, k);
-            s.eigenvectors.push_back(v);
-          }
+      // Only the lowest eigenvalues matter (their signs and crossings): the
+      // lowest few from LAPACK's dsyevr (an index range, MRRR), more while
+      // they are all negative.
+      const types::blas_int size = n - 1;
+      Stability             s;
+      for (types::blas_int wanted = std::min<types::blas_int>(8, size);;
+           wanted                 = std::min<types::blas_int>(2 * wanted, size))
+        {
+                          std::vector<double> a(C.begin(), C.end()); // symmetric: no transpose
+                          std::vector<double> w(size), z(want_vectors ? size * wanted : 1);
+                          std::vector<types::blas_int> isuppz(2 * wanted);
+                          const types::blas_int        il = 1, iu = wanted;
+                          const types::blas_int        ldz = want_vectors ? size : 1;
+                          const double                 vl = 0., vu = 0., abstol = 0.;
+                          types::blas_int              found = 0, info = 0;
+                          double                       work_query  = 0.;
+                          types::blas_int              iwork_query = 0, lwork = -1, liwork = -1;
+                          const char                  *jobz = want_vectors ? "V" : "N";
+                          for (int pass = 0; pass < 2; ++pass)
+            {
+                              std::vector<double>          work(pass ? lwork : 1);
+                              std::vector<types::blas_int> iwork(pass ? liwork : 1);
+                              syevr(jobz,
+                    "I",
+                    "U",
+                    &size,
+                    a.data(),
+                    &size,
+                    &vl,
+                    &vu,
+                    &il,
+                    &iu,
+                    &abstol,
+                    &found,
+                    w.data(),
+                    z.data(),
+                    &ldz,
+                    isuppz.data(),
+                    pass ? work.data() : &work_query,
+                    &lwork,
+                    pass ? iwork.data() : &iwork_query,
+                    &liwork,
+                    &info);
+                              AssertThrow(info == 0,
+                          ExcMessage(
+                            "stability: LAPACK dsyevr failed, info = " +
+                            std::to_string(info)));
+                              lwork  = static_cast<types::blas_int>(work_query);
+                              liwork = iwork_query;
+            }
+          s.eigenvalues.assign(w.begin(), w.begin() + found);
+                          s.n_negative = 0;
+                          for (const double l : s.eigenvalues)
+            if (l < 0.)
+              ++s.n_negative;
+          if (s.n_negative < s.eigenvalues.size() || wanted == size)
+            {
+                              if (want_vectors)
+                for (types::blas_int k = 0; k < found; ++k)
+                  {
+                                    Vector<double> v(n);
+                                    for (unsigned int r = 0; r < n; ++r)
+                      for (unsigned int i = 0; i < n - 1; ++i)
+                        v[r] += W(r, i) * z[k * size + i];
+                    s.eigenvectors.push_back(v);
+                  }
+              break;
+            }
+        }
       return s;
     }
   } // namespace statics

@@ -110,6 +110,22 @@ namespace mbshell
                         maximum,
                         "Largest step.",
                         Patterns::Double(1e-12, 10.));
+      prm.add_parameter("BDF order",
+                        order,
+                        "Order of the variable-step BDF method (the first "
+                        "steps ramp up from BDF1). 2 is A-stable; 3 and 4 "
+                        "are A(86 deg)- and A(73 deg)-stable and much more "
+                        "accurate per step (doc/benchmarks.md).",
+                        Patterns::Integer(1, 4));
+      prm.add_parameter("Startup halvings",
+                        startup_halvings,
+                        "m: the run starts with the steps dt/2^m, dt/2^m, "
+                        "dt/2^(m-1), ..., dt/2 (together one step dt = "
+                        "Initial step), which resolves the low-order first "
+                        "steps and the impulsive start of the forcing; 0: "
+                        "no ramp. Fixed steps only (adaptive runs start "
+                        "at Initial step).",
+                        Patterns::Integer(0, 10));
       prm.leave_subsection();
     }
 
@@ -120,13 +136,38 @@ namespace mbshell
     }
 
     double
-    StepControl::next_step(const double dt, const double error) const
+    StepControl::local_error(const double       corrector_minus_predictor,
+                             const unsigned int order)
+    {
+      double harmonic = 0.;
+      for (unsigned int j = 1; j <= order; ++j)
+        harmonic += 1. / j;
+      const double C = 1. / ((order + 1) * harmonic);
+      return C / (1. + C) * corrector_minus_predictor;
+    }
+
+    double
+    StepControl::next_step(const double       dt,
+                           const double       error,
+                           const unsigned int order) const
     {
       if (!adaptive)
         return dt;
       const double factor =
-        error > 0. ? safety * std::cbrt(tolerance / error) : 2.;
+        error > 0. ? safety * std::pow(tolerance / error, 1. / (order + 1)) :
+                     2.;
       return std::clamp(dt * std::clamp(factor, 0.2, 2.), minimum, maximum);
+    }
+
+    double
+    StepControl::startup_factor(const unsigned int step) const
+    {
+      if (step >= startup_halvings + 1)
+        return 1.;
+      // steps 0 and 1 at 2^-m, step s >= 1 at 2^(s-1-m)
+      const int exponent = (step == 0 ? -int(startup_halvings) :
+                                        int(step) - 1 - int(startup_halvings));
+      return std::ldexp(1., exponent);
     }
   } // namespace time
 } // namespace mbshell

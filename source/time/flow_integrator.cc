@@ -203,8 +203,11 @@ namespace mbshell
             flow::FarFieldCondition::potential_correction &&
           volumes.size() >= 2)
         {
+          // Through order + 2 levels: the second derivative to the order of
+          // the method.
           std::vector<double> times{t1};
-          for (unsigned int i = 0; i < std::min<std::size_t>(3, volumes.size());
+          for (unsigned int i = 0;
+               i < std::min<std::size_t>(order + 1, volumes.size());
                ++i)
             times.push_back(history.levels()[i]);
           w2 = lagrange_weights(times, t1, 2);
@@ -231,16 +234,18 @@ namespace mbshell
     bool
     FlowIntegrator::try_step(const double dt, StepReport &report)
     {
-      const double              t1    = history.current() + dt;
-      const unsigned int        order = std::min<unsigned int>(2, u.size());
-      const std::vector<double> a     = history.bdf(t1, order);
-      report.error                    = 0.;
-      report.newton_iterations        = 0;
-      report.linear_iterations        = 0;
+      const double       t1 = history.current() + dt;
+      const unsigned int order =
+        std::min<unsigned int>(control.order, u.size());
+      const std::vector<double> a = history.bdf(t1, order);
+      report.error                = 0.;
+      report.newton_iterations    = 0;
+      report.linear_iterations    = 0;
 
       // Newton from the extrapolated solution.
       std::vector<const Vector *> previous;
-      for (unsigned int i = 0; i < std::min<std::size_t>(3, u.size()); ++i)
+      for (unsigned int i = 0; i < std::min<std::size_t>(order + 1, u.size());
+           ++i)
         previous.push_back(&u[i]);
       Vector predicted(ns->owned_dofs(), tria.get_communicator());
       combine(history.predictor(t1, previous.size() - 1), previous, predicted);
@@ -279,7 +284,8 @@ namespace mbshell
           return false;
         }
       report.error = 0.;
-      if (previous.size() == 3 && d.size() == 3)
+      if (order == control.order && previous.size() == order + 1 &&
+          d.size() == order + 1)
         {
           // Local error from the boundary motion: the interface velocity,
           // and with it the flow, is slaved to the BDF derivative of the
@@ -287,7 +293,7 @@ namespace mbshell
           // does not vanish as the step shrinks after a step change; the
           // positions are the differential variables (doc/flow.md).
           std::vector<const Vector *> positions;
-          for (unsigned int i = 0; i < std::min<std::size_t>(3, d.size()); ++i)
+          for (unsigned int i = 0; i <= order; ++i)
             positions.push_back(&d[i]);
           Vector d_predicted(mesh->new_vector());
           combine(history.predictor(t1, positions.size() - 1),
@@ -300,7 +306,8 @@ namespace mbshell
                        std::abs(mesh->displacement()[i] - d_predicted[i]));
           // In units of R0.
           report.error = StepControl::local_error(
-            Utilities::MPI::max(max_difference, tria.get_communicator()));
+            Utilities::MPI::max(max_difference, tria.get_communicator()),
+            order);
           if (control.adaptive && report.error > control.tolerance)
             {
               mesh->set_displacement(d.front());
@@ -308,11 +315,12 @@ namespace mbshell
             }
         }
       // Accept.
-      history.push(t1);
+      // order + 1 levels: the BDF formula and the predictor.
+      const std::size_t keep = control.order + 1;
+      history.push(t1, keep + 1);
       u.insert(u.begin(), solution);
       d.insert(d.begin(), mesh->displacement());
       volumes.insert(volumes.begin(), report.volume);
-      const std::size_t keep = 3;
       if (u.size() > keep)
         {
           u.resize(keep);
@@ -323,8 +331,9 @@ namespace mbshell
       // The step data now refers to the levels behind the new one.
       for (unsigned int i = 0; i < order; ++i)
         step_data.old[i] = &u[i + 1];
-      report.t  = t1;
-      report.dt = dt;
+      report.t     = t1;
+      report.dt    = dt;
+      report.order = order;
       return true;
     }
 
@@ -334,8 +343,11 @@ namespace mbshell
     {
       while (history.current() < t_end - 1e-12 * std::max(1., std::abs(t_end)))
         {
-          double dt = std::min(control.adaptive ? dt_next : control.initial,
-                               t_end - history.current());
+          double dt =
+            std::min(control.adaptive ?
+                       dt_next :
+                       control.initial * control.startup_factor(steps_taken),
+                     t_end - history.current());
           StepReport report;
           while (!try_step(dt, report))
             {
@@ -358,8 +370,9 @@ namespace mbshell
                   throw SolverFailure(msg.str());
                 }
             }
+          ++steps_taken;
           observer(report);
-          dt_next = control.next_step(dt, report.error);
+          dt_next = control.next_step(dt, report.error, report.order);
         }
     }
   } // namespace time

@@ -50,6 +50,7 @@ namespace mbshell
       double         newton_tolerance = 1e-9;         // max-norm of the update
       unsigned int   max_newton       = 12;
       unsigned int   max_gmres        = 30; // refactorise above this count
+      double gmres_tolerance = 1e-10; // relative to the Newton residual
       MeshMotionType mesh_motion      = MeshMotionType::laplace;
       double mesh_stiffening = 1.; // cells weighted by |K_ref|^-stiffening
 

@@ -22,7 +22,9 @@ namespace mbshell
     /// Eigenvalues of the constrained Jacobian in the L^2 metric.
     struct Stability
     {
-      std::vector<double>                 eigenvalues;  // ascending
+      /// The lowest eigenvalues, ascending: at least 8 (all if fewer), and
+      /// at least one non-negative one (or all of them).
+      std::vector<double>                 eigenvalues;
       std::vector<dealii::Vector<double>> eigenvectors; // full space, if asked
       unsigned int                        n_negative = 0;
     };

@@ -70,9 +70,11 @@ namespace mbshell
     };
 
     /**
-     * Step-size control for BDF2 from the difference between the corrector
-     * and a second-order extrapolation predictor (Milne's device; the
-     * constant-step factor 2/11 is used for the local error).
+     * Step-size control for variable-step BDF of order k (1-4) from the
+     * difference between the corrector and an extrapolation predictor
+     * through k+1 levels (Milne's device: with the BDF-k error constant
+     * C_k = 1/((k+1) sum_{j<=k} 1/j), the local error is
+     * C_k/(1 + C_k) times the difference; 2/11 for BDF2).
      */
     struct StepControl
     {
@@ -83,6 +85,12 @@ namespace mbshell
       double       maximum        = 0.1;
       double       safety         = 0.9;
       unsigned int max_rejections = 20; // in a row
+      unsigned int order          = 2;  // BDF order
+      /// The run starts with steps initial/2^m, initial/2^m,
+      /// initial/2^(m-1), ..., initial/2 (which add up to one step), so
+      /// that the low-order start-up steps and the impulsive start of the
+      /// forcing are resolved; 0: no ramp.
+      unsigned int startup_halvings = 0;
 
       /// The Time stepping subsection, bound to the members.
       void
@@ -91,16 +99,23 @@ namespace mbshell
       void
       check() const;
 
-      /// Local error estimate from the corrector-predictor difference.
+      /// Local error estimate of BDF-order from the corrector-predictor
+      /// difference.
       static double
-      local_error(const double corrector_minus_predictor)
-      {
-        return 2. / 11. * corrector_minus_predictor;
-      }
+      local_error(const double       corrector_minus_predictor,
+                  const unsigned int order);
 
-      /// Next step after a step dt with the given error estimate.
+      /// Next step after a step dt with the given error estimate (the error
+      /// of BDF-order scales as dt^(order+1)).
       double
-      next_step(const double dt, const double error) const;
+      next_step(const double       dt,
+                const double       error,
+                const unsigned int order) const;
+
+      /// The step-size factor of the start-up ramp for the given step index
+      /// (1 from step startup_halvings + 1 on).
+      double
+      startup_factor(const unsigned int step) const;
     };
   } // namespace time
 } // namespace mbshell
