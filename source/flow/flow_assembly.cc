@@ -140,8 +140,27 @@ namespace mbshell
                                        const Vector                    &u,
                                        const AffineConstraints<double> &c,
                                        Vector                          &rhs,
-                                       SystemMatrices *matrices) const
+                                       SystemMatrices *matrices,
+                                       const bool interface_cells_only) const
     {
+      // The cells that hold an interface dof: those with a vertex on it.
+      std::vector<bool> interface_vertex;
+      if (interface_cells_only)
+        {
+          interface_vertex.assign(tria.n_vertices(), false);
+          for (const auto &cell : tria.active_cell_iterators())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() &&
+                  cell->face(f)->boundary_id() == boundary::interface)
+                for (const unsigned int v : cell->face(f)->vertex_indices())
+                  interface_vertex[cell->face(f)->vertex_index(v)] = true;
+        }
+      const auto at_interface = [&](const auto &cell) {
+        for (const unsigned int v : cell->vertex_indices())
+          if (interface_vertex[cell->vertex_index(v)])
+            return true;
+        return false;
+      };
       const bool        with_jacobian = matrices != nullptr;
       const bool        with_blocks = with_jacobian && matrices->n_velocity > 0;
       const QGauss<2>   quadrature(3);
@@ -153,13 +172,22 @@ namespace mbshell
                       quadrature,
                       update_values | update_gradients |
                         update_quadrature_points | update_JxW_values);
-      FEValues<2>       mesh_fev(mapping, mesh_fe, quadrature, update_values);
-      FEFaceValues<2>   face_fev(mapping,
+      // The mesh velocity's shape values at the quadrature points do not
+      // depend on the mapping: tabulated once, no second FEValues::reinit.
+      const unsigned int n_mesh = mesh_fe.dofs_per_cell;
+      FullMatrix<double> mesh_values(quadrature.size() * 2, n_mesh);
+      for (unsigned int q = 0; q < quadrature.size(); ++q)
+        for (unsigned int k = 0; k < n_mesh; ++k)
+          for (unsigned int c = 0; c < 2; ++c)
+            mesh_values(2 * q + c, k) =
+              mesh_fe.shape_value_component(k, quadrature.point(q), c);
+      dealii::Vector<double>           mesh_local(n_mesh);
+      FEFaceValues<2>                  face_fev(mapping,
                                fe,
                                face_quadrature,
                                update_values | update_normal_vectors |
                                  update_quadrature_points | update_JxW_values);
-      const FEValuesExtractors::Vector velocity(0), mesh_velocity(0);
+      const FEValuesExtractors::Vector velocity(0);
       const FEValuesExtractors::Scalar pressure(2);
       const unsigned int     n = fe.dofs_per_cell, nq = quadrature.size();
       FullMatrix<double>     A(n, n);
@@ -191,12 +219,10 @@ namespace mbshell
           *m = 0.;
       rhs = 0.;
       for (const auto &cell : dofs.active_cell_iterators())
-        if (cell->is_locally_owned())
+        if (cell->is_locally_owned() &&
+            (!interface_cells_only || at_interface(cell)))
           {
             fev.reinit(cell);
-            const typename DoFHandler<2>::active_cell_iterator mesh_cell(
-              &tria, cell->level(), cell->index(), &mesh.dof_handler());
-            mesh_fev.reinit(mesh_cell);
             fev[velocity].get_function_values(u, u_q);
             fev[velocity].get_function_gradients(u, grad_u);
             fev[pressure].get_function_values(u, p_q);
@@ -212,8 +238,15 @@ namespace mbshell
                   u_t[q] += data.bdf[k + 1] * old_q[q];
               }
             if (data.mesh_velocity)
-              mesh_fev[mesh_velocity].get_function_values(*data.mesh_velocity,
-                                                          w_q);
+              {
+                const typename DoFHandler<2>::active_cell_iterator mesh_cell(
+                  &tria, cell->level(), cell->index(), &mesh.dof_handler());
+                mesh_cell->get_dof_values(*data.mesh_velocity, mesh_local);
+                for (unsigned int q = 0; q < nq; ++q)
+                  for (unsigned int c = 0; c < 2; ++c)
+                    for (unsigned int k = 0; k < n_mesh; ++k)
+                      w_q[q][c] += mesh_values(2 * q + c, k) * mesh_local[k];
+              }
 
             A = 0.;
             b = 0.;
@@ -350,7 +383,7 @@ namespace mbshell
       AffineConstraints<double> none;
       none.close();
       Vector r(owned, comm);
-      assemble(data, solution, none, r, nullptr);
+      assemble(data, solution, none, r, nullptr, true);
       return r;
     }
   } // namespace flow

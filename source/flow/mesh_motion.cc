@@ -534,7 +534,22 @@ namespace mbshell
     double
     MeshMotion::min_jacobian_ratio() const
     {
-      return quality().min_jacobian_ratio;
+      // det(dx/dX) = det(I + grad_X d) at the points quality() looks at, from
+      // the cached reference gradients (no mapping: this runs after every
+      // mesh update).
+      const unsigned int        n = cells->n_dofs;
+      dealii::Vector<double>    d_local(n);
+      std::vector<Tensor<2, 2>> F;
+      double                    m = std::numeric_limits<double>::max();
+      for (const auto &cell : cells->list)
+        {
+          for (unsigned int i = 0; i < n; ++i)
+            d_local[i] = displacement_ghosted[cell.indices[i]];
+          cells->deformation_gradients(cell.check_gradients, d_local, F);
+          for (const auto &F_check : F)
+            m = std::min(m, determinant(F_check));
+        }
+      return Utilities::MPI::min(m, comm);
     }
 
     MeshQuality

@@ -113,10 +113,10 @@ namespace mbshell
       prm.add_parameter("BDF order",
                         order,
                         "Order of the variable-step BDF method (the first "
-                        "steps ramp up from BDF1). 2 is A-stable; 3 and 4 "
-                        "are A(86 deg)- and A(73 deg)-stable and much more "
+                        "steps ramp up from BDF1). 2 is A-stable; 3 is "
+                        "A(86 deg)-stable and much more "
                         "accurate per step (doc/benchmarks.md).",
-                        Patterns::Integer(1, 4));
+                        Patterns::Integer(1, 3));
       prm.add_parameter("Startup halvings",
                         startup_halvings,
                         "m: the run starts with the steps dt/2^m, dt/2^m, "

@@ -5,6 +5,9 @@
 //  * time: fixed BDF2 steps, 50/100/200 per period on one mesh; the error is
 //    dominated by the time step and must fall at order >= 1.7 and be below
 //    1e-3 at 200 steps per period;
+//  * BDF3 (eps = 0.1, with the start-up ramp of 3 halvings): 25/50/100
+//    steps per period; the error must fall at order >= 2.5 and be below
+//    BDF2's at 200 steps per period at 100 (half the steps);
 //  * mesh: at 100 steps per period over half a period, the shell elements
 //    and the fluid mesh refined together (global refinement of the fluid
 //    mesh) against the finest of three levels (the same time discretisation,
@@ -67,6 +70,43 @@ main(int argc, char **argv)
       MBSHELL_CHECK(order >= 1.7, "time order " << order);
       MBSHELL_CHECK(errors[2] < 1e-3, "error " << errors[2]);
     }
+
+  // BDF3 on the same run.
+  {
+    Forcing forcing;
+    forcing.amplitude = 0.1;
+    forcing.periods   = 3.;
+    dealii::ConvergenceTable table;
+    std::vector<double>      errors;
+    for (const unsigned int n : {25u, 50u, 100u})
+      {
+        time::StepControl steps = fixed_steps(2. * M_PI / n);
+        steps.order             = 3;
+        steps.startup_halvings  = 3;
+        SphereRun run(physical, forcing, Resolution(), steps, MPI_COMM_WORLD);
+        const double e = max_radius_error(run, forcing);
+        errors.push_back(e);
+        table.add_value("steps per period", n);
+        table.add_value("max |R - R_reduced|", e);
+      }
+    table.set_scientific("max |R - R_reduced|", true);
+    table.set_precision("max |R - R_reduced|", 6);
+    table.evaluate_convergence_rates(
+      "max |R - R_reduced|",
+      "steps per period",
+      dealii::ConvergenceTable::reduction_rate_log2,
+      1);
+    std::cout << "BDF3, eps = 0.1" << std::endl;
+    table.write_text(std::cout);
+    out << "BDF3, eps = 0.1" << std::endl;
+    table.write_text(out);
+    const double order = std::log2(errors[1] / errors[2]);
+    out << "BDF3: order >= 2.5: " << (order >= 2.5)
+        << ", below BDF2 at 200 steps per period (1.21e-4) at 100: "
+        << (errors[2] < 1.21e-4) << std::endl;
+    MBSHELL_CHECK(order >= 2.5, "BDF3 order " << order);
+    MBSHELL_CHECK(errors[2] < 1.21e-4, "BDF3 error " << errors[2]);
+  }
 
   // Mesh self-convergence at a fixed time discretisation.
   Forcing forcing;

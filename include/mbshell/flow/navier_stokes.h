@@ -161,8 +161,10 @@ namespace mbshell
         const std::function<void(const dealii::TrilinosWrappers::MPI::Vector &)>
           &update_geometry = {});
 
-      /// -R without constraints, owned: the interface rows hold the
-      /// reactions of the no-slip constraint (the discrete traction).
+      /// -R without constraints, owned, in the rows of the interface dofs:
+      /// the reactions of the no-slip constraint (the discrete traction).
+      /// Only the cells with a face on the interface are assembled (the
+      /// other rows are incomplete): this runs after every step.
       dealii::TrilinosWrappers::MPI::Vector
       weak_residual(
         const FlowStepData                          &data,
@@ -197,13 +199,15 @@ namespace mbshell
         const dealii::DoFHandler<2>::active_cell_iterator &cell,
         const dealii::Point<2>                            &unit_point);
       /// Residual into rhs = -R with constraints c, and, if matrices is not
-      /// null, the Jacobian (and the block matrices if they are set up).
+      /// null, the Jacobian (and the block matrices if they are set up);
+      /// only over the cells at the interface if interface_cells_only.
       void
       assemble(const FlowStepData                          &data,
                const dealii::TrilinosWrappers::MPI::Vector &u,
                const dealii::AffineConstraints<double>     &c,
                dealii::TrilinosWrappers::MPI::Vector       &rhs,
-               SystemMatrices                              *matrices) const;
+               SystemMatrices                              *matrices,
+               const bool interface_cells_only = false) const;
       /// Jacobian columns of the coupled far-field pressure (the volume
       /// term) in the rows of one far-field face.
       void

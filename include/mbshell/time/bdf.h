@@ -70,7 +70,7 @@ namespace mbshell
     };
 
     /**
-     * Step-size control for variable-step BDF of order k (1-4) from the
+     * Step-size control for variable-step BDF of order k (1-3) from the
      * difference between the corrector and an extrapolation predictor
      * through k+1 levels (Milne's device: with the BDF-k error constant
      * C_k = 1/((k+1) sum_{j<=k} 1/j), the local error is
