@@ -374,6 +374,27 @@ namespace mbshell
     }
 
 
+    void
+    AxisymmetricNavierStokes::residual_and_jacobian_action(
+      const FlowStepData &data,
+      const Vector       &u,
+      const Vector       &v,
+      Vector             &minus_R,
+      Vector             *Jv) const
+    {
+      minus_R.reinit(owned, comm);
+      if (!Jv)
+        {
+          assemble(data, u, homogeneous, minus_R, nullptr);
+          return;
+        }
+      SystemMatrices m; // the Jacobian's sparsity, no block matrices
+      m.jacobian.copy_from(matrices.jacobian);
+      assemble(data, u, homogeneous, minus_R, &m);
+      Jv->reinit(owned, comm);
+      m.jacobian.vmult(*Jv, v);
+    }
+
     Vector
     AxisymmetricNavierStokes::weak_residual(const FlowStepData &data,
                                             const Vector       &solution) const

@@ -170,6 +170,24 @@ namespace mbshell
         const FlowStepData                          &data,
         const dealii::TrilinosWrappers::MPI::Vector &solution) const;
 
+      /// For the Jacobian's finite-difference test: minus_R = -R(u) with the
+      /// homogeneous constraints of the last solve and, if Jv is given, the
+      /// product of the assembled Jacobian with v (owned, zero on the
+      /// constrained dofs). u is ghosted.
+      void
+      residual_and_jacobian_action(
+        const FlowStepData                          &data,
+        const dealii::TrilinosWrappers::MPI::Vector &u,
+        const dealii::TrilinosWrappers::MPI::Vector &v,
+        dealii::TrilinosWrappers::MPI::Vector       &minus_R,
+        dealii::TrilinosWrappers::MPI::Vector       *Jv) const;
+      /// Whether the dof is constrained in the last solve.
+      bool
+      is_constrained(const dealii::types::global_dof_index i) const
+      {
+        return homogeneous.is_constrained(i);
+      }
+
       /// Time assembly and linear solves in these sections (if set).
       void
       set_timer(dealii::TimerOutput *t)
