@@ -233,10 +233,14 @@ namespace mbshell
           model = std::make_unique<ReducedScene>(*this);
           return;
         }
-      timer = std::make_unique<TimerOutput>(
-        is_root() && !prm.output.test_mode ? std::cout : std::cerr,
-        prm.output.test_mode ? TimerOutput::never : TimerOutput::summary,
-        TimerOutput::wall_times);
+      // The timing summary once, from the root (every rank times its share).
+      timer_stream = std::make_unique<ConditionalOStream>(
+        std::cout, is_root() && !prm.output.test_mode);
+      timer   = std::make_unique<TimerOutput>(*timer_stream,
+                                            prm.output.test_mode ?
+                                                TimerOutput::never :
+                                                TimerOutput::summary,
+                                            TimerOutput::wall_times);
       coupled = std::make_unique<time::CoupledBubble>(static_scene->model,
                                                       prm.shape,
                                                       initial_gas_pressure(),

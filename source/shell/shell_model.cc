@@ -5,6 +5,7 @@
 #include <mbshell/shell/shell_model.h>
 
 #include <cmath>
+#include <type_traits>
 
 namespace mbshell
 {
@@ -22,7 +23,9 @@ namespace mbshell
       using ADNumber = Sacado::Fad::SFad<Inner, 8>;
 
       /// Gradient and Hessian of an element functional by Sacado, scattered
-      /// into global storage with the signs of the pole reflection.
+      /// into global storage with the signs of the pole reflection; the
+      /// gradient alone with first-order AD (about 8x cheaper) if no
+      /// Hessian is wanted. f(e, c) is generic in the number type.
       template <typename Functional>
       void
       assemble_functional(const BSplineCurve   &curve,
@@ -36,8 +39,19 @@ namespace mbshell
           hessian->reinit(curve.n_dofs(), curve.n_dofs());
         for (unsigned int e = 0; e < curve.n_elements(); ++e)
           {
-            const auto              map = curve.local_map(e);
-            const auto              c   = curve.gather(q, e);
+            const auto map = curve.local_map(e);
+            const auto c   = curve.gather(q, e);
+            if (!hessian)
+              {
+                std::array<Inner, 8> ca;
+                for (unsigned int i = 0; i < 8; ++i)
+                  ca[i] = Inner(8, i, c[i]);
+                const Inner F = f(e, ca);
+                for (unsigned int i = 0; i < 8; ++i)
+                  if (map[i].sign != 0.)
+                    gradient[map[i].index] += map[i].sign * F.dx(i);
+                continue;
+              }
             std::array<ADNumber, 8> ca;
             for (unsigned int i = 0; i < 8; ++i)
               ca[i] = ADNumber(8, i, Inner(8, i, c[i]));
@@ -47,11 +61,10 @@ namespace mbshell
                 if (map[i].sign == 0.)
                   continue;
                 gradient[map[i].index] += map[i].sign * F.dx(i).val();
-                if (hessian)
-                  for (unsigned int j = 0; j < 8; ++j)
-                    if (map[j].sign != 0.)
-                      (*hessian)(map[i].index, map[j].index) +=
-                        map[i].sign * map[j].sign * F.dx(i).dx(j);
+                for (unsigned int j = 0; j < 8; ++j)
+                  if (map[j].sign != 0.)
+                    (*hessian)(map[i].index, map[j].index) +=
+                      map[i].sign * map[j].sign * F.dx(i).dx(j);
               }
           }
       }
@@ -233,8 +246,9 @@ namespace mbshell
       assemble_functional(
         spline,
         q,
-        [this](const unsigned int e, const std::array<ADNumber, 8> &c) {
-          return element_energy<ADNumber>(e, c);
+        [this](const unsigned int e, const auto &c) {
+          using Number = typename std::decay_t<decltype(c)>::value_type;
+          return element_energy<Number>(e, c);
         },
         R,
         J);
@@ -257,8 +271,9 @@ namespace mbshell
       assemble_functional(
         spline,
         q,
-        [this](const unsigned int e, const std::array<ADNumber, 8> &c) {
-          return element_volume<ADNumber>(e, c);
+        [this](const unsigned int e, const auto &c) {
+          using Number = typename std::decay_t<decltype(c)>::value_type;
+          return element_volume<Number>(e, c);
         },
         dV,
         d2V);

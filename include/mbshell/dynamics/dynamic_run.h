@@ -1,6 +1,7 @@
 #ifndef mbshell_dynamics_dynamic_run_h
 #define mbshell_dynamics_dynamic_run_h
 
+#include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/lac/vector.h>
 
@@ -117,6 +118,7 @@ namespace mbshell
       const shell::BSplineCurve                   curve;
       std::unique_ptr<statics::StaticScene>       static_scene;
       double                                      z_cm0 = 0.;
+      std::unique_ptr<dealii::ConditionalOStream> timer_stream;
       std::unique_ptr<dealii::TimerOutput>        timer;
       std::unique_ptr<time::CoupledBubble>        coupled;
       std::unique_ptr<Scene>                      model;
