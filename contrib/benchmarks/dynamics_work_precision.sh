@@ -6,7 +6,9 @@
 # one BLAS thread; run folders go to $WORK (default /tmp/mbshell-wp) and a
 # run whose folder holds a wall_time is not repeated, so the study resumes
 # after an interruption and runs can be spread over cores by hand
-# (CORE=1 contrib/benchmarks/dynamics_work_precision.sh name...).
+# (CORE=1 contrib/benchmarks/dynamics_work_precision.sh name...). RESULTS
+# and FIGURES redirect the tables and the plot (default doc/results and
+# doc/figures).
 #
 # Usage: contrib/benchmarks/dynamics_work_precision.sh [name...]
 #   (default: all runs below; the ten-period reference alone takes 20 min,
@@ -19,6 +21,8 @@ here=$(cd "$(dirname "$0")/../.." && pwd)
 build=${BUILD:-$here/build-benchmark}
 work=${WORK:-/tmp/mbshell-wp}
 core=${CORE:-0}
+results=${RESULTS:-$here/doc/results}   # tables
+figures=${FIGURES:-$here/doc/figures}   # plot
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build "$build" -j2 --target mbshell-dynamics > /dev/null
 mkdir -p "$work"
@@ -95,9 +99,10 @@ table() { # output reference runs...
   [ -f "out-$ref/wall_time" ] && [ ${#have[@]} -gt 0 ] || return 0
   "$here/contrib/benchmarks/work_precision.py" "out-$ref" "${have[@]}" | tee "$out"
 }
-table "$here/doc/results/work-precision-dynamics-1period.csv" ref1 "${one[@]:1}"
-table "$here/doc/results/work-precision-dynamics-10periods.csv" ref10 "${ten[@]:1}"
+mkdir -p "$results" "$figures"
+table "$results/work-precision-dynamics-1period.csv" ref1 "${one[@]:1}"
+table "$results/work-precision-dynamics-10periods.csv" ref10 "${ten[@]:1}"
 /usr/bin/python3 "$here/contrib/benchmarks/plot_work_precision.py" \
-  "$here/doc/results/work-precision-dynamics-1period.csv" \
-  "$here/doc/results/work-precision-dynamics-10periods.csv" \
-  "$here/doc/figures/work-precision-dynamics.png"
+  "$results/work-precision-dynamics-1period.csv" \
+  "$results/work-precision-dynamics-10periods.csv" \
+  "$figures/work-precision-dynamics.png"
