@@ -161,7 +161,8 @@ namespace mbshell
 
     Stability
     StaticProblem::stability(const FullMatrix<double> &J,
-                             const bool                want_vectors) const
+                             const bool                want_vectors,
+                             const bool                all_eigenvalues) const
     {
       const unsigned int n = n_dofs();
       FullMatrix<double> JW(n, n - 1), C(n - 1, n - 1);
@@ -176,24 +177,26 @@ namespace mbshell
       // they are all negative.
       const types::blas_int size = n - 1;
       Stability             s;
-      for (types::blas_int wanted = std::min<types::blas_int>(8, size);;
-           wanted                 = std::min<types::blas_int>(2 * wanted, size))
+      for (types::blas_int wanted =
+             all_eigenvalues ? size : std::min<types::blas_int>(8, size);
+           ;
+           wanted = std::min<types::blas_int>(2 * wanted, size))
         {
-                          std::vector<double> a(C.begin(), C.end()); // symmetric: no transpose
-                          std::vector<double> w(size), z(want_vectors ? size * wanted : 1);
-                          std::vector<types::blas_int> isuppz(2 * wanted);
-                          const types::blas_int        il = 1, iu = wanted;
-                          const types::blas_int        ldz = want_vectors ? size : 1;
-                          const double                 vl = 0., vu = 0., abstol = 0.;
-                          types::blas_int              found = 0, info = 0;
-                          double                       work_query  = 0.;
-                          types::blas_int              iwork_query = 0, lwork = -1, liwork = -1;
-                          const char                  *jobz = want_vectors ? "V" : "N";
-                          for (int pass = 0; pass < 2; ++pass)
+          std::vector<double> a(C.begin(), C.end()); // symmetric: no transpose
+          std::vector<double> w(size), z(want_vectors ? size * wanted : 1);
+          std::vector<types::blas_int> isuppz(2 * wanted);
+          const types::blas_int        il = 1, iu = wanted;
+          const types::blas_int        ldz = want_vectors ? size : 1;
+          const double                 vl = 0., vu = 0., abstol = 0.;
+          types::blas_int              found = 0, info = 0;
+          double                       work_query  = 0.;
+          types::blas_int              iwork_query = 0, lwork = -1, liwork = -1;
+          const char                  *jobz = want_vectors ? "V" : "N";
+          for (int pass = 0; pass < 2; ++pass)
             {
-                              std::vector<double>          work(pass ? lwork : 1);
-                              std::vector<types::blas_int> iwork(pass ? liwork : 1);
-                              syevr(jobz,
+              std::vector<double>          work(pass ? lwork : 1);
+              std::vector<types::blas_int> iwork(pass ? liwork : 1);
+              syevr(jobz,
                     "I",
                     "U",
                     &size,
@@ -214,25 +217,25 @@ namespace mbshell
                     pass ? iwork.data() : &iwork_query,
                     &liwork,
                     &info);
-                              AssertThrow(info == 0,
+              AssertThrow(info == 0,
                           ExcMessage(
                             "stability: LAPACK dsyevr failed, info = " +
                             std::to_string(info)));
-                              lwork  = static_cast<types::blas_int>(work_query);
-                              liwork = iwork_query;
+              lwork  = static_cast<types::blas_int>(work_query);
+              liwork = iwork_query;
             }
           s.eigenvalues.assign(w.begin(), w.begin() + found);
-                          s.n_negative = 0;
-                          for (const double l : s.eigenvalues)
+          s.n_negative = 0;
+          for (const double l : s.eigenvalues)
             if (l < 0.)
               ++s.n_negative;
           if (s.n_negative < s.eigenvalues.size() || wanted == size)
             {
-                              if (want_vectors)
+              if (want_vectors)
                 for (types::blas_int k = 0; k < found; ++k)
                   {
-                                    Vector<double> v(n);
-                                    for (unsigned int r = 0; r < n; ++r)
+                    Vector<double> v(n);
+                    for (unsigned int r = 0; r < n; ++r)
                       for (unsigned int i = 0; i < n - 1; ++i)
                         v[r] += W(r, i) * z[k * size + i];
                     s.eigenvectors.push_back(v);

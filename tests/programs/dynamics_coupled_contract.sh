@@ -1,7 +1,9 @@
 #!/bin/bash
 # The coupled path of mbshell-dynamics end to end: the short dimpled Case I
 # prm on a coarse mesh (8 shell elements, 16 interface faces, R_inf = 10)
-# for one forcing period in 40 fixed steps. Checks the files a user reads:
+# for one forcing period in 40 fixed steps (44 with the prm's start-up ramp
+# of four halvings, which together make the first step). Checks the files a
+# user reads:
 # timeseries.csv (header, rows, time order, forces after the first step),
 # periods.csv (one period whose numbers agree with the time series: the
 # centroid displacement, the mean speed = dz/T, the volume extremes, the
@@ -43,7 +45,7 @@ PRM
 grep -q "coupled solver: .* fluid unknowns" log || { cat log; fail "not the coupled solver"; }
 header='t,t_us,V_over_V0,P_G_Pa,R_eq_um,z_cm_um,a0,a1,a2,a3,a4,a5,a6,F_P,F_V,dt,newton_its,linear_its,min_det'
 [ "$(head -1 out/timeseries.csv)" = "$header" ] || fail "timeseries header: $(head -1 out/timeseries.csv)"
-[ "$(tail -n +2 out/timeseries.csv | wc -l)" -eq 41 ] || fail "timeseries rows: $(tail -n +2 out/timeseries.csv | wc -l)"
+[ "$(tail -n +2 out/timeseries.csv | wc -l)" -eq 45 ] || fail "timeseries rows: $(tail -n +2 out/timeseries.csv | wc -l)"
 awk -F, 'NR > 2 && $1 <= t { print "time not increasing at row " NR; exit 1 }
          NR > 1 { t = $1 }
          NR > 2 && $14 == 0 { print "no pressure force at row " NR; exit 1 }' \

@@ -63,7 +63,7 @@ main()
       Vector<double>     R;
       FullMatrix<double> J;
       problem.residual(q, 0., R, &J, nullptr);
-      const statics::Stability s = problem.stability(J, true);
+      const statics::Stability s = problem.stability(J, true, true);
       table.add_value("elements", N);
       std::vector<double> err(2, 0.);
       for (unsigned int n = 2; n <= 6; ++n)

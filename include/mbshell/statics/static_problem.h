@@ -23,7 +23,7 @@ namespace mbshell
     struct Stability
     {
       /// The lowest eigenvalues, ascending: at least 8 (all if fewer), and
-      /// at least one non-negative one (or all of them).
+      /// at least one non-negative one (or all of them); all if asked.
       std::vector<double>                 eigenvalues;
       std::vector<dealii::Vector<double>> eigenvectors; // full space, if asked
       unsigned int                        n_negative = 0;
@@ -120,7 +120,8 @@ namespace mbshell
        */
       Stability
       stability(const dealii::FullMatrix<double> &J,
-                const bool                        want_vectors) const;
+                const bool                        want_vectors,
+                const bool all_eigenvalues = false) const;
 
       /// The reference L^2 Gram matrix (also the continuation metric).
       const dealii::FullMatrix<double> &
