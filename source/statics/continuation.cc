@@ -108,14 +108,22 @@ namespace mbshell
     }
 
     void
-    Continuation::finish_point(BranchPoint          &p,
-                               const Vector<double> &prev_tq,
-                               const double          prev_te) const
+    Continuation::finish_point(BranchPoint              &p,
+                               const Vector<double>     &prev_tq,
+                               const double              prev_te,
+                               const FullMatrix<double> *corrector_J,
+                               const Vector<double>     *corrector_R_eps) const
     {
       const unsigned int n = problem.n_dofs();
       Vector<double>     R, R_eps;
       FullMatrix<double> J;
-      problem.residual(p.q, p.eps, R, &J, &R_eps);
+      if (corrector_J)
+        {
+          J     = *corrector_J;
+          R_eps = *corrector_R_eps;
+        }
+      else
+        problem.residual(p.q, p.eps, R, &J, &R_eps);
       // Tangent: [J l R_eps; l^T 0 0; (M t_prev)^T 0 te_prev] t = e_last.
       Vector<double> Mt(n), rhs(n + 2);
       metric.vmult(Mt, prev_tq);
@@ -220,7 +228,9 @@ namespace mbshell
                 return false;
               r.newton_iterations = it + 1;
               r.arclength         = p.arclength + ds;
-              finish_point(r, p.tangent_q, p.tangent_eps);
+              // The corrector's last Jacobian is that of r up to the last
+              // update (below the tolerance): no second evaluation.
+              finish_point(r, p.tangent_q, p.tangent_eps, &J, &R_eps);
               return true;
             }
         }

@@ -169,10 +169,15 @@ namespace mbshell
            BranchPoint       &result,
            const bool         check_distance = true) const;
 
+      /// Tangent and stability of a converged point, from the Jacobian and
+      /// R_eps given (the corrector's last ones) or evaluated at p.
       void
-      finish_point(BranchPoint                  &p,
-                   const dealii::Vector<double> &prev_tq,
-                   const double                  prev_te) const;
+      finish_point(
+        BranchPoint                      &p,
+        const dealii::Vector<double>     &prev_tq,
+        const double                      prev_te,
+        const dealii::FullMatrix<double> *corrector_J     = nullptr,
+        const dealii::Vector<double>     *corrector_R_eps = nullptr) const;
 
       /// Root of g(s) on (0, ds) for corrector steps from p (Illinois).
       BranchPoint
