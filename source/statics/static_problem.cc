@@ -234,10 +234,11 @@ namespace mbshell
               if (want_vectors)
                 for (types::blas_int k = 0; k < found; ++k)
                   {
-                    Vector<double> v(n);
-                    for (unsigned int r = 0; r < n; ++r)
-                      for (unsigned int i = 0; i < n - 1; ++i)
-                        v[r] += W(r, i) * z[k * size + i];
+                    // back to the full space: v = W z_k
+                    const Vector<double> z_k(z.begin() + k * size,
+                                             z.begin() + (k + 1) * size);
+                    Vector<double>       v(n);
+                    W.vmult(v, z_k);
                     s.eigenvectors.push_back(v);
                   }
               break;

@@ -147,16 +147,22 @@ namespace mbshell
     }
 
     double
+    StepControl::step_factor(const double error, const unsigned int order) const
+    {
+      const double factor =
+        error > 0. ? safety * std::pow(tolerance / error, 1. / (order + 1)) :
+                     2.;
+      return std::clamp(factor, 0.2, 2.);
+    }
+
+    double
     StepControl::next_step(const double       dt,
                            const double       error,
                            const unsigned int order) const
     {
       if (!adaptive)
         return dt;
-      const double factor =
-        error > 0. ? safety * std::pow(tolerance / error, 1. / (order + 1)) :
-                     2.;
-      return std::clamp(dt * std::clamp(factor, 0.2, 2.), minimum, maximum);
+      return std::clamp(dt * step_factor(error, order), minimum, maximum);
     }
 
     double

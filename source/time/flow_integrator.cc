@@ -241,6 +241,7 @@ namespace mbshell
       report.error                = 0.;
       report.newton_iterations    = 0;
       report.linear_iterations    = 0;
+      report.order                = order;
 
       // Newton from the extrapolated solution.
       std::vector<const Vector *> previous;
@@ -284,8 +285,9 @@ namespace mbshell
           return false;
         }
       report.error = 0.;
-      if (order == control.order && previous.size() == order + 1 &&
-          d.size() == order + 1)
+      // The estimate needs the full order and its predictor's order + 1
+      // levels.
+      if (u.size() > control.order)
         {
           // Local error from the boundary motion: the interface velocity,
           // and with it the flow, is slaved to the BDF derivative of the
@@ -331,9 +333,8 @@ namespace mbshell
       // The step data now refers to the levels behind the new one.
       for (unsigned int i = 0; i < order; ++i)
         step_data.old[i] = &u[i + 1];
-      report.t     = t1;
-      report.dt    = dt;
-      report.order = order;
+      report.t  = t1;
+      report.dt = dt;
       return true;
     }
 
@@ -352,10 +353,10 @@ namespace mbshell
           while (!try_step(dt, report))
             {
               ++report.rejections;
+              // A rejected error estimate gives a factor below 1 (safety
+              // < 1); a failed Newton halves the step.
               dt *= (control.adaptive && report.error > control.tolerance) ?
-                      std::max(0.2,
-                               control.safety *
-                                 std::cbrt(control.tolerance / report.error)) :
+                      control.step_factor(report.error, report.order) :
                       0.5;
               if (dt < control.minimum ||
                   report.rejections > control.max_rejections)

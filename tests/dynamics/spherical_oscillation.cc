@@ -16,13 +16,59 @@
 #include <deal.II/base/convergence_table.h>
 
 #include <fstream>
+#include <functional>
 #include <iomanip>
+#include <sstream>
+#include <string>
 
 #include "../tests.h"
 #include "dynamics_tests.h"
 
 using namespace mbshell;
 using namespace dynamics_tests;
+
+namespace
+{
+  /// max |R - R_reduced| at the given steps per period with the step
+  /// control from make_steps(dt), as a convergence table under the label
+  /// (to the screen and the golden output).
+  std::vector<double>
+  time_convergence(
+    const PhysicalParameters                          &physical,
+    const Forcing                                     &forcing,
+    const std::vector<unsigned int>                   &steps_per_period,
+    const std::function<time::StepControl(double dt)> &make_steps,
+    const std::string                                 &label,
+    std::ostream                                      &out)
+  {
+    dealii::ConvergenceTable table;
+    std::vector<double>      errors;
+    for (const unsigned int n : steps_per_period)
+      {
+        SphereRun    run(physical,
+                      forcing,
+                      Resolution(),
+                      make_steps(2. * M_PI / n),
+                      MPI_COMM_WORLD);
+        const double e = max_radius_error(run, forcing);
+        errors.push_back(e);
+        table.add_value("steps per period", n);
+        table.add_value("max |R - R_reduced|", e);
+      }
+    table.set_scientific("max |R - R_reduced|", true);
+    table.set_precision("max |R - R_reduced|", 6);
+    table.evaluate_convergence_rates(
+      "max |R - R_reduced|",
+      "steps per period",
+      dealii::ConvergenceTable::reduction_rate_log2,
+      1);
+    std::cout << label << std::endl;
+    table.write_text(std::cout);
+    out << label << std::endl;
+    table.write_text(out);
+    return errors;
+  }
+} // namespace
 
 int
 main(int argc, char **argv)
@@ -38,31 +84,10 @@ main(int argc, char **argv)
       Forcing forcing;
       forcing.amplitude = eps;
       forcing.periods   = 3.;
-      dealii::ConvergenceTable table;
-      std::vector<double>      errors;
-      for (const unsigned int n : {50u, 100u, 200u})
-        {
-          SphereRun    run(physical,
-                        forcing,
-                        Resolution(),
-                        fixed_steps(2. * M_PI / n),
-                        MPI_COMM_WORLD);
-          const double e = max_radius_error(run, forcing);
-          errors.push_back(e);
-          table.add_value("steps per period", n);
-          table.add_value("max |R - R_reduced|", e);
-        }
-      table.set_scientific("max |R - R_reduced|", true);
-      table.set_precision("max |R - R_reduced|", 6);
-      table.evaluate_convergence_rates(
-        "max |R - R_reduced|",
-        "steps per period",
-        dealii::ConvergenceTable::reduction_rate_log2,
-        1);
-      std::cout << "eps = " << eps << std::endl;
-      table.write_text(std::cout);
-      out << "eps = " << eps << std::endl;
-      table.write_text(out);
+      std::ostringstream label;
+      label << "eps = " << eps;
+      const std::vector<double> errors = time_convergence(
+        physical, forcing, {50u, 100u, 200u}, fixed_steps, label.str(), out);
       const double order = std::log2(errors[1] / errors[2]);
       out << "eps = " << eps << ": time order >= 1.7: " << (order >= 1.7)
           << ", error below 1e-3 at 200 steps per period: "
@@ -74,32 +99,20 @@ main(int argc, char **argv)
   // BDF3 on the same run.
   {
     Forcing forcing;
-    forcing.amplitude = 0.1;
-    forcing.periods   = 3.;
-    dealii::ConvergenceTable table;
-    std::vector<double>      errors;
-    for (const unsigned int n : {25u, 50u, 100u})
-      {
-        time::StepControl steps = fixed_steps(2. * M_PI / n);
+    forcing.amplitude                = 0.1;
+    forcing.periods                  = 3.;
+    const std::vector<double> errors = time_convergence(
+      physical,
+      forcing,
+      {25u, 50u, 100u},
+      [](const double dt) {
+        time::StepControl steps = fixed_steps(dt);
         steps.order             = 3;
         steps.startup_halvings  = 3;
-        SphereRun run(physical, forcing, Resolution(), steps, MPI_COMM_WORLD);
-        const double e = max_radius_error(run, forcing);
-        errors.push_back(e);
-        table.add_value("steps per period", n);
-        table.add_value("max |R - R_reduced|", e);
-      }
-    table.set_scientific("max |R - R_reduced|", true);
-    table.set_precision("max |R - R_reduced|", 6);
-    table.evaluate_convergence_rates(
-      "max |R - R_reduced|",
-      "steps per period",
-      dealii::ConvergenceTable::reduction_rate_log2,
-      1);
-    std::cout << "BDF3, eps = 0.1" << std::endl;
-    table.write_text(std::cout);
-    out << "BDF3, eps = 0.1" << std::endl;
-    table.write_text(out);
+        return steps;
+      },
+      "BDF3, eps = 0.1",
+      out);
     const double order = std::log2(errors[1] / errors[2]);
     out << "BDF3: order >= 2.5: " << (order >= 2.5)
         << ", below BDF2 at 200 steps per period (1.21e-4) at 100: "

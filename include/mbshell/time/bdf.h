@@ -105,8 +105,12 @@ namespace mbshell
       local_error(const double       corrector_minus_predictor,
                   const unsigned int order);
 
-      /// Next step after a step dt with the given error estimate (the error
-      /// of BDF-order scales as dt^(order+1)).
+      /// The factor safety (tolerance/error)^(1/(order+1)) on the step
+      /// (the error of BDF-order scales as dt^(order+1)), within [0.2, 2].
+      double
+      step_factor(const double error, const unsigned int order) const;
+
+      /// Next step after a step dt with the given error estimate.
       double
       next_step(const double       dt,
                 const double       error,

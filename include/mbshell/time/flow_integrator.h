@@ -23,7 +23,7 @@ namespace mbshell
     {
       double       t = 0., dt = 0., error = 0.;
       unsigned int newton_iterations = 0, linear_iterations = 0, rejections = 0;
-      unsigned int order = 0; // of the BDF formula used
+      unsigned int order        = 0; // of the BDF formula used
       double min_jacobian_ratio = 1., volume = 0., far_field_pressure = 0.;
     };
 
@@ -33,7 +33,8 @@ namespace mbshell
      * a triangulation the caller owns (centred at the origin; its outer
      * radius sets the far-field correction):
      * variable-step BDF of the StepControl's order (ramping up from BDF1
-     * over the first steps) for the velocity and the mesh, the mesh first (from the boundary position at t_{n+1}), then
+     * over the first steps) for the velocity and the mesh, the mesh first
+     * (from the boundary position at t_{n+1}), then
      * Newton for the flow on the new mesh (a following boundary moves the
      * mesh again before every Newton assembly); a step is rejected and halved
      * when Newton fails, and, if adaptive, when the local error estimate
@@ -172,7 +173,7 @@ namespace mbshell
       dealii::TrilinosWrappers::MPI::Vector mesh_velocity;
       flow::FlowStepData                    step_data;
       double                                dt_next;
-      unsigned int                          steps_taken = 0;
+      unsigned int                          steps_taken           = 0;
       dealii::Function<2>                  *far_field_velocity    = nullptr;
       dealii::TimerOutput                  *timer                 = nullptr;
       bool                                  far_field_inflow_only = false;
