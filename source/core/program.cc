@@ -1,6 +1,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <mbshell/core/checkpoint.h>
 #include <mbshell/core/command_line.h>
 #include <mbshell/core/exceptions.h>
 #include <mbshell/core/program.h>
@@ -68,11 +69,14 @@ namespace mbshell
       {
         ParameterHandler prm;
         program.add_parameters(prm);
-        const CommandLine cl = parse_command_line(argc, argv, name, prm);
+        const CommandLine cl =
+          parse_command_line(argc, argv, name, prm, program.can_resume());
         if (cl.action == CommandLine::Action::done)
           return 0;
         if (cl.action == CommandLine::Action::usage)
           return 2;
+        if (cl.action == CommandLine::Action::resume)
+          program.request_resume();
         program.check_parameters();
         if (cl.action == CommandLine::Action::validate)
           {
@@ -93,6 +97,11 @@ namespace mbshell
           }
         MPI_Barrier(MPI_COMM_WORLD);
         return program.run();
+      }
+    catch (const checkpoint::Interrupted &e)
+      {
+        std::cerr << name << ": " << e.what() << std::endl;
+        return 128 + e.signal;
       }
     catch (const SolverFailure &e)
       {

@@ -17,6 +17,13 @@ namespace mbshell
   }
 
   void
+  ProgressReport::restart_at(const double t)
+  {
+    t_start = t;
+    start   = std::chrono::steady_clock::now();
+  }
+
+  void
   ProgressReport::line(const double t) const
   {
     const double fraction  = t / t_end;
@@ -31,7 +38,7 @@ namespace mbshell
                               std::chrono::steady_clock::now() - start)
                               .count();
         const double eta =
-          fraction > 0. ? wall * (1. - fraction) / fraction : 0.;
+          t > t_start ? wall * (t_end - t) / (t - t_start) : 0.;
         out << std::setprecision(1) << "  wall " << wall << " s  ETA " << eta
             << " s";
       }

@@ -49,6 +49,14 @@ namespace mbshell
                         "Shapes, fields and a progress line are written at "
                         "this interval (in forcing periods).",
                         Patterns::Double(1e-6));
+      prm.add_parameter(
+        "Checkpoint interval in periods",
+        checkpoint_interval,
+        "The whole state (shell, flow, mesh, BDF history, the outputs' "
+        "positions) is written to checkpoint.bin at this interval (in forcing "
+        "periods), at the end, and when SIGINT or SIGTERM stops the run; "
+        "--resume FILE.prm continues from it (doc/checkpoints.md). 0: none.",
+        Patterns::Double(0.));
       prm.leave_subsection();
       prm.enter_subsection("Resonance");
       prm.add_parameter("Analyse step response",

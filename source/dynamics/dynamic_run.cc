@@ -1,3 +1,4 @@
+#include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 
 #include <mbshell/core/exceptions.h>
@@ -7,7 +8,12 @@
 #include <mbshell/flow/interface_postprocessing.h>
 #include <mbshell/time/coupled_bubble.h>
 
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/serialization/string.hpp>
+
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -45,7 +51,35 @@ namespace mbshell
       virtual std::string
       summary(const unsigned int n_steps,
               const unsigned int n_rejected) const = 0;
+      /// The state the next steps depend on (collective; the string on
+      /// rank 0), and back (every rank).
+      virtual std::string
+      save() const = 0;
+      virtual void
+      load(const std::string &state) = 0;
     };
+
+    namespace
+    {
+      template <class T>
+      std::string
+      to_archive(const T &object)
+      {
+        std::ostringstream    text;
+        checkpoint::Out archive(text);
+        archive << object;
+        return text.str();
+      }
+
+      template <class T>
+      void
+      from_archive(const std::string &state, T &object)
+      {
+        std::istringstream   text(state);
+        checkpoint::In archive(text);
+        archive >> object;
+      }
+    } // namespace
 
     /// The spherical Rayleigh-Plesset model; the shell curve is R q_ref.
     class DynamicRun::ReducedScene : public DynamicRun::Scene
@@ -100,6 +134,16 @@ namespace mbshell
         s << "reduced model: " << integrator.n_steps()
           << " steps, final R = " << integrator.state().R * R0_um << " um";
         return s.str();
+      }
+      std::string
+      save() const override
+      {
+        return to_archive(integrator);
+      }
+      void
+      load(const std::string &state) override
+      {
+        from_archive(state, integrator);
       }
 
     private:
@@ -177,6 +221,19 @@ namespace mbshell
           << " rejected), final V/V0 = "
           << model.volume(bubble.shape()) / model.reference_volume();
         return s.str();
+      }
+      std::string
+      save() const override
+      {
+        const auto state = bubble.integrator().checkpoint();
+        return run.is_root() ? to_archive(state) : std::string();
+      }
+      void
+      load(const std::string &text) override
+      {
+        time::FlowIntegrator::Checkpoint state;
+        from_archive(text, state);
+        bubble.integrator().restore(state);
       }
 
     private:
@@ -294,6 +351,12 @@ namespace mbshell
       return Utilities::MPI::this_mpi_process(comm) == 0;
     }
 
+    double
+    DynamicRun::time() const
+    {
+      return model->time();
+    }
+
     Vector<double>
     DynamicRun::shape() const
     {
@@ -331,15 +394,143 @@ namespace mbshell
         add_postprocessor(std::make_unique<ResonanceOutput>(*this));
     }
 
+    std::string
+    DynamicRun::checkpoint_file() const
+    {
+      return prm.output.directory + "/checkpoint.bin";
+    }
+
+    std::string
+    DynamicRun::identity() const
+    {
+      DynamicParameters copy = prm;
+      ParameterHandler  handler;
+      copy.add_parameters(handler);
+      std::ostringstream text;
+      handler.print_parameters(text, ParameterHandler::ShortPRM);
+      std::istringstream lines(text.str());
+      std::string        line, kept;
+      while (std::getline(lines, line))
+        if (line.find("set Duration in periods ") == std::string::npos &&
+            line.find("set Checkpoint interval in periods ") ==
+              std::string::npos &&
+            line.find("set Directory ") == std::string::npos &&
+            line.find("set Test mode ") == std::string::npos)
+          kept += line + '\n';
+      return kept;
+    }
+
+    namespace
+    {
+      const std::string checkpoint_format = "mbshell-dynamics checkpoint 1";
+
+      /// The first line in which two parameter texts differ.
+      std::string
+      first_difference(const std::string &a, const std::string &b)
+      {
+        std::istringstream la(a), lb(b);
+        std::string        x, y;
+        while (true)
+          {
+            const bool more_a = bool(std::getline(la, x));
+            const bool more_b = bool(std::getline(lb, y));
+            if (!more_a && !more_b)
+              return "";
+            if (!more_a || !more_b || x != y)
+              return "'" + (more_a ? x : std::string("(nothing)")) +
+                     "' in the checkpoint, '" +
+                     (more_b ? y : std::string("(nothing)")) + "' now";
+          }
+      }
+    } // namespace
+
+    void
+    DynamicRun::write_checkpoint()
+    {
+      const auto        scope = timed_section(timer.get(), "checkpoint");
+      const std::string scene_state = model->save();
+      std::string       error;
+      if (is_root())
+        try
+          {
+            checkpoint::write_atomically(checkpoint_file(),
+                                         [&](checkpoint::Out &archive) {
+                                           const unsigned int ranks =
+                                             Utilities::MPI::n_mpi_processes(
+                                               comm);
+                                           const unsigned int n =
+                                             postprocessors.size();
+                                           archive << checkpoint_format
+                                                   << identity() << ranks
+                                                   << counters << scene_state
+                                                   << n;
+                                           for (const auto &p : postprocessors)
+                                             p->save(archive);
+                                         });
+          }
+        catch (const std::exception &e)
+          {
+            error = e.what();
+          }
+      error = Utilities::MPI::broadcast(comm, error, 0);
+      if (!error.empty())
+        throw SolverFailure(error);
+    }
+
+    void
+    DynamicRun::read_checkpoint()
+    {
+      checkpoint::read(checkpoint_file(), [&](checkpoint::In &archive) {
+        std::string  format, written_with, scene_state;
+        unsigned int ranks, n;
+        archive >> format;
+        AssertThrow(format == checkpoint_format,
+                    ExcMessage(checkpoint_file() + " is not a checkpoint of " +
+                               checkpoint_format));
+        archive >> written_with >> ranks;
+        if (written_with != identity())
+          throw std::runtime_error(
+            "the checkpoint " + checkpoint_file() +
+            " was written with other parameters (" +
+            first_difference(written_with, identity()) +
+            "); a resumed run may change only Forcing/Duration in periods, "
+            "Output/Checkpoint interval in periods, Output/Directory and "
+            "Output/Test mode");
+        if (ranks != Utilities::MPI::n_mpi_processes(comm))
+          throw std::runtime_error(
+            "the checkpoint " + checkpoint_file() + " was written by " +
+            std::to_string(ranks) + " MPI ranks; resume it on as many (now " +
+            std::to_string(Utilities::MPI::n_mpi_processes(comm)) + ")");
+        archive >> counters >> scene_state >> n;
+        model->load(scene_state);
+        AssertThrow(n == postprocessors.size(),
+                    ExcMessage("the checkpoint has the states of " +
+                               std::to_string(n) + " outputs, this run " +
+                               std::to_string(postprocessors.size())));
+        for (const auto &p : postprocessors)
+          p->load(archive);
+      });
+      if (is_root())
+        {
+          std::ostringstream line;
+          line << "resuming from " << checkpoint_file() << " at t = "
+               << std::setprecision(6) << model->time() << " ("
+               << model->time() * sc.time * 1e6 << " us, step "
+               << counters.n_steps << ")";
+          std::cout << line.str() << std::endl;
+        }
+    }
+
     void
     DynamicRun::run()
     {
       const double t_end    = prm.forcing.end_time();
       const double interval = 2. * numbers::PI * prm.output_interval;
-      unsigned int n_output = 0, n_steps = 0, n_rejected = 0;
-      auto         notify = [&](const time::StepReport *report) {
+      const double checkpoint_interval =
+        2. * numbers::PI * prm.checkpoint_interval;
+      auto notify = [&](const time::StepReport *report) {
         const auto               scope = timed_section(timer.get(), "output");
-        postprocess::BubbleState s = state();
+        postprocess::BubbleState s     = state();
         if (report)
           {
             s.dt         = report->dt;
@@ -351,26 +542,68 @@ namespace mbshell
           p->step(s);
         // The coupled steps do not land on the output times: the first
         // state at or after one is written.
-        if (s.t >= n_output * interval - 1e-9 * interval || s.t >= t_end)
+        if (s.t >= counters.n_output * interval - 1e-9 * interval ||
+            s.t >= t_end)
           {
             for (const auto &p : postprocessors)
-              p->output(s, n_output);
-            ++n_output;
+              p->output(s, counters.n_output);
+            ++counters.n_output;
           }
       };
-      notify(nullptr);
+      auto checkpoint_now = [&]() {
+        if (checkpoint_interval <= 0.)
+          return;
+        write_checkpoint();
+        counters.last_checkpoint = model->time();
+        while (counters.next_checkpoint <=
+               model->time() + 1e-9 * checkpoint_interval)
+          counters.next_checkpoint += checkpoint_interval;
+      };
+      if (prm.output.resume)
+        read_checkpoint();
+      else
+        {
+          counters                 = Counters();
+          counters.next_checkpoint = checkpoint_interval;
+          notify(nullptr);
+        }
+      const checkpoint::StopRequestHandler stop_requests;
       model->advance(
         t_end,
-        [&]() { return n_output * interval; },
+        [&]() { return counters.n_output * interval; },
         [&](const time::StepReport &r) {
-          ++n_steps;
-          n_rejected += r.rejections;
+          ++counters.n_steps;
+          counters.n_rejected += r.rejections;
           notify(&r);
+          // Every rank stops after the same step.
+          const int signal =
+            Utilities::MPI::max(checkpoint::StopRequestHandler::signal(), comm);
+          if (signal != 0 ||
+              model->time() >=
+                counters.next_checkpoint - 1e-9 * checkpoint_interval)
+            checkpoint_now();
+          if (signal != 0)
+            {
+              std::ostringstream what;
+              what << "stopped by signal " << signal << " at t = "
+                   << std::setprecision(6) << model->time() << " ("
+                   << model->time() * sc.time * 1e6 << " us) after step "
+                   << counters.n_steps << "; "
+                   << (checkpoint_interval > 0. ?
+                         "the checkpoint " + checkpoint_file() +
+                           " holds this state: continue with --resume" :
+                         std::string("no checkpoint (Output/Checkpoint "
+                                     "interval in periods = 0)"));
+              throw checkpoint::Interrupted(signal, what.str());
+            }
         });
+      if (counters.last_checkpoint < model->time())
+        checkpoint_now();
       for (const auto &p : postprocessors)
         p->finish();
       if (is_root())
-        std::cout << model->summary(n_steps, n_rejected) << std::endl;
+        std::cout << model->summary(counters.n_steps, counters.n_rejected)
+                  << std::endl;
     }
   } // namespace dynamics
 } // namespace mbshell

@@ -6,6 +6,12 @@
 #include <mbshell/postprocess/shape_output.h>
 #include <mbshell/time/coupled_bubble.h>
 
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/utility.hpp>
+#include <boost/serialization/vector.hpp>
+
 #include <algorithm>
 #include <fstream>
 #include <iostream>
@@ -30,7 +36,25 @@ namespace mbshell
     {
       if (run.is_root())
         writer = std::make_unique<postprocess::TimeSeriesWriter>(
-          in_output_directory(run, "timeseries.csv"), run.scales());
+          in_output_directory(run, "timeseries.csv"),
+          run.scales(),
+          run.parameters().output.resume);
+    }
+
+    void
+    TimeSeriesOutput::save(checkpoint::Out &archive) const
+    {
+      const std::uintmax_t rows = writer->table().position();
+      archive << rows;
+    }
+
+    void
+    TimeSeriesOutput::load(checkpoint::In &archive)
+    {
+      std::uintmax_t rows;
+      archive >> rows;
+      if (writer)
+        writer->table().truncate(rows);
     }
 
     void
@@ -45,7 +69,25 @@ namespace mbshell
     {
       if (run.is_root())
         writer = std::make_unique<postprocess::PeriodTableWriter>(
-          in_output_directory(run, "periods.csv"), run.scales());
+          in_output_directory(run, "periods.csv"),
+          run.scales(),
+          run.parameters().output.resume);
+    }
+
+    void
+    PeriodTableOutput::save(checkpoint::Out &archive) const
+    {
+      const std::uintmax_t rows = writer->table().position();
+      archive << statistics << rows;
+    }
+
+    void
+    PeriodTableOutput::load(checkpoint::In &archive)
+    {
+      std::uintmax_t rows;
+      archive >> statistics >> rows;
+      if (writer)
+        writer->table().truncate(rows);
     }
 
     void
@@ -61,6 +103,18 @@ namespace mbshell
       : run(run)
       , pvd_name(pvd_name)
     {
+    }
+
+    void
+    CollectionOutput::save(checkpoint::Out &archive) const
+    {
+      archive << records;
+    }
+
+    void
+    CollectionOutput::load(checkpoint::In &archive)
+    {
+      archive >> records;
     }
 
     void
@@ -106,14 +160,21 @@ namespace mbshell
     }
 
     ProgressOutput::ProgressOutput(const DynamicRun &run)
-      : root(run.is_root())
+      : run(run)
     {
-      if (root)
+      if (run.is_root())
         progress =
           std::make_unique<ProgressReport>(std::cout,
                                            run.parameters().forcing.end_time(),
                                            run.scales().time * 1e6,
                                            run.parameters().output.test_mode);
+    }
+
+    void
+    ProgressOutput::load(checkpoint::In &)
+    {
+      if (progress)
+        progress->restart_at(run.time());
     }
 
     void
@@ -140,6 +201,18 @@ namespace mbshell
           record.t.push_back(t_us);
           record.y.push_back(s.R_eq);
         }
+    }
+
+    void
+    ResonanceOutput::save(checkpoint::Out &archive) const
+    {
+      archive << record.t << record.y << steps_us;
+    }
+
+    void
+    ResonanceOutput::load(checkpoint::In &archive)
+    {
+      archive >> record.t >> record.y >> steps_us;
     }
 
     void

@@ -4,6 +4,10 @@
 #include <mbshell/core/exceptions.h>
 #include <mbshell/dynamics/sweep.h>
 
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/serialization/vector.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -161,6 +165,20 @@ namespace mbshell
     }
 
     void
+    SweepSummary::save(checkpoint::Out &archive) const
+    {
+      archive << statistics << periods << started << z0 << z_last << V_min
+              << V_max << max_abs_a;
+    }
+
+    void
+    SweepSummary::load(checkpoint::In &archive)
+    {
+      archive >> statistics >> periods >> started >> z0 >> z_last >> V_min >>
+        V_max >> max_abs_a;
+    }
+
+    void
     write_sweep_table(const std::string           &filename,
                       const std::string           &case_label,
                       const std::vector<SweepRow> &rows)
@@ -184,6 +202,55 @@ namespace mbshell
         }
       out.flush();
       AssertThrow(out, ExcMessage("cannot write " + filename));
+    }
+
+    std::vector<SweepRow>
+    read_sweep_table(const std::string &filename)
+    {
+      std::ifstream in(filename);
+      std::string   line;
+      if (!in || !std::getline(in, line) || line.rfind("case,f_MHz,", 0) != 0)
+        throw std::runtime_error(filename + " is not a sweep table");
+      std::vector<SweepRow> rows;
+      for (unsigned int number = 2; std::getline(in, line); ++number)
+        {
+          std::vector<std::string> f;
+          std::stringstream        fields(line);
+          for (std::string x; std::getline(fields, x, ',');)
+            f.push_back(x);
+          if (f.size() != 19)
+            throw std::runtime_error(filename + ", line " +
+                                     std::to_string(number) + ": " +
+                                     std::to_string(f.size()) +
+                                     " columns instead of 19");
+          SweepRow r;
+          try
+            {
+              r.f_MHz       = std::stod(f[1]);
+              r.eps         = std::stod(f[2]);
+              r.periods_run = std::stoul(f[3]);
+              r.u_mean      = std::stod(f[4]);
+              r.u_std       = std::stod(f[5]);
+              r.u_last      = std::stod(f[6]);
+              r.z_total_um  = std::stod(f[7]);
+              r.V_min       = std::stod(f[8]);
+              r.V_max       = std::stod(f[9]);
+              for (unsigned int n = 0; n < 5; ++n)
+                r.max_abs_a[n] = std::stod(f[10 + n]);
+              r.dominant_mode = std::stoul(f[15]);
+              r.buckled       = std::stoi(f[16]) != 0;
+              r.status        = f[17];
+              r.wall_s        = std::stod(f[18]);
+            }
+          catch (const std::logic_error &)
+            {
+              throw std::runtime_error(filename + ", line " +
+                                       std::to_string(number) +
+                                       ": a value is not a number");
+            }
+          rows.push_back(r);
+        }
+      return rows;
     }
   } // namespace dynamics
 } // namespace mbshell

@@ -124,31 +124,30 @@ namespace mbshell
     }
 
     PeriodTableWriter::PeriodTableWriter(const std::string &filename,
-                                         const Scales      &scales)
-      : out(filename)
+                                         const Scales      &scales,
+                                         const bool         append)
+      : out(filename,
+            "period,t_start_us,t_end_us,u_mean_m_per_s,dz_cm_um,F_P_mean,"
+            "F_V_mean,V_min,V_max,a2_min,a2_max,a3_min,a3_max,a4_min,a4_max,"
+            "a5_min,a5_max,a6_min,a6_max,t_max_compression_us",
+            append)
       , scales(scales)
     {
-      if (!out)
-        throw SolverFailure("cannot write " + filename);
-      out << "period,t_start_us,t_end_us,u_mean_m_per_s,dz_cm_um,F_P_mean,"
-             "F_V_mean,V_min,V_max,a2_min,a2_max,a3_min,a3_max,a4_min,a4_max,"
-             "a5_min,a5_max,a6_min,a6_max,t_max_compression_us\n"
-          << std::setprecision(12) << std::flush;
     }
 
     void
     PeriodTableWriter::write(const PeriodSummary &p)
     {
-      const double us = scales.time * 1e6;
-      const double u  = mean_speed(p, scales);
-      out << p.index << ',' << p.t_start * us << ',' << p.t_end * us << ',' << u
+      const double  us  = scales.time * 1e6;
+      const double  u   = mean_speed(p, scales);
+      std::ostream &row = out.row();
+      row << p.index << ',' << p.t_start * us << ',' << p.t_end * us << ',' << u
           << ',' << p.dz_cm * scales.length * 1e6 << ',' << p.F_P_mean << ','
           << p.F_V_mean << ',' << p.V_min << ',' << p.V_max;
       for (unsigned int n = 0; n < 5; ++n)
-        out << ',' << p.a_min[n] << ',' << p.a_max[n];
-      out << ',' << p.t_max_compression * us << '\n' << std::flush;
-      if (!out)
-        throw SolverFailure("writing the period table failed");
+        row << ',' << p.a_min[n] << ',' << p.a_max[n];
+      row << ',' << p.t_max_compression * us << '\n';
+      out.end_row();
     }
   } // namespace postprocess
 } // namespace mbshell

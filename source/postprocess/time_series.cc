@@ -2,7 +2,6 @@
 #include <mbshell/shell/shape_modes.h>
 
 #include <cmath>
-#include <iomanip>
 
 namespace mbshell
 {
@@ -26,27 +25,29 @@ namespace mbshell
     }
 
     TimeSeriesWriter::TimeSeriesWriter(const std::string &filename,
-                                       const Scales      &scales)
-      : out(filename)
+                                       const Scales      &scales,
+                                       const bool         append)
+      : out(filename,
+            "t,t_us,V_over_V0,P_G_Pa,R_eq_um,z_cm_um,a0,a1,a2,a3,a4,a5,a6,"
+            "F_P,F_V,dt,newton_its,linear_its,min_det",
+            append)
       , scales(scales)
     {
-      out << "t,t_us,V_over_V0,P_G_Pa,R_eq_um,z_cm_um,a0,a1,a2,a3,a4,a5,a6,"
-             "F_P,F_V,dt,newton_its,linear_its,min_det\n"
-          << std::setprecision(12);
     }
 
     void
     TimeSeriesWriter::write(const BubbleState &s)
     {
-      const double um = scales.length * 1e6;
-      out << s.t << ',' << s.t * scales.time * 1e6 << ',' << s.V_over_V0 << ','
+      const double  um  = scales.length * 1e6;
+      std::ostream &row = out.row();
+      row << s.t << ',' << s.t * scales.time * 1e6 << ',' << s.V_over_V0 << ','
           << s.P_G * scales.pressure << ',' << s.R_eq * um << ','
           << s.z_cm * um;
       for (const double a : s.a)
-        out << ',' << a;
-      out << ',' << s.F_P << ',' << s.F_V << ',' << s.dt << ',' << s.newton_its
-          << ',' << s.linear_its << ',' << s.min_det << '\n'
-          << std::flush; // an interrupted run keeps whole rows
+        row << ',' << a;
+      row << ',' << s.F_P << ',' << s.F_V << ',' << s.dt << ',' << s.newton_its
+          << ',' << s.linear_its << ',' << s.min_det << '\n';
+      out.end_row(); // an interrupted run keeps whole rows
     }
   } // namespace postprocess
 } // namespace mbshell

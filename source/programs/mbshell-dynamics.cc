@@ -19,6 +19,11 @@ namespace
   class DynamicsProgram : public ProgramWith<dynamics::DynamicParameters>
   {
   public:
+    bool
+    can_resume() const override
+    {
+      return true;
+    }
     int
     run() override
     {

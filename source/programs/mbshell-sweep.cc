@@ -2,11 +2,14 @@
 // forcing frequencies and amplitudes (doc/sweeps.md). Under mpirun the runs
 // are spread over the ranks, one run per rank at a time (MPI_COMM_SELF),
 // the most expensive first, each free rank taking the next; each run writes
-// its own folder, and rank 0 gathers the rows into sweep.csv.
+// its own folder, and rank 0 gathers the rows into sweep.csv. A killed sweep
+// started again with --resume skips the finished runs (their run.csv) and
+// continues the interrupted ones from their checkpoints.
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <mbshell/core/checkpoint.h>
 #include <mbshell/core/exceptions.h>
 #include <mbshell/core/program.h>
 #include <mbshell/dynamics/dynamic_run.h>
@@ -23,19 +26,37 @@ using namespace dealii;
 
 namespace
 {
-  /// One run on this rank alone; the failure of a run is its status.
+  /// One run on this rank alone; the failure of a run is its status, kept
+  /// with the row in the run's folder (run.csv). On resuming, a run with a
+  /// run.csv is read back, one with a checkpoint continues from it.
   dynamics::SweepRow
-  run_one(const dynamics::SweepRun &r, const double buckling_threshold)
+  run_one(dynamics::SweepRun               r,
+          const dynamics::SweepParameters &sweep,
+          bool                            &skipped)
   {
+    const std::string folder   = r.parameters.output.directory;
+    const std::string row_file = folder + "/run.csv";
+    const bool        resume   = sweep.output.resume;
+    skipped = resume && std::filesystem::exists(row_file);
+    if (skipped)
+      {
+        const auto rows = dynamics::read_sweep_table(row_file);
+        AssertThrow(rows.size() == 1 && rows[0].f_MHz == r.f_MHz &&
+                      rows[0].eps == r.eps,
+                    ExcMessage(row_file + " is not the row of " + r.name));
+        return rows[0];
+      }
+    r.parameters.output.resume =
+      resume && std::filesystem::exists(folder + "/checkpoint.bin");
     const auto         start = std::chrono::steady_clock::now();
     dynamics::SweepRow row;
     try
       {
-        std::filesystem::create_directories(r.parameters.output.directory);
+        std::filesystem::create_directories(folder);
         dynamics::DynamicRun run(r.parameters, MPI_COMM_SELF);
         auto                 summary =
           std::make_unique<dynamics::SweepSummary>(run.scales(),
-                                                   buckling_threshold);
+                                                   sweep.buckling_threshold);
         const dynamics::SweepSummary &s = *summary;
         run.add_postprocessor(std::move(summary));
         run.add_standard_postprocessors();
@@ -54,6 +75,10 @@ namespace
         row        = s.row();
         row.status = status;
       }
+    catch (const checkpoint::Interrupted &)
+      {
+        throw; // the sweep stops; --resume continues this run
+      }
     catch (const std::exception &e)
       {
         row.status = "error";
@@ -64,6 +89,7 @@ namespace
     row.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
         .count();
+    dynamics::write_sweep_table(row_file, sweep.case_label, {row});
     return row;
   }
 
@@ -108,6 +134,11 @@ namespace
   class SweepProgram : public ProgramWith<dynamics::SweepParameters>
   {
   public:
+    bool
+    can_resume() const override
+    {
+      return true;
+    }
     int
     run() override
     {
@@ -124,12 +155,15 @@ namespace
       std::vector<std::pair<unsigned int, dynamics::SweepRow>> mine;
       for (unsigned int i = queue.next(); i < runs.size(); i = queue.next())
         {
-          mine.emplace_back(i, run_one(runs[i], parameters.buckling_threshold));
+          bool skipped = false;
+          mine.emplace_back(i, run_one(runs[i], parameters, skipped));
           // Formatted apart, so that std::cout keeps its own settings.
           std::ostringstream line;
           line << "[rank " << rank << "] " << runs[i].name << ": "
-               << mine.back().second.status << ", " << std::fixed
-               << std::setprecision(1) << mine.back().second.wall_s << " s";
+               << mine.back().second.status
+               << (skipped ? " (finished before, skipped), " : ", ")
+               << std::fixed << std::setprecision(1)
+               << mine.back().second.wall_s << " s";
           std::cout << line.str() << std::endl;
         }
       const auto all = Utilities::MPI::gather(MPI_COMM_WORLD, mine, 0);

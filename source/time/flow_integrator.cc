@@ -338,6 +338,83 @@ namespace mbshell
       return true;
     }
 
+    namespace
+    {
+      /// The whole vector on rank 0 (empty elsewhere).
+      dealii::Vector<double>
+      gather(const Vector &v)
+      {
+        const MPI_Comm comm = v.get_mpi_communicator();
+        std::vector<std::pair<types::global_dof_index, double>> mine;
+        for (const auto i : v.locally_owned_elements())
+          mine.emplace_back(i, v[i]);
+        const auto parts = Utilities::MPI::gather(comm, mine, 0);
+        dealii::Vector<double> whole;
+        if (Utilities::MPI::this_mpi_process(comm) == 0)
+          {
+            whole.reinit(v.size());
+            for (const auto &part : parts)
+              for (const auto &[i, value] : part)
+                whole[i] = value;
+          }
+        return whole;
+      }
+
+      /// v (owned entries, and ghosts if it has them) from the whole vector.
+      void
+      scatter(const dealii::Vector<double> &whole, Vector &v)
+      {
+        AssertThrow(whole.size() == v.size(),
+                    ExcMessage("the checkpoint's vectors have " +
+                               std::to_string(whole.size()) +
+                               " entries, this run's " +
+                               std::to_string(v.size())));
+        Vector owned(v.locally_owned_elements(), v.get_mpi_communicator());
+        for (const auto i : owned.locally_owned_elements())
+          owned[i] = whole[i];
+        owned.compress(VectorOperation::insert);
+        v = owned;
+      }
+    } // namespace
+
+    FlowIntegrator::Checkpoint
+    FlowIntegrator::checkpoint() const
+    {
+      Checkpoint c;
+      c.times   = history.levels();
+      c.volumes = volumes;
+      for (const auto &v : u)
+        c.u.push_back(gather(v));
+      for (const auto &v : d)
+        c.d.push_back(gather(v));
+      c.mesh_velocity = gather(mesh_velocity);
+      c.shape_iterate = shape_iterate;
+      c.dt_next       = dt_next;
+      c.steps_taken   = steps_taken;
+      return c;
+    }
+
+    void
+    FlowIntegrator::restore(const Checkpoint &c)
+    {
+      AssertThrow(!c.u.empty() && c.u.size() == c.d.size(),
+                  ExcMessage("the checkpoint holds no flow levels"));
+      history = TimeHistory(c.times);
+      volumes = c.volumes;
+      u.assign(c.u.size(), ns->new_vector());
+      d.assign(c.d.size(), mesh->new_vector());
+      for (unsigned int i = 0; i < u.size(); ++i)
+        {
+          scatter(c.u[i], u[i]);
+          scatter(c.d[i], d[i]);
+        }
+      scatter(c.mesh_velocity, mesh_velocity);
+      shape_iterate = c.shape_iterate;
+      dt_next       = c.dt_next;
+      steps_taken   = c.steps_taken;
+      mesh->set_displacement(d.front());
+    }
+
     void
     FlowIntegrator::run(const double                                   t_end,
                         const std::function<void(const StepReport &)> &observer)

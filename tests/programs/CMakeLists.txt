@@ -34,8 +34,14 @@ add_test(NAME programs/sweep_contract
           ${MBSHELL_SOURCE_DIR}/prm/dynamics-sphere-demo.prm
           ${MBSHELL_SOURCE_DIR}/contrib/plot_sweep.py
           ${CMAKE_CURRENT_BINARY_DIR}/sweep_contract)
+add_test(NAME programs/checkpoint_resume
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_resume.sh
+          $<TARGET_FILE:mbshell-dynamics> $<TARGET_FILE:mbshell-sweep>
+          $<TARGET_FILE:mbshell-static>
+          ${MBSHELL_SOURCE_DIR}/prm/dynamics-case-I-0.5MHz-short.prm
+          ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_resume)
 set_tests_properties(programs/dynamics_coupled_contract PROPERTIES LABELS quick)
 set_tests_properties(programs/validate_prm programs/bad_parameter
   programs/dynamics_contract programs/resonance_contract
-  programs/sweep_contract PROPERTIES LABELS quick)
+  programs/sweep_contract programs/checkpoint_resume PROPERTIES LABELS quick)
 set_tests_properties(programs/static_study_contract PROPERTIES LABELS convergence)

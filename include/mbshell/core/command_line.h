@@ -12,10 +12,10 @@ namespace mbshell
 {
   /**
    * The command line every mbshell program accepts:
-   *   program FILE.prm | program --validate FILE.prm | program
-   * --print-parameters With --print-parameters the documented defaults are
-   * printed; otherwise the file is parsed into prm (which throws on a bad
-   * entry).
+   *   program [--validate | --resume] FILE.prm | --print-parameters | --help
+   * With --print-parameters the documented defaults are printed; --resume
+   * is usage for a program that cannot resume; otherwise the file is
+   * parsed into prm (which throws on a bad entry).
    */
   struct CommandLine
   {
@@ -23,6 +23,7 @@ namespace mbshell
     {
       run,
       validate,
+      resume,
       done,  // defaults printed
       usage, // wrong arguments, usage printed
     };
@@ -34,7 +35,8 @@ namespace mbshell
   parse_command_line(int                       argc,
                      char                    **argv,
                      const std::string        &program,
-                     dealii::ParameterHandler &prm);
+                     dealii::ParameterHandler &prm,
+                     const bool                can_resume = false);
 } // namespace mbshell
 
 #endif

@@ -16,6 +16,9 @@ namespace mbshell
   {
     std::string directory; // the program's default
     bool        test_mode = false;
+    /// Continue from the checkpoint in directory (the command line's
+    /// --resume, not a file entry).
+    bool resume = false;
 
     /// Directory and Test mode in the Output subsection, bound.
     void
@@ -28,10 +31,13 @@ namespace mbshell
   /**
    * An mbshell program: its parameters, their cross-checks and its run.
    * run_program() gives every program the same driver: MPI, the command
-   * line (FILE.prm, --validate FILE.prm, --print-parameters), the output
+   * line (FILE.prm, --validate FILE.prm, --resume FILE.prm,
+   * --print-parameters, --help), the output
    * directory and its parameters.prm (written only after the whole file
    * was checked), and the exit codes: 0 done, 1 bad input or error,
-   * 2 usage, 3 solver failure (the output written so far is kept).
+   * 2 usage, 3 solver failure (the output written so far is kept),
+   * 128 + the signal for a run stopped by SIGINT/SIGTERM after writing its
+   * checkpoint.
    */
   class Program
   {
@@ -47,6 +53,15 @@ namespace mbshell
     check_parameters() = 0;
     virtual const OutputParameters &
     output() const = 0;
+    /// Whether the program continues runs from checkpoints (--resume).
+    virtual bool
+    can_resume() const
+    {
+      return false;
+    }
+    /// --resume: continue from the checkpoints in the output directory.
+    virtual void
+    request_resume() = 0;
     /// The run itself; returns the exit code.
     virtual int
     run() = 0;
@@ -75,6 +90,11 @@ namespace mbshell
     output() const override
     {
       return parameters.output;
+    }
+    void
+    request_resume() override
+    {
+      parameters.output.resume = true;
     }
 
   protected:

@@ -22,6 +22,9 @@ namespace mbshell
 
     void
     line(const double t) const;
+    /// A resumed run: the rate and the ETA count from time t, now.
+    void
+    restart_at(const double t);
 
   private:
     std::ostream                         &out;
@@ -29,6 +32,7 @@ namespace mbshell
     const double                          time_unit_us;
     const bool                            test_mode;
     std::chrono::steady_clock::time_point start;
+    double                                t_start = 0.;
   };
 } // namespace mbshell
 

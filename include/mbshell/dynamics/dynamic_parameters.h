@@ -54,7 +54,9 @@ namespace mbshell
       double           reduced_tolerance = 1e-11;
       OutputParameters output{"output-dynamics"};
       /// Shapes, fields and progress lines, in forcing periods.
-      double              output_interval = 0.1;
+      double output_interval = 0.1;
+      /// Checkpoints, in forcing periods (0: none).
+      double              checkpoint_interval = 1.;
       ResonanceParameters resonance;
 
       /// Every entry of mbshell-dynamics' file, bound to the members.

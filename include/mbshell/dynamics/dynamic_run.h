@@ -60,11 +60,16 @@ namespace mbshell
       void
       add_standard_postprocessors();
 
-      /// Advance to the end of the forcing; a solver failure throws
-      /// SolverFailure after the postprocessors have seen every accepted
-      /// step.
+      /// Advance to the end of the forcing (from the checkpoint if
+      /// Output/resume), writing checkpoints at their interval and at the
+      /// end; a solver failure throws SolverFailure after the
+      /// postprocessors have seen every accepted step, SIGINT/SIGTERM
+      /// checkpoint::Interrupted after the step and its checkpoint.
       void
       run();
+      /// Output/Directory/checkpoint.bin.
+      std::string
+      checkpoint_file() const;
 
       const DynamicParameters &
       parameters() const
@@ -97,6 +102,9 @@ namespace mbshell
       /// sphere).
       double
       initial_gas_pressure() const;
+      /// The model's time now.
+      double
+      time() const;
       /// The shell coefficients now.
       dealii::Vector<double>
       shape() const;
@@ -108,6 +116,30 @@ namespace mbshell
       is_root() const;
 
     private:
+      /// The run's position, kept in its checkpoints.
+      struct Counters
+      {
+        unsigned int n_output = 0, n_steps = 0, n_rejected = 0;
+        double       next_checkpoint = 0., last_checkpoint = -1.;
+
+        template <class Archive>
+        void
+        serialize(Archive &ar, const unsigned int)
+        {
+          ar &n_output &n_steps &n_rejected &next_checkpoint &last_checkpoint;
+        }
+      };
+      /// Collective; rank 0 writes.
+      void
+      write_checkpoint();
+      void
+      read_checkpoint();
+      /// The parameters a resumed run must share with its checkpoint: all
+      /// but the duration, the checkpoint interval, the directory and the
+      /// test mode.
+      std::string
+      identity() const;
+
       class Scene;
       class ReducedScene;
       class CoupledScene;
@@ -123,6 +155,7 @@ namespace mbshell
       std::unique_ptr<time::CoupledBubble>        coupled;
       std::unique_ptr<Scene>                      model;
       std::vector<std::unique_ptr<Postprocessor>> postprocessors;
+      Counters                                    counters;
     };
   } // namespace dynamics
 } // namespace mbshell

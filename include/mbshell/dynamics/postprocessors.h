@@ -25,6 +25,10 @@ namespace mbshell
       explicit TimeSeriesOutput(const DynamicRun &run);
       void
       step(const postprocess::BubbleState &s) override;
+      void
+      save(checkpoint::Out &archive) const override;
+      void
+      load(checkpoint::In &archive) override;
 
     private:
       std::unique_ptr<postprocess::TimeSeriesWriter> writer;
@@ -37,6 +41,10 @@ namespace mbshell
       explicit PeriodTableOutput(const DynamicRun &run);
       void
       step(const postprocess::BubbleState &s) override;
+      void
+      save(checkpoint::Out &archive) const override;
+      void
+      load(checkpoint::In &archive) override;
 
     private:
       postprocess::PeriodStatistics                   statistics;
@@ -49,6 +57,10 @@ namespace mbshell
     public:
       void
       output(const postprocess::BubbleState &s, const unsigned int index) final;
+      void
+      save(checkpoint::Out &archive) const override;
+      void
+      load(checkpoint::In &archive) override;
 
     protected:
       CollectionOutput(const DynamicRun &run, const std::string &pvd_name);
@@ -96,9 +108,11 @@ namespace mbshell
       void
       output(const postprocess::BubbleState &s,
              const unsigned int              index) override;
+      void
+      load(checkpoint::In &archive) override;
 
     private:
-      const bool                      root;
+      const DynamicRun               &run;
       std::unique_ptr<ProgressReport> progress;
     };
     /**
@@ -115,6 +129,10 @@ namespace mbshell
       step(const postprocess::BubbleState &s) override;
       void
       finish() override;
+      void
+      save(checkpoint::Out &archive) const override;
+      void
+      load(checkpoint::In &archive) override;
 
     private:
       const DynamicRun   &run;

@@ -90,6 +90,10 @@ namespace mbshell
       /// The row so far (status and wall time are the caller's).
       SweepRow
       row() const;
+      void
+      save(checkpoint::Out &archive) const override;
+      void
+      load(checkpoint::In &archive) override;
 
     private:
       const Scales                            scales;
@@ -107,6 +111,10 @@ namespace mbshell
     write_sweep_table(const std::string           &filename,
                       const std::string           &case_label,
                       const std::vector<SweepRow> &rows);
+    /// The rows of a table write_sweep_table wrote (throws naming the file
+    /// and the line if it is not one).
+    std::vector<SweepRow>
+    read_sweep_table(const std::string &filename);
   } // namespace dynamics
 } // namespace mbshell
 

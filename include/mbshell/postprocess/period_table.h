@@ -5,7 +5,6 @@
 #include <mbshell/postprocess/time_series.h>
 
 #include <array>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -23,6 +22,14 @@ namespace mbshell
       double                V_min = 0., V_max = 0.;
       std::array<double, 5> a_min{}, a_max{};       // a2..a6
       double                t_max_compression = 0.; // time of the least V
+
+      template <class Archive>
+      void
+      serialize(Archive &ar, const unsigned int)
+      {
+        ar &index &t_start &t_end &dz_cm &F_P_mean &F_V_mean &V_min &V_max
+          &a_min &a_max &t_max_compression;
+      }
     };
 
     /**
@@ -42,6 +49,14 @@ namespace mbshell
       /// The periods the state completes (usually none).
       std::vector<PeriodSummary>
       add(const BubbleState &s);
+
+      /// The open period (checkpoints).
+      template <class Archive>
+      void
+      serialize(Archive &ar, const unsigned int)
+      {
+        ar &started &previous &current &z_start;
+      }
 
     private:
       void
@@ -73,13 +88,21 @@ namespace mbshell
     class PeriodTableWriter
     {
     public:
-      PeriodTableWriter(const std::string &filename, const Scales &scales);
+      /// append: continue the file of a resumed run (no header).
+      PeriodTableWriter(const std::string &filename,
+                        const Scales      &scales,
+                        const bool         append = false);
       void
       write(const PeriodSummary &p);
+      CsvTable &
+      table()
+      {
+        return out;
+      }
 
     private:
-      std::ofstream out;
-      const Scales  scales;
+      CsvTable     out;
+      const Scales scales;
     };
   } // namespace postprocess
 } // namespace mbshell

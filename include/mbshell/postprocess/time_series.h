@@ -3,11 +3,13 @@
 
 #include <deal.II/lac/vector.h>
 
+#include <mbshell/core/checkpoint.h>
 #include <mbshell/core/physical_parameters.h>
 #include <mbshell/shell/shell_model.h>
 
+#include <boost/serialization/array.hpp>
+
 #include <array>
-#include <fstream>
 #include <string>
 
 namespace mbshell
@@ -29,6 +31,14 @@ namespace mbshell
       unsigned int          newton_its = 0;
       unsigned int          linear_its = 0;
       double min_det = 1.; // mesh quality min det(dx/dX) (1: no mesh)
+
+      template <class Archive>
+      void
+      serialize(Archive &ar, const unsigned int)
+      {
+        ar &t &V_over_V0 &P_G &R_eq &z_cm &a &F_P &F_V &dt &newton_its
+          &linear_its &min_det;
+      }
     };
 
     /**
@@ -48,14 +58,23 @@ namespace mbshell
     class TimeSeriesWriter
     {
     public:
-      TimeSeriesWriter(const std::string &filename, const Scales &scales);
+      /// append: continue the file of a resumed run (no header).
+      TimeSeriesWriter(const std::string &filename,
+                       const Scales      &scales,
+                       const bool         append = false);
 
       void
       write(const BubbleState &s);
+      /// The table's rows so far, and the cut back to them on resuming.
+      CsvTable &
+      table()
+      {
+        return out;
+      }
 
     private:
-      std::ofstream out;
-      const Scales  scales;
+      CsvTable     out;
+      const Scales scales;
     };
   } // namespace postprocess
 } // namespace mbshell

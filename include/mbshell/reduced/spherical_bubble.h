@@ -73,6 +73,13 @@ namespace mbshell
       double t    = 0.;
       double R    = 1.;
       double Rdot = 0.;
+
+      template <class Archive>
+      void
+      serialize(Archive &ar, const unsigned int)
+      {
+        ar &t &R &Rdot;
+      }
     };
 
     /**
@@ -107,6 +114,14 @@ namespace mbshell
       n_steps() const
       {
         return steps;
+      }
+
+      /// The state and the step control's (checkpoints).
+      template <class Archive>
+      void
+      serialize(Archive &ar, const unsigned int)
+      {
+        ar &y &dt_guess &steps;
       }
 
     private:

@@ -32,6 +32,11 @@ namespace mbshell
         : times{t0}
       {
       }
+      /// The levels of a checkpoint, newest first.
+      explicit TimeHistory(const std::vector<double> &levels)
+        : times(levels)
+      {
+      }
 
       /// The time of the newest accepted level.
       double

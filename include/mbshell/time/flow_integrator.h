@@ -11,6 +11,8 @@
 #include <mbshell/flow/navier_stokes.h>
 #include <mbshell/time/bdf.h>
 
+#include <boost/serialization/vector.hpp>
+
 #include <functional>
 #include <memory>
 
@@ -90,6 +92,33 @@ namespace mbshell
       void
       run(const double                                   t_end,
           const std::function<void(const StepReport &)> &observer);
+
+      /// Everything the next steps depend on: the time levels, the flow,
+      /// shell and mesh levels of the BDF formula and the predictor, the
+      /// volumes of the far-field correction, the step control's state.
+      struct Checkpoint
+      {
+        std::vector<double>                 times, volumes;
+        std::vector<dealii::Vector<double>> u, d;
+        dealii::Vector<double>              mesh_velocity, shape_iterate;
+        double                              dt_next     = 0.;
+        unsigned int                        steps_taken = 0;
+
+        template <class Archive>
+        void
+        serialize(Archive &ar, const unsigned int)
+        {
+          ar &times &volumes &u &d &mesh_velocity &shape_iterate &dt_next
+            &steps_taken;
+        }
+      };
+      /// Collective; the vectors are gathered on rank 0 only.
+      Checkpoint
+      checkpoint() const;
+      /// Every rank, from the whole vectors of a run on as many ranks (the
+      /// same mesh partition and numbering).
+      void
+      restore(const Checkpoint &c);
 
       double
       time() const

@@ -1,0 +1,132 @@
+#include <mbshell/core/checkpoint.h>
+#include <mbshell/core/exceptions.h>
+
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+
+#include <csignal>
+#include <filesystem>
+#include <iomanip>
+
+namespace mbshell
+{
+  namespace checkpoint
+  {
+    void
+    write_atomically(const std::string                &filename,
+                     const std::function<void(Out &)> &write)
+    {
+      const std::string temporary = filename + ".tmp";
+      {
+        std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
+        if (!file)
+          throw SolverFailure("cannot write the checkpoint " + temporary);
+        {
+          Out archive(file);
+          write(archive);
+        }
+        file.flush();
+        if (!file)
+          throw SolverFailure("writing the checkpoint " + temporary +
+                              " failed (disk full?); the previous "
+                              "checkpoint is kept");
+      }
+      // rename() replaces the old file in one step (POSIX).
+      std::error_code error;
+      std::filesystem::rename(temporary, filename, error);
+      if (error)
+        throw SolverFailure("cannot replace the checkpoint " + filename +
+                            ": " + error.message());
+    }
+
+    void
+    read(const std::string &filename, const std::function<void(In &)> &read)
+    {
+      std::ifstream file(filename, std::ios::binary);
+      if (!file)
+        throw std::runtime_error("no checkpoint " + filename +
+                                 " to resume from");
+      try
+        {
+          In archive(file);
+          read(archive);
+        }
+      catch (const boost::archive::archive_exception &e)
+        {
+          throw std::runtime_error("the checkpoint " + filename +
+                                   " is damaged: " + e.what());
+        }
+    }
+
+    namespace
+    {
+      volatile std::sig_atomic_t received = 0;
+
+      extern "C" void
+      record_stop_request(int signal)
+      {
+        received = signal;
+      }
+    } // namespace
+
+    StopRequestHandler::StopRequestHandler()
+    {
+      received      = 0;
+      previous_int  = std::signal(SIGINT, record_stop_request);
+      previous_term = std::signal(SIGTERM, record_stop_request);
+    }
+
+    StopRequestHandler::~StopRequestHandler()
+    {
+      std::signal(SIGINT, previous_int);
+      std::signal(SIGTERM, previous_term);
+    }
+
+    int
+    StopRequestHandler::signal()
+    {
+      return received;
+    }
+  } // namespace checkpoint
+
+  CsvTable::CsvTable(const std::string &filename,
+                     const std::string &header,
+                     const bool         append)
+    : filename(filename)
+    , out(filename, append ? std::ios::app : std::ios::trunc)
+  {
+    if (!append)
+      out << header << '\n';
+    end_row();
+    out << std::setprecision(12);
+  }
+
+  void
+  CsvTable::end_row()
+  {
+    out.flush();
+    if (!out)
+      throw SolverFailure("cannot write " + filename +
+                          " (is the disk full, or the name taken?)");
+  }
+
+  std::uintmax_t
+  CsvTable::position()
+  {
+    end_row();
+    return std::filesystem::file_size(filename);
+  }
+
+  void
+  CsvTable::truncate(const std::uintmax_t size)
+  {
+    out.close();
+    std::error_code error;
+    std::filesystem::resize_file(filename, size, error);
+    if (error)
+      throw std::runtime_error("cannot cut " + filename +
+                               " back to its checkpoint: " + error.message());
+    out.open(filename, std::ios::app);
+    end_row();
+  }
+} // namespace mbshell

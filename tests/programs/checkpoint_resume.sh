@@ -1,0 +1,107 @@
+#!/bin/bash
+# Checkpoints and --resume (doc/checkpoints.md), on the coupled solver with
+# the short dimpled prm on a coarse mesh and the direct linear solver (the
+# lagged GMRES preconditioner is not part of a checkpoint, so with it a
+# resumed run agrees only to the GMRES tolerance):
+# 1. half the run, then --resume with the full duration: timeseries.csv,
+#    periods.csv and shell.pvd equal those of the uninterrupted run;
+# 2. SIGTERM after the first checkpoint: exit 128 + 15, a message, whole rows
+#    only; --resume gives the uninterrupted run again;
+# 3. --resume refuses other parameters (naming the entry), a missing
+#    checkpoint, and a program without checkpoints;
+# 4. mbshell-sweep killed in its second run and started again with --resume
+#    skips the first run and continues the second: sweep.csv equals the
+#    uninterrupted sweep's (wall times aside).
+set -u
+dyn=$1; sweep=$2; static=$3; prm=$4; dir=$5
+rm -rf "$dir"; mkdir -p "$dir"; cd "$dir"
+fail() { echo "FAILED: $*"; exit 1; }
+coarse() { # directory duration
+  cat "$prm"
+  printf 'subsection Shell\n  set Number of elements = 8\nend\n'
+  printf 'subsection Mesh\n  set Outer radius = 10\n  set Interface faces = 16\n  set First cell thickness = 0.05\n  set Growth ratio = 1.3\nend\n'
+  printf 'subsection Flow\n  set Linear solver = direct\nend\n'
+  printf 'subsection Forcing\n  set Duration in periods = %s\nend\n' "$2"
+  printf 'subsection Time stepping\n  set Adaptive = false\n  set Initial step = 0.15707963267948966\n  set Maximum step = 0.15707963267948966\nend\n'
+  printf 'subsection Output\n  set Directory = %s\n  set Interval in periods = 0.25\n  set Checkpoint interval in periods = 0.25\n  set Test mode = true\nend\n' "$1"
+}
+same_run() { # a b: the tables and the PVD records (not their date line)
+  cmp -s "$1/timeseries.csv" "$2/timeseries.csv" || fail "$2/timeseries.csv differs from $1's"
+  cmp -s "$1/periods.csv" "$2/periods.csv" || fail "$2/periods.csv differs from $1's"
+  [ "$(grep -v generated "$1/shell.pvd")" = "$(grep -v generated "$2/shell.pvd")" ] || fail "$2/shell.pvd differs"
+}
+# The wait for a file, and the kill of a run before its end.
+kill_after() { # file pid
+  for i in $(seq 1 600); do [ -f "$1" ] && break; sleep 0.05; done
+  [ -f "$1" ] || fail "no $1"
+  kill -0 "$2" 2>/dev/null || fail "the run ended before it could be stopped"
+  kill -TERM "$2"
+}
+
+coarse full 1 > full.prm
+coarse part 1 > part.prm
+coarse part 0.5 > part-half.prm
+coarse killed 1 > killed.prm
+"$dyn" full.prm > full.log 2>&1 || { cat full.log; fail "uninterrupted run"; }
+[ -f full/checkpoint.bin ] || fail "no checkpoint at the end"
+
+# 1. Half, then resumed to the end.
+"$dyn" part-half.prm > half.log 2>&1 || { cat half.log; fail "half run"; }
+"$dyn" --resume part.prm > resume.log 2>&1 || { cat resume.log; fail "resumed run"; }
+grep -q "resuming from part/checkpoint.bin at t = 3.14159" resume.log || { cat resume.log; fail "no resume message"; }
+same_run full part
+echo "resumed at half time: same files"
+
+# 2. SIGTERM after the first checkpoint.
+"$dyn" killed.prm > killed.log 2>&1 &
+pid=$!
+kill_after killed/checkpoint.bin $pid
+wait $pid
+status=$?
+[ $status -eq 143 ] || { cat killed.log; fail "exit status $status after SIGTERM, not 143"; }
+grep -q "stopped by signal 15 .* continue with --resume" killed.log || { cat killed.log; fail "no stop message"; }
+awk -F, 'NF != 19 { print "row " NR " has " NF " fields"; exit 1 }' killed/timeseries.csv || fail "a partial row"
+rows=$(($(wc -l < killed/timeseries.csv) - 1))
+[ $rows -lt 45 ] || fail "the run was not stopped early ($rows rows)"
+"$dyn" --resume killed.prm > killed-resume.log 2>&1 || { cat killed-resume.log; fail "resume after SIGTERM"; }
+same_run full killed
+echo "stopped after $rows of 45 rows, resumed: same files"
+
+# 3. Refusals.
+sed 's/chi (N\/m) *= 2/chi (N\/m) = 1/' part.prm > other.prm
+grep -q "chi (N/m) = 1" other.prm || fail "test setup: chi not replaced"
+"$dyn" --resume other.prm > other.log 2>&1 && fail "resumed with another chi"
+grep -q "other parameters .*Area dilatation modulus chi" other.log || { cat other.log; fail "the changed entry is not named"; }
+coarse nothing 1 > nothing.prm
+"$dyn" --resume nothing.prm > nothing.log 2>&1 && fail "resumed without a checkpoint"
+grep -q "no checkpoint nothing/checkpoint.bin" nothing.log || { cat nothing.log; fail "no message for a missing checkpoint"; }
+"$static" --resume part.prm > static.log 2>&1
+[ $? -eq 2 ] || fail "mbshell-static accepted --resume"
+echo "refusals: other parameters, no checkpoint, mbshell-static"
+
+# 4. A sweep killed in its second run.
+sweep_prm() { # directory
+  coarse "$1" 1 | grep -v "Checkpoint interval"
+  printf 'subsection Output\n  set Checkpoint interval in periods = 0.25\nend\n'
+  printf 'subsection Sweep\n  set Frequencies (MHz) = 0.5, 0.6\n  set Case label = I\nend\n'
+}
+sweep_prm sweep-full > sweep-full.prm
+sweep_prm sweep-killed > sweep-killed.prm
+"$sweep" sweep-full.prm > sweep-full.log 2>&1 || { cat sweep-full.log; fail "uninterrupted sweep"; }
+"$sweep" sweep-killed.prm > sweep-killed.log 2>&1 &
+pid=$!
+# The runs go in order of cost: 0.6 MHz first (the same steps per period).
+first=$(grep -o 'f[0-9.]*MHz-eps[0-9.]*: ok' sweep-full.log | head -1 | cut -d: -f1)
+second=$(grep -o 'f[0-9.]*MHz-eps[0-9.]*: ok' sweep-full.log | tail -1 | cut -d: -f1)
+for i in $(seq 1 600); do [ -f sweep-killed/$first/run.csv ] && break; sleep 0.05; done
+kill_after sweep-killed/$second/checkpoint.bin $pid
+wait $pid
+status=$?
+[ $status -eq 143 ] || { cat sweep-killed.log; fail "sweep exit status $status after SIGTERM"; }
+[ -f sweep-killed/sweep.csv ] && fail "a stopped sweep wrote sweep.csv"
+"$sweep" --resume sweep-killed.prm > sweep-resume.log 2>&1 || { cat sweep-resume.log; fail "resumed sweep"; }
+grep -q "$first: ok (finished before, skipped)" sweep-resume.log || { cat sweep-resume.log; fail "the finished run was not skipped"; }
+grep -q "resuming from sweep-killed/$second/checkpoint.bin" sweep-resume.log || { cat sweep-resume.log; fail "the stopped run was not resumed"; }
+[ "$(cut -d, -f1-18 sweep-full/sweep.csv)" = "$(cut -d, -f1-18 sweep-killed/sweep.csv)" ] || fail "the resumed sweep's rows differ"
+same_run sweep-full/$second sweep-killed/$second
+echo "sweep stopped in $second, resumed: $first skipped, same sweep.csv"
