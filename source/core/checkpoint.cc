@@ -35,8 +35,8 @@ namespace mbshell
       std::error_code error;
       std::filesystem::rename(temporary, filename, error);
       if (error)
-        throw SolverFailure("cannot replace the checkpoint " + filename +
-                            ": " + error.message());
+        throw SolverFailure("cannot replace the checkpoint " + filename + ": " +
+                            error.message());
     }
 
     void

@@ -35,7 +35,8 @@ namespace mbshell
         c.action = CommandLine::Action::done;
         return c;
       }
-    const bool option = argc == 3 && (first == "--validate" || first == "--resume");
+    const bool option =
+      argc == 3 && (first == "--validate" || first == "--resume");
     if (!(argc == 2 && first.rfind("-", 0) != 0) && !option)
       {
         std::cerr << usage;
@@ -50,7 +51,7 @@ namespace mbshell
         return c;
       }
     c.file   = argv[argc - 1];
-    c.action = !option              ? CommandLine::Action::run :
+    c.action = !option               ? CommandLine::Action::run :
                first == "--validate" ? CommandLine::Action::validate :
                                        CommandLine::Action::resume;
     prm.parse_input(c.file);

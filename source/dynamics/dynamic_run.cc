@@ -65,8 +65,8 @@ namespace mbshell
       std::string
       to_archive(const T &object)
       {
-        std::ostringstream    text;
-        checkpoint::Out archive(text);
+        std::ostringstream text;
+        checkpoint::Out    archive(text);
         archive << object;
         return text.str();
       }
@@ -75,8 +75,8 @@ namespace mbshell
       void
       from_archive(const std::string &state, T &object)
       {
-        std::istringstream   text(state);
-        checkpoint::In archive(text);
+        std::istringstream text(state);
+        checkpoint::In     archive(text);
         archive >> object;
       }
     } // namespace
@@ -447,26 +447,22 @@ namespace mbshell
     void
     DynamicRun::write_checkpoint()
     {
-      const auto        scope = timed_section(timer.get(), "checkpoint");
+      const auto        scope       = timed_section(timer.get(), "checkpoint");
       const std::string scene_state = model->save();
       std::string       error;
       if (is_root())
         try
           {
-            checkpoint::write_atomically(checkpoint_file(),
-                                         [&](checkpoint::Out &archive) {
-                                           const unsigned int ranks =
-                                             Utilities::MPI::n_mpi_processes(
-                                               comm);
-                                           const unsigned int n =
-                                             postprocessors.size();
-                                           archive << checkpoint_format
-                                                   << identity() << ranks
-                                                   << counters << scene_state
-                                                   << n;
-                                           for (const auto &p : postprocessors)
-                                             p->save(archive);
-                                         });
+            checkpoint::write_atomically(
+              checkpoint_file(), [&](checkpoint::Out &archive) {
+                const unsigned int ranks =
+                  Utilities::MPI::n_mpi_processes(comm);
+                const unsigned int n = postprocessors.size();
+                archive << checkpoint_format << identity() << ranks << counters
+                        << scene_state << n;
+                for (const auto &p : postprocessors)
+                  p->save(archive);
+              });
           }
         catch (const std::exception &e)
           {
@@ -513,8 +509,8 @@ namespace mbshell
       if (is_root())
         {
           std::ostringstream line;
-          line << "resuming from " << checkpoint_file() << " at t = "
-               << std::setprecision(6) << model->time() << " ("
+          line << "resuming from " << checkpoint_file()
+               << " at t = " << std::setprecision(6) << model->time() << " ("
                << model->time() * sc.time * 1e6 << " us, step "
                << counters.n_steps << ")";
           std::cout << line.str() << std::endl;
@@ -578,17 +574,16 @@ namespace mbshell
           // Every rank stops after the same step.
           const int signal =
             Utilities::MPI::max(checkpoint::StopRequestHandler::signal(), comm);
-          if (signal != 0 ||
-              model->time() >=
-                counters.next_checkpoint - 1e-9 * checkpoint_interval)
+          if (signal != 0 || model->time() >= counters.next_checkpoint -
+                                                1e-9 * checkpoint_interval)
             checkpoint_now();
           if (signal != 0)
             {
               std::ostringstream what;
-              what << "stopped by signal " << signal << " at t = "
-                   << std::setprecision(6) << model->time() << " ("
-                   << model->time() * sc.time * 1e6 << " us) after step "
-                   << counters.n_steps << "; "
+              what << "stopped by signal " << signal
+                   << " at t = " << std::setprecision(6) << model->time()
+                   << " (" << model->time() * sc.time * 1e6
+                   << " us) after step " << counters.n_steps << "; "
                    << (checkpoint_interval > 0. ?
                          "the checkpoint " + checkpoint_file() +
                            " holds this state: continue with --resume" :

@@ -219,10 +219,9 @@ namespace mbshell
           for (std::string x; std::getline(fields, x, ',');)
             f.push_back(x);
           if (f.size() != 19)
-            throw std::runtime_error(filename + ", line " +
-                                     std::to_string(number) + ": " +
-                                     std::to_string(f.size()) +
-                                     " columns instead of 19");
+            throw std::runtime_error(
+              filename + ", line " + std::to_string(number) + ": " +
+              std::to_string(f.size()) + " columns instead of 19");
           SweepRow r;
           try
             {

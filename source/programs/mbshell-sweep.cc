@@ -37,7 +37,7 @@ namespace
     const std::string folder   = r.parameters.output.directory;
     const std::string row_file = folder + "/run.csv";
     const bool        resume   = sweep.output.resume;
-    skipped = resume && std::filesystem::exists(row_file);
+    skipped                    = resume && std::filesystem::exists(row_file);
     if (skipped)
       {
         const auto rows = dynamics::read_sweep_table(row_file);

@@ -348,7 +348,7 @@ namespace mbshell
         std::vector<std::pair<types::global_dof_index, double>> mine;
         for (const auto i : v.locally_owned_elements())
           mine.emplace_back(i, v[i]);
-        const auto parts = Utilities::MPI::gather(comm, mine, 0);
+        const auto             parts = Utilities::MPI::gather(comm, mine, 0);
         dealii::Vector<double> whole;
         if (Utilities::MPI::this_mpi_process(comm) == 0)
           {
