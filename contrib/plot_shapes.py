@@ -1,11 +1,15 @@
 #!/usr/bin/python3
-"""Shell meridians of a dynamic run at t = 0 and at the largest compression
-and expansion among the written shapes, from DIR/shell-NNNNN.csv into
-DIR/shapes.png (x mirrored, so the whole meridian section shows).
+"""The shell at the maximum compression and expansion of chosen periods of a
+dynamic run, beside the static equilibria at +eps and -eps, from
+DIR/extreme-shapes.csv and DIR/extremes.csv into DIR/extreme-shapes.png.
+Each meridian is drawn about its pole midpoint, the origin of the
+reference study's shape figures, and mirrored in x; the titles give
+z_cm - z_mid, the centroid's offset from that origin.
 
-    contrib/plot_shapes.py output-dynamics-case-I-1.7MHz
+    contrib/plot_shapes.py DIR [PERIOD ...]   (default: first, middle, last)
 """
-import glob
+import collections
+import csv
 import sys
 
 import matplotlib
@@ -15,33 +19,43 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 directory = sys.argv[1]
-files = sorted(glob.glob(directory + "/shell-*.csv"))
-if not files:
-    sys.exit("no shell-*.csv in " + directory)
+curves = collections.defaultdict(list)
+for r in csv.DictReader(open(directory + "/extreme-shapes.csv")):
+    curves[(int(r["period"]), r["kind"], r["source"])].append(
+        (float(r["x_um"]), float(r["z_um"])))
+shapes = {(int(r["period"]), r["kind"], r["source"]): r
+          for r in csv.DictReader(open(directory + "/extremes.csv"))}
+periods = sorted({p for p, _, s in shapes if s == "dynamic"})
+if not periods:
+    sys.exit("no completed period in " + directory)
+chosen = [int(p) for p in sys.argv[2:]] or sorted(
+    {periods[0], periods[len(periods) // 2], periods[-1]})
 
-
-def volume(d):
-    # V = pi int x^2 dz along the meridian (z decreasing from north to south)
-    x, z = d["x_um"], d["z_um"]
-    return -np.pi * np.trapz(x**2, z)
-
-
-shapes = [np.genfromtxt(f, delimiter=",", names=True) for f in files]
-volumes = np.array([volume(d) for d in shapes])
-chosen = {"t = 0": 0, "largest compression": int(np.argmin(volumes)),
-          "largest expansion": int(np.argmax(volumes))}
-fig, ax = plt.subplots(figsize=(6, 6))
-for label, k in chosen.items():
-    d = shapes[k]
-    line, = ax.plot(d["x_um"], d["z_um"],
-                    label=f"{label} ({files[k].split('/')[-1]}, "
-                          f"V/V0 = {volumes[k] / volumes[0]:.3f})")
-    ax.plot(-d["x_um"], d["z_um"], color=line.get_color())
-ax.set_aspect("equal")
-ax.set_xlabel("x (um)")
-ax.set_ylabel("z (um)")
-ax.legend(fontsize="small")
-ax.grid(alpha=0.3)
+fig, axes = plt.subplots(1, len(chosen), figsize=(4.2 * len(chosen), 4.6),
+                         squeeze=False)
+style = {"compression": "tab:red", "expansion": "tab:blue"}
+for ax, p in zip(axes[0], chosen):
+    notes = []
+    for kind, colour in style.items():
+        for source, period, line in (("static", 0, "--"), ("dynamic", p, "-")):
+            key = (period, kind, source)
+            if key not in curves:
+                continue
+            xz = np.array(curves[key])
+            row = shapes[key]
+            z_mid = float(row["z_mid_um"])
+            label = "%s %s, V/V0 = %.3f" % (source, kind, float(row["V_over_V0"]))
+            ax.plot(xz[:, 0], xz[:, 1] - z_mid, line, color=colour, label=label)
+            ax.plot(-xz[:, 0], xz[:, 1] - z_mid, line, color=colour)
+            if source == "dynamic":
+                notes.append("%s t = %.2f us, z_cm - z_mid = %.3f um" % (
+                    kind[:5], float(row["t_us"]),
+                    float(row["z_cm_um"]) - z_mid))
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (um)")
+    ax.set_ylabel("z - z_mid (um)")
+    ax.set_title("period %d\n%s" % (p, "\n".join(notes)), fontsize=8)
+    ax.legend(fontsize=6, loc="lower center")
 fig.tight_layout()
-fig.savefig(directory + "/shapes.png", dpi=120)
-print("wrote", directory + "/shapes.png")
+fig.savefig(directory + "/extreme-shapes.png", dpi=120)
+print("wrote", directory + "/extreme-shapes.png")

@@ -9,7 +9,9 @@ type=${2:-Release}
 # reference libblas.so.3 (Debian's alternatives select it); the dense
 # stability problems of the static study and MUMPS's fronts run 3-10x
 # faster (doc/benchmarks.md). Serial, so that MPI ranks do not oversubscribe.
-packages="libdeal.ii-dev openmpi-bin numdiff cmake g++ make ccache python3-matplotlib python3-numpy libopenblas0-serial libfftw3-dev"
+# paraview, python3-paraview, xvfb, xauth: contrib/render_flow.py renders a
+# run off-screen (xvfb-run -a pvbatch), and a test checks it.
+packages="libdeal.ii-dev openmpi-bin numdiff cmake g++ make ccache python3-matplotlib python3-numpy libopenblas0-serial libfftw3-dev paraview python3-paraview xvfb xauth"
 missing=""
 for p in $packages; do
   dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"

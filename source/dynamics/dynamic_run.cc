@@ -242,27 +242,6 @@ namespace mbshell
       bool                 stepped = false;
     };
 
-    namespace
-    {
-      /// The static equilibrium at eps0, reached in load steps of 0.02.
-      Vector<double>
-      static_equilibrium(const statics::StaticScene &scene, const double eps0)
-      {
-        Vector<double>     q(scene.shape.q);
-        const unsigned int n =
-          std::max(1, static_cast<int>(std::ceil(std::abs(eps0) / 0.02)));
-        for (unsigned int k = 1; k <= n; ++k)
-          if (scene.problem.solve(q, eps0 * k / n, statics::NewtonSettings()) <=
-              0)
-            throw SolverFailure(
-              "no static equilibrium found on the way to the initial "
-              "overpressure Forcing/Initial eps = " +
-              std::to_string(eps0) +
-              " (at eps = " + std::to_string(eps0 * k / n) + ")");
-        return q;
-      }
-    } // namespace
-
     DynamicRun::DynamicRun(const DynamicParameters &parameters,
                            MPI_Comm                 comm,
                            const InitialShape      &initial)
@@ -279,7 +258,7 @@ namespace mbshell
       if (initial)
         q0 = initial(curve);
       else if (m == Model::coupled && eps0 != 0.)
-        q0 = static_equilibrium(*static_scene, eps0);
+        q0 = static_equilibrium(eps0);
       else
         q0 = static_scene->shape.q;
       z_cm0 = static_scene->model.centroid_z(q0);
@@ -319,6 +298,23 @@ namespace mbshell
     }
 
     DynamicRun::~DynamicRun() = default;
+
+    Vector<double>
+    DynamicRun::static_equilibrium(const double eps) const
+    {
+      Vector<double>     q(static_scene->shape.q);
+      const unsigned int n =
+        std::max(1, static_cast<int>(std::ceil(std::abs(eps) / 0.02)));
+      for (unsigned int k = 1; k <= n; ++k)
+        if (static_scene->problem.solve(q,
+                                        eps * k / n,
+                                        statics::NewtonSettings()) <= 0)
+          throw SolverFailure(
+            "no static equilibrium found on the way to the overpressure " +
+            std::to_string(eps) + " (at eps = " + std::to_string(eps * k / n) +
+            ")");
+      return q;
+    }
 
     time::CoupledBubble &
     DynamicRun::coupled_bubble() const
@@ -387,6 +383,8 @@ namespace mbshell
       add_postprocessor(std::make_unique<TimeSeriesOutput>(*this));
       add_postprocessor(std::make_unique<PeriodTableOutput>(*this));
       add_postprocessor(std::make_unique<ShellCurveOutput>(*this));
+      if (prm.forcing.type == Forcing::Type::acoustic)
+        add_postprocessor(std::make_unique<ExtremeShapesOutput>(*this));
       if (is_coupled())
         add_postprocessor(std::make_unique<FlowFieldOutput>(*this));
       add_postprocessor(std::make_unique<ProgressOutput>(*this));

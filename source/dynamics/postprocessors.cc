@@ -4,6 +4,7 @@
 #include <mbshell/dynamics/postprocessors.h>
 #include <mbshell/postprocess/flow_output.h>
 #include <mbshell/postprocess/shape_output.h>
+#include <mbshell/shell/shape_modes.h>
 #include <mbshell/time/coupled_bubble.h>
 
 #include <boost/archive/binary_iarchive.hpp>
@@ -183,6 +184,119 @@ namespace mbshell
     {
       if (progress)
         progress->line(s.t);
+    }
+
+    ExtremeShapesOutput::ExtremeShapesOutput(const DynamicRun &run)
+      : run(run)
+    {
+      if (!run.is_root())
+        return;
+      const bool resume = run.parameters().output.resume;
+      table             = std::make_unique<CsvTable>(
+        in_output_directory(run, "extremes.csv"),
+        "period,kind,source,t_us,eps_far,V_over_V0,z_cm_um,z_mid_um,a2,a3,a4,"
+                    "a5,a6",
+        resume);
+      curves =
+        std::make_unique<CsvTable>(in_output_directory(run,
+                                                       "extreme-shapes.csv"),
+                                   "period,kind,source,xi,x_um,z_um",
+                                   resume);
+      if (resume)
+        return;
+      // The static shapes once, as period 0.
+      const double eps = run.parameters().forcing.amplitude;
+      for (const double sign : {1., -1.})
+        {
+          Extreme e;
+          e.q         = run.static_equilibrium(sign * eps);
+          e.V_over_V0 = run.scene().model.volume(e.q) /
+                        run.scene().model.reference_volume();
+          write(
+            0, sign > 0 ? "compression" : "expansion", "static", e, sign * eps);
+        }
+    }
+
+    void
+    ExtremeShapesOutput::step(const postprocess::BubbleState &s)
+    {
+      const double T = 2. * numbers::PI;
+      // A period closes with the first state at or after its end.
+      if (s.t >= (period + 1) * T - 1e-9 * T && !(compression.q.size() == 0))
+        {
+          if (table)
+            {
+              const auto &forcing = run.parameters().forcing;
+              for (const auto &[kind, e] :
+                   {std::make_pair("compression", &compression),
+                    std::make_pair("expansion", &expansion)})
+                write(period + 1,
+                      kind,
+                      "dynamic",
+                      *e,
+                      forcing.far_field_pressure(e->t, 1.) - 1.);
+            }
+          compression = Extreme();
+          expansion   = Extreme();
+          ++period;
+        }
+      if ((compression.q.size() == 0) || s.V_over_V0 < compression.V_over_V0)
+        compression = {s.t, s.V_over_V0, run.shape()};
+      if ((expansion.q.size() == 0) || s.V_over_V0 > expansion.V_over_V0)
+        expansion = {s.t, s.V_over_V0, run.shape()};
+    }
+
+    void
+    ExtremeShapesOutput::write(const unsigned int period,
+                               const std::string &kind,
+                               const std::string &source,
+                               const Extreme     &e,
+                               const double       eps_far)
+    {
+      const auto  &model = run.scene().model;
+      const auto  &curve = model.curve();
+      const double um    = run.scales().length * 1e6;
+      const double z_mid =
+        0.5 * (curve.evaluate(e.q, 0.).z + curve.evaluate(e.q, 1.).z);
+      const auto    a   = shell::shape_modes(model, e.q, 6);
+      std::ostream &row = table->row();
+      row << period << ',' << kind << ',' << source << ','
+          << e.t * run.scales().time * 1e6 << ',' << eps_far << ','
+          << e.V_over_V0 << ',' << model.centroid_z(e.q) * um << ','
+          << z_mid * um;
+      for (unsigned int n = 2; n <= 6; ++n)
+        row << ',' << a[n];
+      row << '\n';
+      table->end_row();
+      const unsigned int n = 8 * curve.n_elements();
+      for (unsigned int i = 0; i <= n; ++i)
+        {
+          const double xi = double(i) / n;
+          const auto   p  = curve.evaluate(e.q, xi);
+          curves->row() << period << ',' << kind << ',' << source << ',' << xi
+                        << ',' << p.x * um << ',' << p.z * um << '\n';
+        }
+      curves->end_row();
+    }
+
+    void
+    ExtremeShapesOutput::save(checkpoint::Out &archive) const
+    {
+      const std::uintmax_t rows   = table->position(),
+                           points = curves->position();
+      archive << period << compression << expansion << rows << points;
+    }
+
+    void
+    ExtremeShapesOutput::load(checkpoint::In &archive)
+    {
+      std::uintmax_t rows, points;
+      archive >> period >> compression >> expansion >> rows >> points;
+      if (table)
+        {
+          table->truncate(rows);
+          curves->truncate(points);
+        }
     }
 
     ResonanceOutput::ResonanceOutput(const DynamicRun &run)

@@ -40,6 +40,12 @@ add_test(NAME programs/checkpoint_resume
           $<TARGET_FILE:mbshell-static>
           ${MBSHELL_SOURCE_DIR}/prm/dynamics-case-I-0.5MHz-short.prm
           ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_resume)
+add_test(NAME programs/render_flow
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_flow.sh
+          $<TARGET_FILE:mbshell-dynamics>
+          ${MBSHELL_SOURCE_DIR}/prm/dynamics-case-I-0.5MHz-short.prm
+          ${MBSHELL_SOURCE_DIR}/contrib/render_flow.py
+          ${CMAKE_CURRENT_BINARY_DIR}/render_flow)
 set_tests_properties(programs/dynamics_coupled_contract PROPERTIES LABELS quick)
 set_tests_properties(programs/validate_prm programs/bad_parameter
   programs/dynamics_contract programs/resonance_contract

@@ -102,6 +102,11 @@ namespace mbshell
       /// sphere).
       double
       initial_gas_pressure() const;
+      /// The static equilibrium of the scene's shell at the far-field
+      /// overpressure eps, reached from the reference shape in load steps of
+      /// 0.02 (the branch that starts at the stress-free state).
+      dealii::Vector<double>
+      static_equilibrium(const double eps) const;
       /// The model's time now.
       double
       time() const;

@@ -116,6 +116,54 @@ namespace mbshell
       std::unique_ptr<ProgressReport> progress;
     };
     /**
+     * The shell at the maximum compression and the maximum expansion (least
+     * and largest volume) of every forcing period, beside the static
+     * equilibria at the overpressures +eps and -eps of the forcing's
+     * amplitude (rank 0, doc/dynamics-outputs.md): extremes.csv, one row
+     * per shape (time, far-field overpressure then, V/V0, the volume
+     * centroid z_cm and the pole midpoint z_mid, the modes a2..a6), and
+     * extreme-shapes.csv, their x-z curves (lab frame).
+     */
+    class ExtremeShapesOutput : public Postprocessor
+    {
+    public:
+      explicit ExtremeShapesOutput(const DynamicRun &run);
+      void
+      step(const postprocess::BubbleState &s) override;
+      void
+      save(checkpoint::Out &archive) const override;
+      void
+      load(checkpoint::In &archive) override;
+
+      /// A shape of the period, and its time.
+      struct Extreme
+      {
+        double                 t = 0., V_over_V0 = 0.;
+        dealii::Vector<double> q;
+
+        template <class Archive>
+        void
+        serialize(Archive &ar, const unsigned int)
+        {
+          ar &t &V_over_V0 &q;
+        }
+      };
+
+    private:
+      void
+      write(const unsigned int period,
+            const std::string &kind,
+            const std::string &source,
+            const Extreme     &e,
+            const double       eps_far);
+
+      const DynamicRun         &run;
+      unsigned int              period = 0; // the open one, from 0
+      Extreme                   compression, expansion;
+      std::unique_ptr<CsvTable> table, curves;
+    };
+
+    /**
      * The step response's breathing resonance (rank 0): the equivalent
      * radius R_eq(t) from Resonance/Skip on, its amplitude spectrum and a
      * least-squares damped-oscillation fit (postprocess/resonance.h), in
