@@ -2,10 +2,76 @@
 
 #include <mbshell/core/command_line.h>
 
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
 
 namespace mbshell
 {
+  namespace
+  {
+    /**
+     * A parameter file must be a regular file that sets something (an
+     * empty file would run the default study). An entry set twice is
+     * reported: deal.II keeps the last value, which is the convention, so
+     * it is a warning, not an error.
+     */
+    void
+    check_parameter_file(const std::string &file, const std::string &program)
+    {
+      if (!std::filesystem::is_regular_file(file))
+        throw std::runtime_error(file + (std::filesystem::exists(file) ?
+                                           " is not a regular file" :
+                                           " does not exist"));
+      std::ifstream                       in(file);
+      std::vector<std::string>            path;
+      std::map<std::string, unsigned int> first_line;
+      unsigned int                        number = 0, n_set = 0;
+      for (std::string line; std::getline(in, line);)
+        {
+          ++number;
+          std::istringstream words(line.substr(0, line.find('#')));
+          std::string        word;
+          if (!(words >> word))
+            continue;
+          if (word == "subsection")
+            {
+              std::string name;
+              std::getline(words >> std::ws, name);
+              path.push_back(name.substr(0, name.find_last_not_of(" \t") + 1));
+            }
+          else if (word == "end" && !path.empty())
+            path.pop_back();
+          else if (word == "set")
+            {
+              ++n_set;
+              std::string rest;
+              std::getline(words >> std::ws, rest);
+              std::string entry = rest.substr(0, rest.find('='));
+              entry = entry.substr(0, entry.find_last_not_of(" \t") + 1);
+              std::string key;
+              for (const auto &p : path)
+                key += p + "/";
+              key += entry;
+              const auto [it, inserted] = first_line.emplace(key, number);
+              if (!inserted)
+                std::cerr << program << ": warning: " << file << ", line "
+                          << number << ": " << key << " was set before (line "
+                          << it->second << "); the last value counts"
+                          << std::endl;
+            }
+        }
+      if (n_set == 0)
+        throw std::runtime_error(
+          file + " sets no parameter; an empty file would run the default "
+                 "study (--print-parameters lists the entries)");
+    }
+  } // namespace
+
   CommandLine
   parse_command_line(int                       argc,
                      char                    **argv,
@@ -54,6 +120,7 @@ namespace mbshell
     c.action = !option               ? CommandLine::Action::run :
                first == "--validate" ? CommandLine::Action::validate :
                                        CommandLine::Action::resume;
+    check_parameter_file(c.file, program);
     prm.parse_input(c.file);
     return c;
   }

@@ -66,7 +66,7 @@ namespace mbshell
   {
     if (!(periods > 0.))
       throw BadParameter("Forcing/Duration in periods",
-                         std::to_string(periods),
+                         format(periods),
                          "a positive number of periods");
   }
 } // namespace mbshell

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 namespace mbshell
 {
@@ -56,6 +57,32 @@ namespace mbshell
       setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
       setenv("OMPI_MCA_btl", "self", 0);
       setenv("OMPI_MCA_pml", "ob1", 0);
+    }
+  } // namespace
+
+  namespace
+  {
+    /**
+     * deal.II's exceptions (a parameter file's errors among them) print
+     * the source line, the violated condition and a stack trace around
+     * their message: the message alone, unless MBSHELL_DEBUG is set.
+     */
+    std::string
+    brief(const std::string &what)
+    {
+      const std::string info = "Additional information:";
+      const auto        a    = what.find(info);
+      if (a == std::string::npos || std::getenv("MBSHELL_DEBUG"))
+        return what;
+      auto b = what.find("Stacktrace:", a);
+      if (b == std::string::npos)
+        b = what.find("-----", a);
+      std::string        message, word;
+      std::istringstream words(
+        what.substr(a + info.size(), b - a - info.size()));
+      while (words >> word)
+        message += (message.empty() ? "" : " ") + word;
+      return message + " (MBSHELL_DEBUG=1 for the details)";
     }
   } // namespace
 
@@ -111,7 +138,7 @@ namespace mbshell
       }
     catch (const std::exception &e)
       {
-        std::cerr << name << ": error: " << e.what() << std::endl;
+        std::cerr << name << ": error: " << brief(e.what()) << std::endl;
         return 1;
       }
   }

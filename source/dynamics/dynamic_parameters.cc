@@ -104,7 +104,7 @@ namespace mbshell
           resonance.skip_us * 2. * numbers::PI * physical.frequency_MHz >=
             0.5 * forcing.end_time())
         throw BadParameter("Resonance/Skip (us)",
-                           std::to_string(resonance.skip_us),
+                           format(resonance.skip_us),
                            "less than half of the run's duration");
       model = resolved_model();
     }

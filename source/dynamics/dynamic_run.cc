@@ -6,6 +6,7 @@
 #include <mbshell/dynamics/dynamic_run.h>
 #include <mbshell/dynamics/postprocessors.h>
 #include <mbshell/flow/interface_postprocessing.h>
+#include <mbshell/shell/self_contact.h>
 #include <mbshell/time/coupled_bubble.h>
 
 #include <boost/archive/binary_iarchive.hpp>
@@ -311,8 +312,7 @@ namespace mbshell
                                         statics::NewtonSettings()) <= 0)
           throw SolverFailure(
             "no static equilibrium found on the way to the overpressure " +
-            std::to_string(eps) + " (at eps = " + std::to_string(eps * k / n) +
-            ")");
+            format(eps) + " (at eps = " + format(eps * k / n) + ")");
       return q;
     }
 
@@ -523,8 +523,18 @@ namespace mbshell
       const double checkpoint_interval =
         2. * numbers::PI * prm.checkpoint_interval;
       auto notify = [&](const time::StepReport *report) {
-        const auto               scope = timed_section(timer.get(), "output");
-        postprocess::BubbleState s     = state();
+        const auto scope = timed_section(timer.get(), "output");
+        // The model has no contact law: a shell that touches itself is no
+        // result, and the run stops before its outputs see it.
+        if (coupled)
+          {
+            const std::string contact = shell::self_contact(curve, shape());
+            if (!contact.empty())
+              throw SolverFailure(
+                "shell self-contact at t = " + format(model->time()) + " (" +
+                format(model->time() * sc.time * 1e6) + " us): " + contact);
+          }
+        postprocess::BubbleState s = state();
         if (report)
           {
             s.dt         = report->dt;

@@ -1,5 +1,6 @@
 #include <deal.II/base/utilities.h>
 
+#include <mbshell/core/exceptions.h>
 #include <mbshell/dynamics/dynamic_run.h>
 #include <mbshell/dynamics/postprocessors.h>
 #include <mbshell/postprocess/flow_output.h>
@@ -204,17 +205,28 @@ namespace mbshell
                                    resume);
       if (resume)
         return;
-      // The static shapes once, as period 0.
+      // The static shapes once, as period 0. Past the static snap the
+      // branch from the stress-free shape has no equilibrium: the run goes
+      // on without that static shape.
       const double eps = run.parameters().forcing.amplitude;
       for (const double sign : {1., -1.})
-        {
-          Extreme e;
-          e.q         = run.static_equilibrium(sign * eps);
-          e.V_over_V0 = run.scene().model.volume(e.q) /
-                        run.scene().model.reference_volume();
-          write(
-            0, sign > 0 ? "compression" : "expansion", "static", e, sign * eps);
-        }
+        try
+          {
+            Extreme e;
+            e.q         = run.static_equilibrium(sign * eps);
+            e.V_over_V0 = run.scene().model.volume(e.q) /
+                          run.scene().model.reference_volume();
+            write(0,
+                  sign > 0 ? "compression" : "expansion",
+                  "static",
+                  e,
+                  sign * eps);
+          }
+        catch (const SolverFailure &failure)
+          {
+            std::cerr << "extremes.csv: no static shape at eps = " << sign * eps
+                      << ": " << failure.what() << std::endl;
+          }
     }
 
     void

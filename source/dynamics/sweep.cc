@@ -53,9 +53,10 @@ namespace mbshell
       DynamicParameters::check();
       auto unique = [](std::vector<double> v, const std::string &entry) {
         std::sort(v.begin(), v.end());
-        if (std::adjacent_find(v.begin(), v.end()) != v.end())
+        const auto twice = std::adjacent_find(v.begin(), v.end());
+        if (twice != v.end())
           throw BadParameter(entry,
-                             "a list with a repeated value",
+                             format(*twice) + " twice",
                              "distinct values");
       };
       unique(frequencies_MHz, "Sweep/Frequencies (MHz)");

@@ -60,9 +60,9 @@ namespace mbshell
     {
       if (!(first_cell < outer_radius - 1.))
         throw BadParameter("Mesh/First cell thickness",
-                           std::to_string(first_cell),
+                           format(first_cell),
                            "a value below Outer radius - 1 = " +
-                             std::to_string(outer_radius - 1.));
+                             format(outer_radius - 1.));
     }
 
     std::vector<double>

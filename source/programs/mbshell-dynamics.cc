@@ -37,7 +37,16 @@ namespace
                   << " forcing eps = " << p.forcing.amplitude << " at "
                   << p.physical.frequency_MHz << " MHz, " << p.forcing.periods
                   << " periods" << std::endl;
-      dynamics::DynamicRun run(p, MPI_COMM_WORLD);
+      // The reduced model is serial: under mpirun rank 0 runs it alone
+      // and writes every file once.
+      MPI_Comm comm = MPI_COMM_WORLD;
+      if (p.resolved_model() == dynamics::Model::reduced)
+        {
+          if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
+            return 0;
+          comm = MPI_COMM_SELF;
+        }
+      dynamics::DynamicRun run(p, comm);
       run.add_standard_postprocessors();
       run.run();
       return 0;

@@ -17,6 +17,7 @@
 #include <mbshell/statics/spherical_branch.h>
 #include <mbshell/statics/static_scene.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -66,10 +67,18 @@ namespace
       prm.add_action("Imperfect branches", [this](const std::string &list) {
         imperfect.clear();
         for (const std::string &where : Utilities::split_string_list(list))
-          imperfect.push_back(
-            parse_selection(where,
-                            shell::ReferenceShapeParameters::location_names,
-                            "Study/Imperfect branches"));
+          {
+            const Location l =
+              parse_selection(where,
+                              shell::ReferenceShapeParameters::location_names,
+                              "Study/Imperfect branches");
+            if (std::find(imperfect.begin(), imperfect.end(), l) !=
+                imperfect.end())
+              throw BadParameter("Study/Imperfect branches",
+                                 list,
+                                 "each of north, both at most once");
+            imperfect.push_back(l);
+          }
       });
       prm.add_parameter("Maximum eps",
                         limits.eps_max,
@@ -104,7 +113,7 @@ namespace
                            "buckling branches start on the spherical branch)");
       if (!(limits.eps_min < limits.eps_max))
         throw BadParameter("Study/Minimum eps",
-                           std::to_string(limits.eps_min),
+                           format(limits.eps_min),
                            "a value below Maximum eps");
     }
   };
@@ -187,12 +196,23 @@ namespace
     int
     run() override
     {
+      // The static study is serial (dense LAPACK): under mpirun rank 0
+      // runs it and writes every file once; the other ranks wait.
+      if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
+        return 0;
+      if (Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
+        std::cout << "mbshell-static is serial: rank 0 runs the study, the "
+                     "other ranks idle"
+                  << std::endl;
       const StudyParameters    &p = parameters;
       const Scales              scales(p.physical);
       const shell::BSplineCurve curve(p.shell.n_elements);
       Timer                     timer;
       std::ofstream critical(p.output.directory + "/critical-points.csv");
       critical << "branch,type,eps,V_over_V0,mode\n" << std::setprecision(10);
+      // Why each branch ended (quoted: the reasons hold commas).
+      std::ofstream branches(p.output.directory + "/branches.csv");
+      branches << "branch,points,critical_points,solver_failure,termination\n";
       bool failed = false;
 
       auto report = [&](const std::string           &name,
@@ -213,6 +233,13 @@ namespace
                     << timer.wall_time() << " s]" << std::defaultfloat;
         std::cout << std::endl;
         failed = failed || b.failed;
+        branches << name << ',' << b.points.size() << ',' << b.critical.size()
+                 << ',' << b.failed << ",\"" << b.termination << "\""
+                 << std::endl;
+        if (!critical || !branches)
+          throw SolverFailure("cannot write critical-points.csv or "
+                              "branches.csv in " +
+                              p.output.directory);
       };
 
       if (p.spherical)

@@ -1,5 +1,6 @@
 #include <deal.II/base/exceptions.h>
 
+#include <mbshell/core/exceptions.h>
 #include <mbshell/reduced/shape_oscillation.h>
 
 #include <cmath>
@@ -101,8 +102,8 @@ namespace mbshell
                   dealii::ExcMessage(
                     "normal_mode: Newton on the dispersion relation did not "
                     "converge for n = " +
-                    std::to_string(n) + ", Re = " + std::to_string(Re) +
-                    ", We = " + std::to_string(We)));
+                    std::to_string(n) + ", Re = " + format(Re) +
+                    ", We = " + format(We)));
       return s;
     }
   } // namespace reduced

@@ -165,10 +165,10 @@ namespace mbshell
           const double   r_hi = build_unscaled(curve, p, hi, q);
           if (!(r_lo >= p.target_ratio && r_hi <= p.target_ratio))
             throw BadParameter("Target R0/R_sph",
-                               std::to_string(p.target_ratio),
-                               "a value between " + std::to_string(r_hi) +
-                                 " and " + std::to_string(r_lo) + " for w0 = " +
-                                 std::to_string(p.w0) + " at this resolution");
+                               format(p.target_ratio),
+                               "a value between " + format(r_hi) + " and " +
+                                 format(r_lo) + " for w0 = " + format(p.w0) +
+                                 " at this resolution");
           for (unsigned int it = 0; it < 100 && hi - lo > 1e-13; ++it)
             {
               const double mid = 0.5 * (lo + hi);

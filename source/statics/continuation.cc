@@ -3,6 +3,7 @@
 
 #include <mbshell/core/exceptions.h>
 #include <mbshell/core/parameters.h>
+#include <mbshell/shell/self_contact.h>
 #include <mbshell/shell/shape_modes.h>
 #include <mbshell/statics/continuation.h>
 
@@ -79,6 +80,11 @@ namespace mbshell
     ContinuationSettings::check() const
     {
       check_initial_step("Continuation", min_step, initial_step, max_step);
+      if (target_iterations > newton.max_iterations)
+        throw BadParameter("Continuation/Target Newton iterations",
+                           std::to_string(target_iterations),
+                           "at most Maximum Newton iterations (" +
+                             std::to_string(newton.max_iterations) + ")");
     }
 
     Continuation::Continuation(const StaticProblem        &problem,
@@ -189,7 +195,7 @@ namespace mbshell
       if (its < 0)
         throw SolverFailure("Newton did not converge for the starting point "
                             "at eps = " +
-                            std::to_string(eps));
+                            format(eps));
       p.newton_iterations = its;
       finish_point(p, Vector<double>(problem.n_dofs()), 1.);
       return p;
@@ -384,6 +390,18 @@ namespace mbshell
               continue;
             }
           const double ds_taken = ds;
+          // The model has no contact law: a shell that touches itself ends
+          // the branch, and its point is not a result.
+          const std::string contact =
+            shell::self_contact(problem.model().curve(), r.q);
+          if (!contact.empty())
+            {
+              std::ostringstream msg;
+              msg << "self-contact after eps = " << p.eps
+                  << ", V/V0 = " << V_ratio(p) << ": " << contact;
+              b.termination = msg.str();
+              break;
+            }
 
           if (!skip_detection && r.n_negative != p.n_negative)
             {
@@ -467,6 +485,19 @@ namespace mbshell
             std::max(1u, r.newton_iterations);
           ds = std::min(settings.max_step,
                         ds * std::min(2., std::max(0.5, factor)));
+          if (ds < settings.min_step)
+            {
+              std::ostringstream msg;
+              msg << "the step fell below Continuation/Minimum step "
+                  << settings.min_step << " after eps = " << r.eps
+                  << ", V/V0 = " << V_ratio(r) << " (the corrector took "
+                  << r.newton_iterations << " Newton iterations for a "
+                  << "target of " << settings.target_iterations
+                  << "; a larger target, or a smaller Minimum step)";
+              b.termination = msg.str();
+              b.failed      = true;
+              break;
+            }
         }
       if (b.termination.empty())
         b.termination = "maximum number of points reached";
@@ -494,7 +525,7 @@ namespace mbshell
         }
       if (best_eps == std::numeric_limits<double>::max())
         throw SolverFailure("could not leave the bifurcation point at eps = " +
-                            std::to_string(c.point.eps));
+                            format(c.point.eps));
       best.arclength = 0.;
       best.eigenvalues.clear(); // no detection on the first step
       return best;

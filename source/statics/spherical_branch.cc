@@ -35,10 +35,9 @@ namespace mbshell
           J.vmult(Jq, q_ref);
           const double g = q_ref * R_vec, dg = q_ref * Jq;
           if (!(dg > 0.))
-            throw SolverFailure("radial stiffness " + std::to_string(dg) +
-                                " <= 0 at R = " + std::to_string(R) +
-                                ", eps = " + std::to_string(eps) +
-                                ": the spherical branch folds here");
+            throw SolverFailure(
+              "radial stiffness " + format(dg) + " <= 0 at R = " + format(R) +
+              ", eps = " + format(eps) + ": the spherical branch folds here");
           const double dR = -g / dg;
           // Never step to a non-positive radius.
           R = std::max(R + dR, 0.5 * R);
@@ -46,7 +45,7 @@ namespace mbshell
             return R;
         }
       throw SolverFailure("no spherical equilibrium found at eps = " +
-                          std::to_string(eps));
+                          format(eps));
     }
 
     BranchPoint

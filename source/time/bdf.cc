@@ -133,6 +133,14 @@ namespace mbshell
     StepControl::check() const
     {
       check_initial_step("Time stepping", minimum, initial, maximum);
+      // Steps are in units of 1/omega: a forcing period is 2 pi.
+      const double period = 2. * 3.14159265358979323846;
+      if (maximum > period || (!adaptive && initial > period))
+        throw BadParameter(adaptive ? "Time stepping/Maximum step" :
+                                      "Time stepping/Initial step",
+                           format(adaptive ? maximum : initial),
+                           "at most one forcing period, 2 pi = 6.283185307 "
+                           "(the steps are in units of 1/omega)");
     }
 
     double

@@ -163,7 +163,7 @@ namespace mbshell
           {
             mesh->set_displacement(d.front());
             throw SolverFailure(std::string(e.what()) +
-                                " (at t = " + std::to_string(t1) + ")");
+                                " (at t = " + format(t1) + ")");
           }
         report.min_jacobian_ratio = mesh->min_jacobian_ratio();
       }
@@ -439,12 +439,20 @@ namespace mbshell
                   report.rejections > control.max_rejections)
                 {
                   std::ostringstream msg;
-                  msg << "time step " << dt << " below the minimum "
-                      << control.minimum << " (or " << report.rejections
-                      << " rejections) at t = " << history.current()
-                      << ": Newton failed "
-                      << "or the error estimate " << report.error
-                      << " stayed above the tolerance";
+                  msg << "time step " << dt
+                      << " below Time stepping/Minimum step " << control.minimum
+                      << " (or more than " << control.max_rejections
+                      << " rejections in a row) at t = " << history.current()
+                      << ": "
+                      << (control.adaptive && report.error > control.tolerance ?
+                            "the local error estimate " + format(report.error) +
+                              " stayed above Time stepping/Tolerance " +
+                              format(control.tolerance) :
+                            std::string(
+                              "Newton did not reach Flow/Newton tolerance in "
+                              "Flow/Maximum Newton iterations (the shell may "
+                              "be collapsing or snapping faster than the "
+                              "step resolves)"));
                   throw SolverFailure(msg.str());
                 }
             }

@@ -4,9 +4,11 @@ add_test(NAME programs/validate_prm
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_prm.sh
           $<TARGET_FILE:mbshell-static> $<TARGET_FILE:mbshell-dynamics>
           $<TARGET_FILE:mbshell-sweep> ${_prm_files})
-add_test(NAME programs/bad_parameter
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_parameter.sh
-          $<TARGET_FILE:mbshell-static> ${CMAKE_CURRENT_BINARY_DIR}/bad_parameter)
+add_test(NAME programs/bad_inputs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.sh
+          ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.txt
+          $<TARGET_FILE:mbshell-static> $<TARGET_FILE:mbshell-dynamics>
+          $<TARGET_FILE:mbshell-sweep> ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs)
 add_test(NAME programs/static_study_contract
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/static_study_contract.sh
           $<TARGET_FILE:mbshell-static>
@@ -46,8 +48,13 @@ add_test(NAME programs/render_flow
           ${MBSHELL_SOURCE_DIR}/prm/dynamics-case-I-0.5MHz-short.prm
           ${MBSHELL_SOURCE_DIR}/contrib/render_flow.py
           ${CMAKE_CURRENT_BINARY_DIR}/render_flow)
+add_test(NAME programs/collapse_stress
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/collapse_stress.sh
+          $<TARGET_FILE:mbshell-dynamics>
+          ${MBSHELL_SOURCE_DIR}/prm/dynamics-case-I-0.5MHz-short.prm
+          ${CMAKE_CURRENT_BINARY_DIR}/collapse_stress)
 set_tests_properties(programs/dynamics_coupled_contract PROPERTIES LABELS quick)
-set_tests_properties(programs/validate_prm programs/bad_parameter
+set_tests_properties(programs/validate_prm programs/bad_inputs
   programs/dynamics_contract programs/resonance_contract
   programs/sweep_contract programs/checkpoint_resume PROPERTIES LABELS quick)
 set_tests_properties(programs/static_study_contract PROPERTIES LABELS convergence)

@@ -2,7 +2,9 @@
 # Runs a coarse Case I study and checks the output contract and the
 # continuation: every branch file has the contract columns, is monotone in
 # arclength, has no jump in V/V0 larger than the maximum step; the P4 and P5
-# branches pass through limit points; the P4 branch reaches V/V0 = 0.5.
+# branches pass through limit points; the P4 branch runs below V/V0 = 0.6
+# and ends where its poles meet (self-contact, branches.csv), and no branch
+# file holds a point with crossed poles.
 set -eu
 exe=$1; prm=$2; dir=$3
 rm -rf "$dir"; mkdir -p "$dir"; cd "$dir"
@@ -34,7 +36,18 @@ for n in ["P4", "P5"]:
     if not any(c["branch"] == n and c["type"] == "limit" for c in crit):
         fail("no limit point on " + n)
 p4 = list(csv.DictReader(open("out/branch-P4.csv")))
-if float(p4[-1]["V_over_V0"]) > 0.5: fail("P4 does not reach V/V0 = 0.5")
+# P4 is followed until the poles meet (self-contact, which the model has
+# no law for): below V/V0 = 0.6, and no written point has crossed poles.
+if float(p4[-1]["V_over_V0"]) > 0.6: fail("P4 does not reach V/V0 = 0.6")
+ends = {r["branch"]: r for r in csv.DictReader(open("out/branches.csv"))}
+if "self-contact" not in ends["P4"]["termination"] or "poles have crossed" not in ends["P4"]["termination"]:
+    fail("P4 does not end in self-contact: " + ends["P4"]["termination"])
+for n in ["spherical", "P4", "P5", "dimple-north", "dimple-both"]:
+    if int(ends[n]["points"]) != len(list(csv.DictReader(open("out/branch-%s.csv" % n)))):
+        fail("branches.csv: %s has another number of points than its file" % n)
+    for r in csv.DictReader(open("out/branch-%s.csv" % n)):
+        if float(r["z_north_um"]) <= float(r["z_south_um"]):
+            fail("%s: a point with crossed poles was written (eps = %s)" % (n, r["eps"]))
 for f in ["out/parameters.prm", "out/shapes-spherical.pvd", "out/shape-spherical-0.vtu",
           "out/shape-spherical-0.csv"]:
     open(f)

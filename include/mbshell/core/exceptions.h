@@ -1,11 +1,23 @@
 #ifndef mbshell_core_exceptions_h
 #define mbshell_core_exceptions_h
 
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace mbshell
 {
+  /// A number for a message: ten significant digits, no trailing zeros
+  /// (std::to_string prints 1e-7 as 0.000000).
+  inline std::string
+  format(const double x)
+  {
+    std::ostringstream s;
+    s.precision(10);
+    s << x;
+    return s.str();
+  }
+
   /// A parameter has a value outside what the program accepts.
   class BadParameter : public std::runtime_error
   {
@@ -27,12 +39,15 @@ namespace mbshell
                      const double       initial,
                      const double       maximum)
   {
+    if (!(minimum <= maximum))
+      throw BadParameter(subsection + "/Minimum step",
+                         format(minimum),
+                         "at most Maximum step (" + format(maximum) + ")");
     if (!(minimum <= initial && initial <= maximum))
       throw BadParameter(subsection + "/Initial step",
-                         std::to_string(initial),
-                         "a value between Minimum step (" +
-                           std::to_string(minimum) + ") and Maximum step (" +
-                           std::to_string(maximum) + ")");
+                         format(initial),
+                         "a value between Minimum step (" + format(minimum) +
+                           ") and Maximum step (" + format(maximum) + ")");
   }
 
   /// A solver could not continue (Newton divergence, step too small, ...).

@@ -1,0 +1,58 @@
+#!/bin/bash
+# Table-driven bad inputs (bad_inputs.txt): each parameter file is refused
+# with a non-zero exit status and a message that names the entry and the
+# value (or what is allowed), and the output directory keeps its earlier
+# file and gains nothing. Then the file-level cases: an empty file, a
+# directory named like a file, a missing file, an unknown option.
+set -u
+table=$1; static=$2; dynamics=$3; sweep=$4; dir=$5
+rm -rf "$dir"; mkdir -p "$dir"; cd "$dir"
+fail() { echo "FAILED: $*"; exit 1; }
+mkdir out; echo earlier > out/earlier.csv
+untouched() { # what
+  [ "$(cat out/earlier.csv)" = earlier ] || fail "$1: earlier output overwritten"
+  [ "$(ls out)" = earlier.csv ] || fail "$1: files written: $(ls out | tr '\n' ' ')"
+}
+n=0
+while IFS='|' read -r program words entries; do
+  program=$(echo $program)
+  case "$program" in ''|'#'*) continue ;; esac
+  n=$((n + 1))
+  prm=case-$n.prm
+  { echo "subsection Output"; echo "  set Directory = out"; echo "end"
+    IFS=';' read -ra list <<< "$entries"
+    for e in "${list[@]}"; do
+      path=${e%%=*}; value=${e#*=}
+      path=$(echo $path); value=$(echo $value)
+      section=${path%%/*}; entry=${path#*/} # entries may hold a '/'
+      echo "subsection $section"; echo "  set $entry = $value"; echo "end"
+    done; } > $prm
+  exe=${!program}
+  "$exe" $prm > case-$n.log 2>&1 && { cat $prm; fail "case $n ($entries): exit status 0"; }
+  IFS='&' read -ra need <<< "$words"
+  for w in "${need[@]}"; do
+    w=$(echo $w)
+    grep -qF -- "$w" case-$n.log || { cat $prm case-$n.log; fail "case $n ($entries): the message lacks '$w'"; }
+  done
+  [ "$(grep -c . case-$n.log)" -le 3 ] || { cat case-$n.log; fail "case $n: more than three lines of message"; }
+  untouched "case $n"
+  echo "case $n refused: $(echo $entries) -> $(tail -n 1 case-$n.log | cut -c1-140)"
+done < "$table"
+[ $n -ge 30 ] || fail "only $n cases in the table"
+
+: > empty.prm
+mkdir -p directory.prm
+for exe in "$static" "$dynamics" "$sweep"; do
+  "$exe" empty.prm > log 2>&1 && fail "$exe ran an empty file"
+  grep -q "empty.prm sets no parameter" log || { cat log; fail "empty file: $(cat log)"; }
+  "$exe" directory.prm > log 2>&1 && fail "$exe ran a directory"
+  grep -q "directory.prm is not a regular file" log || { cat log; fail "directory: $(cat log)"; }
+  "$exe" missing.prm > log 2>&1 && fail "$exe ran a missing file"
+  grep -q "missing.prm does not exist" log || { cat log; fail "missing file: $(cat log)"; }
+  "$exe" --frobnicate > log 2>&1
+  [ $? -eq 2 ] || fail "$exe: an unknown option is not a usage error"
+  "$exe" --help > log 2>&1 || fail "$exe --help"
+  grep -q "usage:" log || fail "$exe --help prints no usage"
+done
+echo "file-level cases refused for all three programs"
+echo "ALL OK: $n table cases"

@@ -1,0 +1,37 @@
+#!/bin/bash
+# Stress test: the dimpled Case I bubble of the short prm on a coarse mesh,
+# driven far past its snap (eps = 3 at 0.2 MHz), collapses within a tenth
+# of a period. With either mesh motion the run must stop with exit status 3
+# and a diagnosis (a folding cell, the mesh extension failing, self-contact
+# or a Newton failure), and keep the output so far: parameters.prm, whole
+# rows of timeseries.csv up to the last accepted step, the shell PVD, and
+# the stop noted once.
+set -u
+exe=$1; prm=$2; dir=$3
+rm -rf "$dir"; mkdir -p "$dir"; cd "$dir"
+fail() { echo "FAILED: $*"; exit 1; }
+for motion in laplace winslow; do
+  { cat "$prm"
+    printf 'subsection Shell\n  set Number of elements = 8\nend\n'
+    printf 'subsection Mesh\n  set Outer radius = 10\n  set Interface faces = 16\n  set First cell thickness = 0.05\n  set Growth ratio = 1.3\nend\n'
+    printf 'subsection Case\n  set Reference frequency (MHz) = 0.2\nend\n'
+    printf 'subsection Forcing\n  set Amplitude = 3\n  set Duration in periods = 1\nend\n'
+    printf 'subsection Flow\n  set Mesh motion = %s\nend\n' $motion
+    printf 'subsection Time stepping\n  set Adaptive = false\n  set Initial step = 0.15707963267948966\n  set Maximum step = 0.15707963267948966\nend\n'
+    printf 'subsection Output\n  set Directory = %s\n  set Interval in periods = 0.01\n  set Test mode = true\nend\n' $motion
+  } > $motion.prm
+  "$exe" $motion.prm > $motion.log 2>&1
+  status=$?
+  [ $status -eq 3 ] || { cat $motion.log; fail "$motion: exit status $status, not 3"; }
+  grep -Eq "solver failure: (mesh motion: a cell is about to fold|mesh motion: the Winslow iteration failed|shell self-contact|time step .* below)" $motion.log \
+    || { cat $motion.log; fail "$motion: no diagnosis"; }
+  grep -q "The output written so far is kept" $motion.log || fail "$motion: no note on the output"
+  [ -s $motion/parameters.prm ] || fail "$motion: parameters.prm lost"
+  rows=$(($(wc -l < $motion/timeseries.csv) - 1))
+  [ $rows -ge 2 ] || fail "$motion: only $rows rows kept"
+  awk -F, 'NF != 19 { print "row " NR " has " NF " fields"; exit 1 }' $motion/timeseries.csv || fail "$motion: a partial row"
+  # The last kept state is compressed but valid: V/V0 in (0, 1).
+  awk -F, 'END { if (!($3 > 0 && $3 < 1)) { print "last V/V0 = " $3; exit 1 } }' $motion/timeseries.csv || fail "$motion: last state"
+  grep -q "shell-00000.vtu" $motion/shell.pvd || fail "$motion: shell.pvd lost"
+  echo "$motion: $(grep 'solver failure' $motion.log | cut -c1-120) ... ($rows rows kept)"
+done
