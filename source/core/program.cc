@@ -86,6 +86,42 @@ namespace mbshell
     }
   } // namespace
 
+  namespace
+  {
+    /// name matches pattern, whose '*' stand for any characters.
+    bool
+    matches(const char *pattern, const char *name)
+    {
+      if (*pattern == '\0')
+        return *name == '\0';
+      if (*pattern == '*')
+        return matches(pattern + 1, name) ||
+               (*name != '\0' && matches(pattern, name + 1));
+      return *name == *pattern && matches(pattern + 1, name + 1);
+    }
+
+    /// Remove what an earlier run of the program left in directory;
+    /// returns how many entries.
+    unsigned int
+    clear_outputs(const std::string              &directory,
+                  const std::vector<std::string> &patterns)
+    {
+      unsigned int n = 0;
+      for (const auto &entry : std::filesystem::directory_iterator(directory))
+        {
+          const std::string name = entry.path().filename().string();
+          for (const auto &pattern : patterns)
+            if (matches(pattern.c_str(), name.c_str()))
+              {
+                std::filesystem::remove_all(entry.path());
+                ++n;
+                break;
+              }
+        }
+      return n;
+    }
+  } // namespace
+
   int
   run_program(Program &program, const std::string &name, int argc, char **argv)
   {
@@ -113,15 +149,40 @@ namespace mbshell
           }
         // Nothing is written before the whole file has been checked.
         const std::string &directory = program.output().directory;
+        // Rank 0 prepares the directory; every rank learns whether it could.
+        std::string error;
         if (root)
-          {
-            std::filesystem::create_directories(directory);
-            std::ofstream used(directory + "/parameters.prm");
-            prm.print_parameters(used, ParameterHandler::PRM);
-            if (!used)
-              throw SolverFailure("cannot write " + directory +
-                                  "/parameters.prm");
-          }
+          try
+            {
+              std::filesystem::create_directories(directory);
+              if (!program.output().resume)
+                {
+                  const unsigned int n =
+                    clear_outputs(directory, program.owned_outputs());
+                  if (n > 0)
+                    std::cout << name << ": removed " << n
+                              << " outputs of an earlier run from " << directory
+                              << std::endl;
+                }
+              const std::string file = directory + "/parameters.prm";
+              std::ofstream     used(file);
+              try
+                {
+                  prm.print_parameters(used, ParameterHandler::PRM);
+                }
+              catch (const ExceptionBase &)
+                {
+                  used.setstate(std::ios::badbit); // deal.II's ExcIO
+                }
+              check_written(used, file);
+            }
+          catch (const std::exception &e)
+            {
+              error = e.what();
+            }
+        error = Utilities::MPI::broadcast(MPI_COMM_WORLD, error, 0);
+        if (!error.empty())
+          throw SolverFailure(error);
         MPI_Barrier(MPI_COMM_WORLD);
         return program.run();
       }

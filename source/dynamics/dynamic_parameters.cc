@@ -109,6 +109,25 @@ namespace mbshell
       model = resolved_model();
     }
 
+    std::vector<std::string>
+    DynamicParameters::outputs()
+    {
+      return {"timeseries.csv",
+              "periods.csv",
+              "shell-*.csv",
+              "shell-*.vtu",
+              "shell.pvd",
+              "flow_*.vtu",
+              "flow_*.pvtu",
+              "flow.pvd",
+              "extremes.csv",
+              "extreme-shapes.*",
+              "flow-*.png",
+              "resonance.csv",
+              "spectrum.csv",
+              "checkpoint.bin*"};
+    }
+
     Model
     DynamicParameters::resolved_model() const
     {

@@ -378,6 +378,7 @@ namespace mbshell
           << ',' << spectrum.resolution << ',' << fit.amplitude << ','
           << fit.phase << ',' << fit.offset << ',' << record.t.front() << ','
           << fit.rms_residual << ',' << fit.converged << '\n';
+      check_written(out, in_output_directory(run, "resonance.csv"));
       std::ofstream sp(in_output_directory(run, "spectrum.csv"));
       sp.precision(10);
       sp << "f_MHz,amplitude\n";
@@ -385,6 +386,7 @@ namespace mbshell
                                spectrum.frequency[k] <= 4. * spectrum.peak;
            ++k)
         sp << spectrum.frequency[k] << ',' << spectrum.amplitude[k] << '\n';
+      check_written(sp, in_output_directory(run, "spectrum.csv"));
       std::ostringstream line;
       line.precision(6);
       line << "resonance: f_fft = " << spectrum.peak

@@ -201,8 +201,7 @@ namespace mbshell
           out << ',' << r.dominant_mode << ',' << r.buckled << ',' << r.status
               << ',' << r.wall_s << '\n';
         }
-      out.flush();
-      AssertThrow(out, ExcMessage("cannot write " + filename));
+      check_written(out, filename);
     }
 
     std::vector<SweepRow>

@@ -1,5 +1,6 @@
 #include <deal.II/base/data_out_base.h>
 
+#include <mbshell/core/exceptions.h>
 #include <mbshell/postprocess/shape_output.h>
 
 #include <fstream>
@@ -67,6 +68,8 @@ namespace mbshell
           DataComponentInterpretation::DataComponentInterpretation>>(),
         DataOutBase::VtkFlags(),
         vtu);
+      check_written(csv, basename + ".csv");
+      check_written(vtu, basename + ".vtu");
     }
 
     void
@@ -75,6 +78,7 @@ namespace mbshell
     {
       std::ofstream out(filename);
       DataOutBase::write_pvd_record(out, records);
+      check_written(out, filename);
     }
   } // namespace postprocess
 } // namespace mbshell

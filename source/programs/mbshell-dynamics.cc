@@ -24,6 +24,11 @@ namespace
     {
       return true;
     }
+    std::vector<std::string>
+    owned_outputs() const override
+    {
+      return dynamics::DynamicParameters::outputs();
+    }
     int
     run() override
     {

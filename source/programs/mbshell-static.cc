@@ -169,6 +169,7 @@ namespace
           csv << ',' << a[n];
         csv << ',' << pt.newton_iterations << '\n';
       }
+    check_written(csv, p.output.directory + "/branch-" + name + ".csv");
 
     // Shapes wherever the branch crosses a listed eps.
     std::vector<std::pair<double, std::string>> records;
@@ -193,6 +194,16 @@ namespace
   class StudyProgram : public ProgramWith<StudyParameters>
   {
   public:
+    std::vector<std::string>
+    owned_outputs() const override
+    {
+      return {"branch-*.csv",
+              "shape-*.csv",
+              "shape-*.vtu",
+              "shapes-*.pvd",
+              "critical-points.csv",
+              "branches.csv"};
+    }
     int
     run() override
     {
@@ -236,10 +247,8 @@ namespace
         branches << name << ',' << b.points.size() << ',' << b.critical.size()
                  << ',' << b.failed << ",\"" << b.termination << "\""
                  << std::endl;
-        if (!critical || !branches)
-          throw SolverFailure("cannot write critical-points.csv or "
-                              "branches.csv in " +
-                              p.output.directory);
+        check_written(critical, p.output.directory + "/critical-points.csv");
+        check_written(branches, p.output.directory + "/branches.csv");
       };
 
       if (p.spherical)

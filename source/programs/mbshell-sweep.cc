@@ -139,6 +139,17 @@ namespace
     {
       return true;
     }
+    /// The runs' folders and sweep.csv.
+    std::vector<std::string>
+    owned_outputs() const override
+    {
+      return {"f*MHz-eps*",
+              "sweep.csv",
+              "speed_vs_frequency.png",
+              "speed_vs_amplitude.png",
+              "dominant_mode.png",
+              "period_speeds.png"};
+    }
     int
     run() override
     {

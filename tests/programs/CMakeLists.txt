@@ -53,6 +53,11 @@ add_test(NAME programs/collapse_stress
           $<TARGET_FILE:mbshell-dynamics>
           ${MBSHELL_SOURCE_DIR}/prm/dynamics-case-I-0.5MHz-short.prm
           ${CMAKE_CURRENT_BINARY_DIR}/collapse_stress)
+add_test(NAME programs/output_directory
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_directory.sh
+          $<TARGET_FILE:mbshell-static>
+          ${CMAKE_CURRENT_SOURCE_DIR}/static-quick.prm
+          ${CMAKE_CURRENT_BINARY_DIR}/output_directory)
 set_tests_properties(programs/dynamics_coupled_contract PROPERTIES LABELS quick)
 set_tests_properties(programs/validate_prm programs/bad_inputs
   programs/dynamics_contract programs/resonance_contract

@@ -1,6 +1,7 @@
 #ifndef mbshell_core_exceptions_h
 #define mbshell_core_exceptions_h
 
+#include <ostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -59,6 +60,18 @@ namespace mbshell
     {
     }
   };
+
+  /// Flush a file just written; a failed write (a full disk, a name taken
+  /// by a directory) is an error naming the file.
+  inline void
+  check_written(std::ostream &out, const std::string &filename)
+  {
+    out.flush();
+    if (!out)
+      throw SolverFailure("cannot write " + filename +
+                          " (is the disk full, or the name taken by a "
+                          "directory?)");
+  }
 } // namespace mbshell
 
 #endif

@@ -2,6 +2,7 @@
 #define mbshell_core_program_h
 
 #include <string>
+#include <vector>
 
 namespace dealii
 {
@@ -62,6 +63,11 @@ namespace mbshell
     /// --resume: continue from the checkpoints in the output directory.
     virtual void
     request_resume() = 0;
+    /// The names (with * wildcards) of what the program writes into its
+    /// output directory: a new run removes them first, so that no result
+    /// of an earlier run stays beside the new parameters.prm.
+    virtual std::vector<std::string>
+    owned_outputs() const = 0;
     /// The run itself; returns the exit code.
     virtual int
     run() = 0;

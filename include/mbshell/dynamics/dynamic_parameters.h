@@ -66,6 +66,9 @@ namespace mbshell
       /// reduced model for a dimpled scene is refused.
       void
       check();
+      /// The names (* wildcards) of what a run writes in Output/Directory.
+      static std::vector<std::string>
+      outputs();
       /// The model the run uses (automatic resolved from the scene).
       Model
       resolved_model() const;

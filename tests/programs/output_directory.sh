@@ -1,0 +1,43 @@
+#!/bin/bash
+# The output directory (issue 15):
+# 1. a rerun removes what an earlier run of the program left (a stale
+#    branch and shape that the new run would not write), says so, and keeps
+#    files that are not the program's;
+# 2. under mpirun -np 2 the serial static study runs once: one line per
+#    branch in the log, and the same files as on one rank;
+# 3. a file that cannot be written (parameters.prm a link to /dev/full, a
+#    full disk) is an error naming the file, not a silent exit 0.
+set -u
+exe=$1; prm=$2; dir=$3
+rm -rf "$dir"; mkdir -p "$dir"; cd "$dir"
+fail() { echo "FAILED: $*"; exit 1; }
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+sed "s#Directory *= .*#Directory = one#" "$prm" > one.prm
+grep -q "Directory = one" one.prm || fail "test setup: no Output/Directory in $prm"
+"$exe" one.prm > one.log 2>&1 || { cat one.log; fail "first run"; }
+echo stale > one/branch-dimple-stale.csv
+echo stale > one/shape-dimple-stale-7.csv
+echo mine > one/notes.txt
+"$exe" one.prm > rerun.log 2>&1 || { cat rerun.log; fail "rerun"; }
+grep -q "removed .* outputs of an earlier run from one" rerun.log || { cat rerun.log; fail "no note on the removed outputs"; }
+[ -e one/branch-dimple-stale.csv ] && fail "a stale branch stayed"
+[ -e one/shape-dimple-stale-7.csv ] && fail "a stale shape stayed"
+[ "$(cat one/notes.txt)" = mine ] || fail "a file that is not the program's was removed"
+echo "rerun: stale outputs removed, other files kept"
+
+sed "s#Directory *= .*#Directory = two#" "$prm" > two.prm
+mpirun -np 2 "$exe" two.prm > two.log 2>&1 || { cat two.log; fail "two ranks"; }
+grep -q "rank 0 runs the study" two.log || { cat two.log; fail "no note on the serial study"; }
+for b in $(grep -o "^branch [^ ]*" one.log | cut -d' ' -f2); do
+  [ "$(grep -c "^branch $b " two.log)" -eq 1 ] || { cat two.log; fail "branch $b reported $(grep -c "^branch $b " two.log) times on two ranks"; }
+done
+for f in one/*.csv; do
+  cmp -s "$f" "two/${f#one/}" || fail "two ranks wrote another ${f#one/}"
+done
+echo "two ranks: each branch once, the same files"
+
+sed "s#Directory *= .*#Directory = full#" "$prm" > full.prm
+mkdir full; ln -s /dev/full full/parameters.prm
+"$exe" full.prm > full.log 2>&1 && fail "exit status 0 with a full disk"
+grep -q "cannot write full/parameters.prm" full.log || { cat full.log; fail "the file is not named"; }
+echo "full disk: $(cat full.log)"
