@@ -83,21 +83,28 @@ namespace mbshell
     const std::string first = argc >= 2 ? argv[1] : "";
     const std::string usage =
       "usage: " + program +
-      " [--validate | --resume] FILE.prm | --print-parameters | --help\n"
+      " [--validate | --resume] FILE.prm | --print-parameters | --describe "
+      "| --help\n"
       "  FILE.prm            run the study of the parameter file\n"
       "  --validate FILE.prm check the file (every cross-check) and stop\n"
       "  --resume FILE.prm   continue from the checkpoint in the file's "
       "Output/Directory\n"
-      "  --print-parameters  every entry with its default and allowed values\n";
+      "  --print-parameters  every entry with its default and documentation, "
+      "as a file to edit\n"
+      "  --describe          every entry with its documentation and allowed "
+      "values (ranges, choices)\n";
     if (argc == 2 && (first == "--help" || first == "-h"))
       {
         std::cout << usage;
         c.action = CommandLine::Action::done;
         return c;
       }
-    if (argc == 2 && first == "--print-parameters")
+    if (argc == 2 && (first == "--print-parameters" || first == "--describe"))
       {
-        prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
+        prm.print_parameters(std::cout,
+                             first == "--describe" ?
+                               dealii::ParameterHandler::Description :
+                               dealii::ParameterHandler::PRM);
         c.action = CommandLine::Action::done;
         return c;
       }

@@ -3,7 +3,8 @@
 # with a non-zero exit status and a message that names the entry and the
 # value (or what is allowed), and the output directory keeps its earlier
 # file and gains nothing. Then the file-level cases: an empty file, a
-# directory named like a file, a missing file, an unknown option.
+# directory named like a file, a missing file, an unknown option; --help
+# prints the usage and --describe the allowed values.
 set -u
 table=$1; static=$2; dynamics=$3; sweep=$4; dir=$5
 rm -rf "$dir"; mkdir -p "$dir"; cd "$dir"
@@ -53,6 +54,8 @@ for exe in "$static" "$dynamics" "$sweep"; do
   [ $? -eq 2 ] || fail "$exe: an unknown option is not a usage error"
   "$exe" --help > log 2>&1 || fail "$exe --help"
   grep -q "usage:" log || fail "$exe --help prints no usage"
+  "$exe" --describe > log 2>&1 || fail "$exe --describe"
+  grep -q "A floating point number v such that" log || fail "$exe --describe lists no ranges"
 done
 echo "file-level cases refused for all three programs"
 echo "ALL OK: $n table cases"
