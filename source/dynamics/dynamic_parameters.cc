@@ -4,6 +4,8 @@
 #include <mbshell/core/exceptions.h>
 #include <mbshell/core/parameters.h>
 #include <mbshell/dynamics/dynamic_parameters.h>
+#include <mbshell/shell/bspline_curve.h>
+#include <mbshell/shell/reference_shape.h>
 
 namespace mbshell
 {
@@ -107,6 +109,15 @@ namespace mbshell
                            format(resonance.skip_us),
                            "less than half of the run's duration");
       model = resolved_model();
+      // The shape now, so that a bad one is refused before anything is
+      // written (and by --validate).
+      shell::make_reference_shape(shell::BSplineCurve(shell.n_elements), shape);
+      if (model == Model::coupled &&
+          flow.linear_solver == flow::LinearSolverType::block)
+        throw BadParameter("Flow/Linear solver",
+                           "block",
+                           "direct or gmres for the coupled bubble (the "
+                           "block preconditioner has no shell block)");
     }
 
     std::vector<std::string>

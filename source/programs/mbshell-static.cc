@@ -115,6 +115,15 @@ namespace
         throw BadParameter("Study/Minimum eps",
                            format(limits.eps_min),
                            "a value below Maximum eps");
+      // Every dimpled shape now, so that a bad one is refused before
+      // anything is written (and by --validate).
+      const shell::BSplineCurve curve(shell.n_elements);
+      for (const Location where : imperfect)
+        {
+          shell::ReferenceShapeParameters dimple = shape;
+          dimple.location                        = where;
+          shell::make_reference_shape(curve, dimple);
+        }
     }
   };
 

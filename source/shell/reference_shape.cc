@@ -153,6 +153,11 @@ namespace mbshell
                          const ReferenceShapeParameters &p)
     {
       using P = ReferenceShapeParameters;
+      if (p.location != P::Location::none && !(p.w0 > 0.))
+        throw BadParameter("Imperfection/Amplitude w0",
+                           format(p.w0),
+                           "a positive dimple depth when there is a dimple "
+                           "(Location = none for the perfect sphere)");
       ReferenceShape s;
       s.theta0 = p.theta0;
       if (p.location != P::Location::none &&
@@ -164,7 +169,7 @@ namespace mbshell
           const double   r_lo = build_unscaled(curve, p, lo, q);
           const double   r_hi = build_unscaled(curve, p, hi, q);
           if (!(r_lo >= p.target_ratio && r_hi <= p.target_ratio))
-            throw BadParameter("Target R0/R_sph",
+            throw BadParameter("Imperfection/Target R0/R_sph",
                                format(p.target_ratio),
                                "a value between " + format(r_hi) + " and " +
                                  format(r_lo) + " for w0 = " + format(p.w0) +

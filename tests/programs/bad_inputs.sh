@@ -2,7 +2,7 @@
 # Table-driven bad inputs (bad_inputs.txt): each parameter file is refused
 # with a non-zero exit status and a message that names the entry and the
 # value (or what is allowed), and the output directory keeps its earlier
-# file and gains nothing. Then the file-level cases: an empty file, a
+# file and gains nothing; --validate refuses it too. Then the file-level cases: an empty file, a
 # directory named like a file, a missing file, an unknown option; --help
 # prints the usage and --describe the allowed values.
 set -u
@@ -37,6 +37,7 @@ while IFS='|' read -r program words entries; do
   done
   [ "$(grep -c . case-$n.log)" -le 3 ] || { cat case-$n.log; fail "case $n: more than three lines of message"; }
   untouched "case $n"
+  "$exe" --validate $prm > validate-$n.log 2>&1 && { cat validate-$n.log; fail "case $n ($entries): --validate says valid"; }
   echo "case $n refused: $(echo $entries) -> $(tail -n 1 case-$n.log | cut -c1-140)"
 done < "$table"
 [ $n -ge 30 ] || fail "only $n cases in the table"
