@@ -1,6 +1,7 @@
 #include <mbshell/core/exceptions.h>
 #include <mbshell/shell/self_contact.h>
 
+#include <algorithm>
 #include <vector>
 
 namespace mbshell
@@ -33,7 +34,10 @@ namespace mbshell
     std::string
     self_contact(const BSplineCurve &curve, const dealii::Vector<double> &q)
     {
-      const unsigned int n = 8 * curve.n_elements();
+      // Four chords per element: two pieces of a smooth curve that cross
+      // have crossing chords (a grazing touch aside), at a cost that stays
+      // small beside a continuation step.
+      const unsigned int n = 4 * curve.n_elements();
       std::vector<XZ>    p(n + 1);
       for (unsigned int i = 0; i <= n; ++i)
         {
@@ -49,7 +53,9 @@ namespace mbshell
                  format(double(i) / n);
       for (unsigned int i = 0; i < n; ++i)
         for (unsigned int j = i + 2; j < n; ++j)
-          if (cross(p[i], p[i + 1], p[j], p[j + 1]))
+          if (std::max(p[j].z, p[j + 1].z) >= std::min(p[i].z, p[i + 1].z) &&
+              std::min(p[j].z, p[j + 1].z) <= std::max(p[i].z, p[i + 1].z) &&
+              cross(p[i], p[i + 1], p[j], p[j + 1]))
             return "the meridian crosses itself between xi = " +
                    format(double(i) / n) + " and xi = " + format(double(j) / n);
       return "";

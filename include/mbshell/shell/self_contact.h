@@ -15,7 +15,7 @@ namespace mbshell
      * Whether the shell q touches itself, which the model has no law for
      * (it has no contact): the north pole (xi = 0) at or below the south
      * pole, the meridian across the axis (x < 0), or two non-adjacent
-     * pieces of the meridian crossing (8 chords per element). Returns
+     * pieces of the meridian crossing (4 chords per element). Returns
      * the diagnosis, or an empty string for a valid shell.
      */
     std::string
