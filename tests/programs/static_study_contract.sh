@@ -5,11 +5,11 @@
 # branches pass through limit points; the P4 branch runs below V/V0 = 0.6
 # and ends where its poles meet (self-contact, branches.csv), and no branch
 # file holds a point with crossed poles.
-set -eu
+set -u
 exe=$1; prm=$2; dir=$3
 rm -rf "$dir"; mkdir -p "$dir"; cd "$dir"
-"$exe" "$prm"
-exec /usr/bin/python3 - <<'PY'
+"$exe" "$prm" || { echo "FAILED: the study"; exit 1; }
+/usr/bin/python3 - <<'PY'
 import csv, glob, sys
 need = "eps,V_over_V0,stable,n_negative,min_eigenvalue,P_G_Pa,z_north_um,z_south_um".split(",")
 def fail(msg):
@@ -53,3 +53,19 @@ for f in ["out/parameters.prm", "out/shapes-spherical.pvd", "out/shape-spherical
     open(f)
 print("contract OK")
 PY
+[ $? -eq 0 ] || exit 1
+# Continuation/Minimum step is enforced: with a target of 2 Newton
+# iterations, at most 3, the adaptive step shrinks at every step; the
+# branches must stop below the minimum step with a diagnosis (exit 3), not
+# crawl to the 3000-point cap.
+cp "$prm" crawl.prm
+printf 'subsection Continuation\n  set Target Newton iterations = 2\n  set Maximum Newton iterations = 3\n  set Minimum step = 0.01\nend\nsubsection Output\n  set Directory = crawl\nend\n' >> crawl.prm
+"$exe" crawl.prm > crawl.log 2>&1
+status=$?
+[ $status -eq 3 ] || { cat crawl.log; echo "FAILED: exit status $status with a step below the minimum"; exit 1; }
+grep -q "the step fell below Continuation/Minimum step 0.01" crawl.log || { cat crawl.log; echo "FAILED: no minimum-step diagnosis"; exit 1; }
+for f in crawl/branch-*.csv; do
+  [ $(wc -l < $f) -lt 1000 ] || { echo "FAILED: $f crawled to $(wc -l < $f) lines"; exit 1; }
+done
+grep -q ',1,"the step fell below' crawl/branches.csv || { cat crawl/branches.csv; echo "FAILED: branches.csv lacks the termination"; exit 1; }
+echo "minimum step enforced"
