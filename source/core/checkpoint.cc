@@ -104,10 +104,7 @@ namespace mbshell
   void
   CsvTable::end_row()
   {
-    out.flush();
-    if (!out)
-      throw SolverFailure("cannot write " + filename +
-                          " (is the disk full, or the name taken?)");
+    check_written(out, filename);
   }
 
   std::uintmax_t

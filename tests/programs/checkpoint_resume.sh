@@ -13,16 +13,15 @@
 #    skips the first run and continues the second: sweep.csv equals the
 #    uninterrupted sweep's (wall times aside).
 set -u
+. "$(dirname "$0")/coarse_coupled.sh"
 dyn=$1; sweep=$2; static=$3; prm=$4; dir=$5
 rm -rf "$dir"; mkdir -p "$dir"; cd "$dir"
 fail() { echo "FAILED: $*"; exit 1; }
 coarse() { # directory duration
   cat "$prm"
-  printf 'subsection Shell\n  set Number of elements = 8\nend\n'
-  printf 'subsection Mesh\n  set Outer radius = 10\n  set Interface faces = 16\n  set First cell thickness = 0.05\n  set Growth ratio = 1.3\nend\n'
+  coarse_coupled_settings
   printf 'subsection Flow\n  set Linear solver = direct\nend\n'
   printf 'subsection Forcing\n  set Duration in periods = %s\nend\n' "$2"
-  printf 'subsection Time stepping\n  set Adaptive = false\n  set Initial step = 0.15707963267948966\n  set Maximum step = 0.15707963267948966\nend\n'
   printf 'subsection Output\n  set Directory = %s\n  set Interval in periods = 0.25\n  set Checkpoint interval in periods = 0.25\n  set Test mode = true\nend\n' "$1"
 }
 same_run() { # a b: the tables and the PVD records (not their date line)

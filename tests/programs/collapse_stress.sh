@@ -7,17 +7,16 @@
 # rows of timeseries.csv up to the last accepted step, the shell PVD, and
 # the stop noted once.
 set -u
+. "$(dirname "$0")/coarse_coupled.sh"
 exe=$1; prm=$2; dir=$3
 rm -rf "$dir"; mkdir -p "$dir"; cd "$dir"
 fail() { echo "FAILED: $*"; exit 1; }
 for motion in laplace winslow; do
   { cat "$prm"
-    printf 'subsection Shell\n  set Number of elements = 8\nend\n'
-    printf 'subsection Mesh\n  set Outer radius = 10\n  set Interface faces = 16\n  set First cell thickness = 0.05\n  set Growth ratio = 1.3\nend\n'
+    coarse_coupled_settings
     printf 'subsection Case\n  set Reference frequency (MHz) = 0.2\nend\n'
     printf 'subsection Forcing\n  set Amplitude = 3\n  set Duration in periods = 1\nend\n'
     printf 'subsection Flow\n  set Mesh motion = %s\nend\n' $motion
-    printf 'subsection Time stepping\n  set Adaptive = false\n  set Initial step = 0.15707963267948966\n  set Maximum step = 0.15707963267948966\nend\n'
     printf 'subsection Output\n  set Directory = %s\n  set Interval in periods = 0.01\n  set Test mode = true\nend\n' $motion
   } > $motion.prm
   "$exe" $motion.prm > $motion.log 2>&1

@@ -4,16 +4,15 @@
 # flow-compression.png and flow-expansion.png, at the instants of
 # extremes.csv, and neither is blank (many colours, and pixels that differ).
 set -u
+. "$(dirname "$0")/coarse_coupled.sh"
 exe=$1; prm=$2; script=$3; dir=$4
 rm -rf "$dir"; mkdir -p "$dir"; cd "$dir"
 fail() { echo "FAILED: $*"; exit 1; }
 command -v pvbatch > /dev/null || fail "no pvbatch (contrib/setup.sh installs paraview)"
 command -v xvfb-run > /dev/null || fail "no xvfb-run (contrib/setup.sh installs xvfb)"
 { cat "$prm"
-  printf 'subsection Shell\n  set Number of elements = 8\nend\n'
-  printf 'subsection Mesh\n  set Outer radius = 10\n  set Interface faces = 16\n  set First cell thickness = 0.05\n  set Growth ratio = 1.3\nend\n'
+  coarse_coupled_settings
   printf 'subsection Forcing\n  set Duration in periods = 1\nend\n'
-  printf 'subsection Time stepping\n  set Adaptive = false\n  set Initial step = 0.15707963267948966\n  set Maximum step = 0.15707963267948966\nend\n'
   printf 'subsection Output\n  set Directory = run\n  set Interval in periods = 0.1\n  set Test mode = true\nend\n'
 } > run.prm
 "$exe" run.prm > run.log 2>&1 || { cat run.log; fail "the run"; }
