@@ -25,6 +25,10 @@ readings=(
   "nu=0.3|Case/Bending Poisson ratio nu=0.3"
   "b=0.5|Case/Mooney-Rivlin softness b=0.5"
   "sigma=0|Case/Surface tension sigma (N/m)=0"
+  "hookean-nu_m=0.5|Case/Membrane law=Hookean|Case/Membrane Poisson ratio nu_m=0.5"
+  "hookean-nu_m=0.8|Case/Membrane law=Hookean|Case/Membrane Poisson ratio nu_m=0.8"
+  "bending-per-current-area|Case/Bending energy per current area=true"
+  "bending-per-current-area;k-k0|Case/Bending energy per current area=true|Case/Bending strain lambda k - k0=false"
   "w0=0.05|Imperfection/Amplitude w0=0.05"
   "w0=0.15|Imperfection/Amplitude w0=0.15"
   "w0=0.2|Imperfection/Amplitude w0=0.2"
@@ -36,7 +40,7 @@ readings=(
   "theta0=0.3;w0=0.15|Imperfection/Width from=theta0|Imperfection/Width theta0=0.3|Imperfection/Amplitude w0=0.15"
   "theta0=0.3;w0=0.2|Imperfection/Width from=theta0|Imperfection/Width theta0=0.3|Imperfection/Amplitude w0=0.2"
 )
-echo "reading,case,eps_P4,eps_P5,north_limits,V_over_V0_at_forcing" > readings.csv
+echo "reading,case,eps_P4,eps_P5,first_bifurcations,north_limits,V_over_V0_at_forcing,V_over_V0_at_reference_eps" > readings.csv
 for entry in "${readings[@]}"; do
   name=${entry%%|*}; over=${entry#*|}
   for c in I II; do
@@ -55,19 +59,25 @@ def rows(f):
     p = os.path.join(out, f)
     return list(csv.DictReader(open(p))) if os.path.exists(p) else []
 crit = rows("critical-points.csv")
-sph = {c["mode"]: float(c["eps"]) for c in crit if c["branch"] == "spherical" and c["type"] == "bifurcation"}
+bif = [c for c in crit if c["branch"] == "spherical" and c["type"] == "bifurcation"]
+sph = {c["mode"]: float(c["eps"]) for c in bif}
+first = " / ".join(f"{float(c['eps']):.4f} (P{c['mode']})" for c in bif[:2]) if bif else "none"
 limits = [float(c["eps"]) for c in crit if c["branch"] == "dimple-north" and c["type"] == "limit"]
 br = rows("branch-dimple-north.csv")
 e = [float(r["eps"]) for r in br]; v = [float(r["V_over_V0"]) for r in br]
-x = float("nan")
-for i in range(1, len(e)):
-    if e[i] < e[i - 1]:
-        break
-    if e[i - 1] <= eps_f <= e[i]:
-        w = (eps_f - e[i - 1]) / (e[i] - e[i - 1]); x = (1 - w) * v[i - 1] + w * v[i]
-        break
+def v_at(eps):
+    """V/V0 where the branch first reaches eps (nan if it never does)."""
+    for i in range(1, len(e)):
+        if (e[i - 1] - eps) * (e[i] - eps) <= 0 and e[i] != e[i - 1]:
+            w = (eps - e[i - 1]) / (e[i] - e[i - 1])
+            return (1 - w) * v[i - 1] + w * v[i]
+    return float("nan")
+x = v_at(eps_f)
+# The reference study's Case I points (0.95, 0.41), (0.89, 0.80),
+# (0.81, 0.91), (0.68, 1.20): this branch's V/V0 at their eps.
+ref = " / ".join(f"{v_at(x):.3f}" for x in (0.41, 0.80, 0.91, 1.20)) if case == "I" else ""
 lim = " / ".join(f"{l:.4f}" for l in limits) if limits else "none"
-print(f"{name},{case},{sph.get('4', float('nan')):.4f},{sph.get('5', float('nan')):.4f},{lim},{x:.4f}")
+print(f"{name},{case},{sph.get('4', float('nan')):.4f},{sph.get('5', float('nan')):.4f},{first},{lim},{x:.4f},{ref}")
 PY
   done
 done
@@ -76,8 +86,8 @@ cp readings.csv "$results/readings.csv"
   "$results/readings-case-I.png"
 /usr/bin/python3 - readings.csv <<'PY'
 import csv, sys
-print("| reading | case | ε_P4 | ε_P5 | north-dimple folds ε | V/V0 at ε = 0.8 (I) / 0.6 (II) |")
+print("| reading | case | first two sphere bifurcations ε | north-dimple folds ε | V/V0 at ε = 0.8 (I) / 0.6 (II) | V/V0 at ε = 0.41 / 0.80 / 0.91 / 1.20 (reference: 0.95 / 0.89 / 0.81 / 0.68) |")
 print("|---|---|---|---|---|---|")
 for r in csv.DictReader(open(sys.argv[1])):
-    print(f"| {r['reading']} | {r['case']} | {r['eps_P4']} | {r['eps_P5']} | {r['north_limits']} | {r['V_over_V0_at_forcing']} |")
+    print(f"| {r['reading']} | {r['case']} | {r['first_bifurcations']} | {r['north_limits']} | {r['V_over_V0_at_forcing']} | {r['V_over_V0_at_reference_eps']} |")
 PY

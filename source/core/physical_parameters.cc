@@ -1,6 +1,7 @@
 #include <deal.II/base/numbers.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <mbshell/core/exceptions.h>
 #include <mbshell/core/parameters.h>
 #include <mbshell/core/physical_parameters.h>
 
@@ -49,6 +50,26 @@ namespace mbshell
                       "lambda_p k_p - k_p0 (model.md); false: k - k0, the "
                       "change of curvature alone (a reading studied in "
                       "doc/resonance.md).");
+    prm.add_parameter(
+      "Membrane law",
+      membrane_law,
+      "Mooney-Rivlin: W = (chi/6)[(1-b)(I1-3) + b(I2-3)] "
+      "(model.md); Hookean: W = chi/(1+nu_m) (E_s^2 + 2 nu_m "
+      "E_s E_p + E_p^2) in the Green strains E = (lambda^2-1)/2, "
+      "with the same area modulus chi and the shear modulus "
+      "chi (1-nu_m)/(1+nu_m) (a reading, doc/readings.md).",
+      Patterns::Selection("Mooney-Rivlin|Hookean"));
+    prm.add_parameter("Membrane Poisson ratio nu_m",
+                      membrane_nu,
+                      "Poisson ratio of the Hookean membrane law (unused by "
+                      "Mooney-Rivlin, whose small-strain value is 0.5).",
+                      Patterns::Double(-0.99, 0.99));
+    prm.add_parameter("Bending energy per current area",
+                      bending_per_current_area,
+                      "false: the bending energy is per unit reference area "
+                      "(model.md); true: per unit current area, i.e. "
+                      "multiplied by lambda_s lambda_p (a reading, "
+                      "doc/readings.md).");
     prm.add_parameter("Surface tension sigma (N/m)",
                       sigma,
                       "Gas-liquid surface tension.",
@@ -77,6 +98,21 @@ namespace mbshell
     prm.leave_subsection();
   }
 
+  void
+  PhysicalParameters::check() const
+  {
+    const bool hookean = (membrane_law == "Hookean");
+    if (!hookean && membrane_nu != 0.5)
+      throw BadParameter("Case/Membrane Poisson ratio nu_m",
+                         format(membrane_nu),
+                         "0.5 (it is used only when Case/Membrane law = "
+                         "Hookean)");
+    if (hookean && softness_b != 0.)
+      throw BadParameter("Case/Mooney-Rivlin softness b",
+                         format(softness_b),
+                         "0 when Case/Membrane law = Hookean");
+  }
+
   Scales::Scales(const PhysicalParameters &p)
   {
     const double omega = 2. * numbers::PI * p.frequency_MHz * 1e6;
@@ -91,10 +127,13 @@ namespace mbshell
     Re_s = (p.mu_s > 0 ? p.rho * omega * std::pow(length, 3) / p.mu_s : 1e300);
     Re_sh =
       (p.mu_sh > 0 ? p.rho * omega * std::pow(length, 3) / p.mu_sh : 1e300);
-    P_st                = p.p_st / pressure;
-    gamma               = p.gamma;
-    softness_b          = p.softness_b;
-    poisson_nu          = p.poisson_nu;
-    stretched_curvature = p.stretched_curvature;
+    P_st                     = p.p_st / pressure;
+    gamma                    = p.gamma;
+    softness_b               = p.softness_b;
+    poisson_nu               = p.poisson_nu;
+    stretched_curvature      = p.stretched_curvature;
+    hookean_membrane         = (p.membrane_law == "Hookean");
+    membrane_nu              = p.membrane_nu;
+    bending_per_current_area = p.bending_per_current_area;
   }
 } // namespace mbshell

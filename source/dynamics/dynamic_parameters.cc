@@ -85,6 +85,7 @@ namespace mbshell
     void
     DynamicParameters::check()
     {
+      physical.check();
       forcing.check();
       mesh.check();
       steps.check();

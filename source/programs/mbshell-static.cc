@@ -104,6 +104,7 @@ namespace
     void
     check() const
     {
+      physical.check();
       settings.check();
       output.check();
       if (n_post > 0 && !spherical)

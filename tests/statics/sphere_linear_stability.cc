@@ -3,11 +3,14 @@
 // discrete shell against the independent linearised calculation of
 // doc/theory/linear-stability.md. For a Legendre mode n (L = n(n+1)) with
 // normal displacement W P_n and tangential V dP_n/dtheta,
-//   K = [[4G + B + (L-2)/We, -2GL - B], [-2GL - B, 4G/3 L(L-1/2) + B]],
+//   K = [[4G + B + (L-2)/We, -2GL - B], [-2GL - B, G L^2 + S L(L-2) + B]],
 //   M = diag(1, L),  B = K_B L (L - 1 + nu),
-// and mu are the roots of det(K - mu M) = 0. The lower root (the bending
-// branch that buckles) and the upper root (membrane branch) are compared for
-// n = 2..6 at several resolutions; the error must converge.
+// with G the area modulus and S the membrane's small-strain shear modulus
+// (G/3 for Mooney-Rivlin, G (1-nu_m)/(1+nu_m) for the Hookean law), and mu
+// are the roots of det(K - mu M) = 0. The lower root (the bending branch
+// that buckles) and the upper root (membrane branch) are compared for
+// n = 2..6 at several resolutions, for Mooney-Rivlin and for the Hookean
+// membrane with nu_m = 0.8; the error must converge.
 
 #include <deal.II/base/convergence_table.h>
 
@@ -31,7 +34,10 @@ analytic(const shell::ShellMaterial &m, const unsigned int n, double mu[2])
   const double B   = m.K_B * L * (L - 1. + m.nu);
   const double K11 = 4. * m.G + B + (L - 2.) * m.inv_We;
   const double K12 = -2. * m.G * L - B;
-  const double K22 = 4. * m.G / 3. * L * (L - 0.5) + B;
+  const double S   = m.hookean_membrane ?
+                       m.G * (1. - m.membrane_nu) / (1. + m.membrane_nu) :
+                       m.G / 3.;
+  const double K22 = m.G * L * L + S * L * (L - 2.) + B;
   const double b   = K11 * L + K22;
   const double c   = K11 * K22 - K12 * K12;
   const double d   = std::sqrt(b * b - 4. * L * c);
@@ -39,16 +45,13 @@ analytic(const shell::ShellMaterial &m, const unsigned int n, double mu[2])
   mu[1]            = (b + d) / (2. * L);
 }
 
-int
-main()
+void
+check_material(const PhysicalParameters &phys, std::ofstream &out)
 {
-  // Eigenvalue errors to 1e-4 relative (an eigenvalue drift of 1e-8).
-  std::ofstream            out = golden_output(1e-4, 1e-12);
-  const PhysicalParameters phys;
-  const Scales             sc(phys);
-  const auto               mat = shell::material_from_scales(sc);
-  ConvergenceTable         table;
-  std::vector<double>      finest_error(2, 0.);
+  const Scales        sc(phys);
+  const auto          mat = shell::material_from_scales(sc);
+  ConvergenceTable    table;
+  std::vector<double> finest_error(2, 0.);
   for (const unsigned int N : {16u, 32u, 64u})
     {
       const shell::BSplineCurve  curve(N);
@@ -105,4 +108,18 @@ main()
   MBSHELL_CHECK(finest_error[0] < 1e-4 && finest_error[1] < 1e-4,
                 "eigenvalue mismatch " << finest_error[0] << " "
                                        << finest_error[1]);
+}
+
+int
+main()
+{
+  // Eigenvalue errors to 1e-4 relative (an eigenvalue drift of 1e-8).
+  std::ofstream      out = golden_output(1e-4, 1e-12);
+  PhysicalParameters phys;
+  out << "Mooney-Rivlin membrane" << std::endl;
+  check_material(phys, out);
+  phys.membrane_law = "Hookean";
+  phys.membrane_nu  = 0.8;
+  out << "Hookean membrane, nu_m = 0.8" << std::endl;
+  check_material(phys, out);
 }

@@ -24,17 +24,28 @@ namespace mbshell
     double softness_b = 0.0;      // Mooney-Rivlin softness b
     double poisson_nu = 0.8;      // bending Poisson ratio
     // Bending strains lambda k - k0 (true) or k - k0 (doc/resonance.md).
-    bool   stretched_curvature = true;
-    double sigma               = 0.051;    // surface tension (N/m)
-    double rho                 = 1000.0;   // liquid density (kg/m^3)
-    double mu                  = 1.0e-3;   // liquid viscosity (Pa s)
-    double p_st                = 101325.0; // ambient pressure (Pa)
-    double gamma               = 1.07;     // polytropic exponent
-    double frequency_MHz       = 1.0; // reference (forcing) frequency (MHz)
+    bool stretched_curvature = true;
+    // Membrane law (doc/readings.md): "Mooney-Rivlin" (model.md) or
+    // "Hookean", a 2D St Venant-Kirchhoff law with the same area modulus chi
+    // and the membrane Poisson ratio below.
+    std::string membrane_law = "Mooney-Rivlin";
+    double      membrane_nu  = 0.5; // Hookean only; 0.5 = shear chi/3 as MR
+    // Bending energy per reference area (model.md) or per current area.
+    bool   bending_per_current_area = false;
+    double sigma                    = 0.051;    // surface tension (N/m)
+    double rho                      = 1000.0;   // liquid density (kg/m^3)
+    double mu                       = 1.0e-3;   // liquid viscosity (Pa s)
+    double p_st                     = 101325.0; // ambient pressure (Pa)
+    double gamma                    = 1.07;     // polytropic exponent
+    double frequency_MHz = 1.0; // reference (forcing) frequency (MHz)
 
     /// The Case subsection, bound to the members (read by parse_input).
     void
     add_parameters(dealii::ParameterHandler &prm);
+    /// Cross-checks after reading (throws BadParameter): the entries of one
+    /// membrane law are refused with the other, where they would be ignored.
+    void
+    check() const;
   };
 
   /**
@@ -62,6 +73,9 @@ namespace mbshell
     double softness_b;
     double poisson_nu;
     bool   stretched_curvature;
+    bool   hookean_membrane;
+    double membrane_nu;
+    bool   bending_per_current_area;
   };
 } // namespace mbshell
 
