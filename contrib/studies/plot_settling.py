@@ -2,10 +2,13 @@
 """Settling of the mean speed: the per-period speeds of longer runs
 (each a folder with periods.csv, named like case-I-f1.6MHz-20periods), the
 mean and spread over the second half of the first ten periods against
-those over periods 11 to the end. Writes DIR/settling.csv and
-DIR/settling.png.
+those over periods 11 to the end, and the means over periods 11-15 and
+16-20 (equal if the speed has settled). Writes DIR/settling.csv and
+DIR/settling.png; with the sweeps' sweep.csv files also
+DIR/speed_vs_frequency_settled.png, the ten-period sweep beside the
+periods 11-20 means of the longer runs.
 
-    plot_settling.py DIR
+    plot_settling.py DIR [sweep.csv ...]
 """
 import csv
 import os
@@ -20,14 +23,17 @@ d = sys.argv[1]
 runs = sorted(r for r in os.listdir(d) if os.path.exists(os.path.join(d, r, "periods.csv")))
 fig, ax = plt.subplots(figsize=(7, 4.5))
 with open(os.path.join(d, "settling.csv"), "w") as out:
-    out.write("run,periods,u_mean_6_10,u_std_6_10,u_mean_11_end,u_std_11_end\n")
+    out.write("run,periods,u_mean_6_10,u_std_6_10,u_mean_11_end,u_std_11_end,"
+              "u_mean_11_15,u_mean_16_20\n")
     for k, run in enumerate(runs):
         rows = list(csv.DictReader(open(os.path.join(d, run, "periods.csv"))))
         u = [float(r["u_mean_m_per_s"]) for r in rows]
         first, later = u[5:10], u[10:]
         stats = [statistics.mean(first), statistics.stdev(first)] if len(first) == 5 else [float("nan")] * 2
         stats += [statistics.mean(later), statistics.stdev(later)] if len(later) > 1 else [float("nan")] * 2
-        out.write("%s,%d,%.6g,%.3g,%.6g,%.3g\n" % (run, len(u), *stats))
+        halves = [statistics.mean(u[a:b]) if len(u) >= b else float("nan")
+                  for a, b in ((10, 15), (15, 20))]
+        out.write("%s,%d,%.6g,%.3g,%.6g,%.3g,%.6g,%.6g\n" % (run, len(u), *stats, *halves))
         ax.plot(range(1, len(u) + 1), u, marker="o", ms=3, color=f"C{k}", label=run)
 ax.axvspan(5.5, 10.5, color="0.9", label="periods 6-10 (the 10-period mean)")
 ax.set_xlabel("period")
@@ -37,3 +43,42 @@ ax.legend(fontsize=7)
 fig.tight_layout()
 fig.savefig(os.path.join(d, "settling.png"), dpi=110)
 print(open(os.path.join(d, "settling.csv")).read())
+
+if len(sys.argv) > 2:
+    settled = list(csv.DictReader(open(os.path.join(d, "settling.csv"))))
+    sweeps = [list(csv.DictReader(open(f))) for f in sys.argv[2:]]
+    fig, axes = plt.subplots(1, len(sweeps), figsize=(6 * len(sweeps), 4.3), squeeze=False)
+    for ax, sweep in zip(axes[0], sweeps):
+        case = sweep[0]["case"]
+        f = [float(r["f_MHz"]) for r in sweep]
+        u = [float(r["u_mean_m_per_s"]) for r in sweep]
+        ax.plot(f, u, "o-", color="0.5", label="10 periods: mean of periods 6-10")
+        cut = [(float(r["f_MHz"]), float(r["u_mean_m_per_s"]), r["periods_run"])
+               for r in sweep if r["status"] != "ok"]
+        for fc, uc, n in cut:
+            ax.plot(fc, uc, "x", color="k", ms=9,
+                    label=f"10-period run stopped at period {n} (self-contact)")
+        pts = []
+        for r in settled:
+            name = r["run"]
+            if not name.startswith(f"case-{case}-f") or int(r["periods"]) < 20:
+                continue
+            pts.append((float(name.split("-f")[1].split("MHz")[0]),
+                        float(r["u_mean_11_end"]), float(r["u_std_11_end"])))
+        pts.sort()
+        if pts:
+            ax.errorbar([p[0] for p in pts], [p[1] for p in pts], yerr=[p[2] for p in pts],
+                        fmt="s-", color="C3", capsize=3,
+                        label="20 periods: mean of periods 11-20 (bar: spread)")
+        stopped = [r for r in settled if r["run"].startswith(f"case-{case}-f") and int(r["periods"]) < 20]
+        for r in stopped:
+            fs = float(r["run"].split("-f")[1].split("MHz")[0])
+            ax.plot(fs, float(r["u_mean_11_end"]), "v", color="C3", ms=8,
+                    label=f"stopped by self-contact at period {r['periods']}")
+        ax.set_title(f"Case {case}: speed against frequency, 10 and 20 periods")
+        ax.set_xlabel("frequency (MHz)")
+        ax.set_ylabel("mean speed (m/s), + toward the dimple")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "speed_vs_frequency_settled.png"), dpi=110)
