@@ -2,8 +2,10 @@
 """Settling of the mean speed: the per-period speeds of longer runs
 (each a folder with periods.csv, named like case-I-f1.6MHz-20periods), the
 mean and spread over the second half of the first ten periods against
-those over periods 11 to the end, and the means over periods 11-15 and
-16-20 (equal if the speed has settled). Writes DIR/settling.csv and
+those over periods 11 to the end, and the means over periods 11-14 and
+17-20 (equal if the speed has settled; blocks of an even number of
+periods, so that a period-doubled response is averaged over whole
+cycles). Writes DIR/settling.csv and
 DIR/settling.png; with the sweeps' sweep.csv files also
 DIR/speed_vs_frequency_settled.png, the ten-period sweep beside the
 periods 11-20 means of the longer runs.
@@ -24,7 +26,7 @@ runs = sorted(r for r in os.listdir(d) if os.path.exists(os.path.join(d, r, "per
 fig, ax = plt.subplots(figsize=(7, 4.5))
 with open(os.path.join(d, "settling.csv"), "w") as out:
     out.write("run,periods,u_mean_6_10,u_std_6_10,u_mean_11_end,u_std_11_end,"
-              "u_mean_11_15,u_mean_16_20\n")
+              "u_mean_11_14,u_mean_17_20,u_std_pairs_11_end\n")
     for k, run in enumerate(runs):
         rows = list(csv.DictReader(open(os.path.join(d, run, "periods.csv"))))
         u = [float(r["u_mean_m_per_s"]) for r in rows]
@@ -32,8 +34,13 @@ with open(os.path.join(d, "settling.csv"), "w") as out:
         stats = [statistics.mean(first), statistics.stdev(first)] if len(first) == 5 else [float("nan")] * 2
         stats += [statistics.mean(later), statistics.stdev(later)] if len(later) > 1 else [float("nan")] * 2
         halves = [statistics.mean(u[a:b]) if len(u) >= b else float("nan")
-                  for a, b in ((10, 15), (15, 20))]
-        out.write("%s,%d,%.6g,%.3g,%.6g,%.3g,%.6g,%.6g\n" % (run, len(u), *stats, *halves))
+                  for a, b in ((10, 14), (16, 20))]
+        # Spread of the two-period means: a period-doubled response
+        # alternates from one period to the next, its pairs do not.
+        pairs = [(u[k] + u[k + 1]) / 2 for k in range(10, len(u) - 1, 2)]
+        pair_std = statistics.stdev(pairs) if len(pairs) > 1 else float("nan")
+        out.write("%s,%d,%.6g,%.3g,%.6g,%.3g,%.6g,%.6g,%.3g\n"
+                  % (run, len(u), *stats, *halves, pair_std))
         ax.plot(range(1, len(u) + 1), u, marker="o", ms=3, color=f"C{k}", label=run)
 ax.axvspan(5.5, 10.5, color="0.9", label="periods 6-10 (the 10-period mean)")
 ax.set_xlabel("period")
@@ -64,12 +71,12 @@ if len(sys.argv) > 2:
             if not name.startswith(f"case-{case}-f") or int(r["periods"]) < 20:
                 continue
             pts.append((float(name.split("-f")[1].split("MHz")[0]),
-                        float(r["u_mean_11_end"]), float(r["u_std_11_end"])))
+                        float(r["u_mean_11_end"]), float(r["u_std_pairs_11_end"])))
         pts.sort()
         if pts:
             ax.errorbar([p[0] for p in pts], [p[1] for p in pts], yerr=[p[2] for p in pts],
                         fmt="s-", color="C3", capsize=3,
-                        label="20 periods: mean of periods 11-20 (bar: spread)")
+                        label="20 periods: mean of periods 11-20 (bar: spread of its two-period means)")
         stopped = [r for r in settled if r["run"].startswith(f"case-{case}-f") and int(r["periods"]) < 20]
         for r in stopped:
             fs = float(r["run"].split("-f")[1].split("MHz")[0])

@@ -40,7 +40,7 @@ readings=(
   "theta0=0.3;w0=0.15|Imperfection/Width from=theta0|Imperfection/Width theta0=0.3|Imperfection/Amplitude w0=0.15"
   "theta0=0.3;w0=0.2|Imperfection/Width from=theta0|Imperfection/Width theta0=0.3|Imperfection/Amplitude w0=0.2"
 )
-echo "reading,case,eps_P4,eps_P5,first_bifurcations,north_limits,V_over_V0_at_forcing,V_over_V0_at_reference_eps" > readings.csv
+echo "reading,case,eps_P4,eps_P5,first_bifurcations,north_limits,V_over_V0_at_forcing,V_over_V0_at_reference_eps,f_sf_static_MHz,f_c_static_MHz" > readings.csv
 for entry in "${readings[@]}"; do
   name=${entry%%|*}; over=${entry#*|}
   for c in I II; do
@@ -52,9 +52,20 @@ for entry in "${readings[@]}"; do
     "$here/contrib/benchmarks/prm_variant.py" "$here/prm/static-case-$c.prm" "$run.prm" "${args[@]}" > /dev/null
     [ -f "out-$run/critical-points.csv" ] || "$build/mbshell-static" "$run.prm" > "$run.log" 2>&1 || true
     eps_f=$([ $c = I ] && echo 0.8 || echo 0.6)
-    /usr/bin/python3 - "out-$run" "$name" "$c" "$eps_f" >> readings.csv <<'PY'
+    # Breathing frequencies from the branch's volume stiffness (the static
+    # estimate of doc/resonance.md, within 1-2 % of the step responses):
+    # stress-free (0 -> 0.1) and compressed (eps_f -> eps_f + 0.1); "n/a"
+    # where the step would cross a fold.
+    estimate() {
+      /usr/bin/python3 "$here/contrib/resonance_static_estimate.py" "out-$run/branch-dimple-north.csv" "$1" "$2" 2>/dev/null |
+        sed -n 's/.*secant f = \([0-9.]*\) MHz.*/\1/p' | grep . || echo n/a
+    }
+    f_sf=$(estimate 0 0.1)
+    f_c=$(estimate "$eps_f" "$(/usr/bin/python3 -c "print($eps_f + 0.1)")")
+    /usr/bin/python3 - "out-$run" "$name" "$c" "$eps_f" "$f_sf" "$f_c" >> readings.csv <<'PY'
 import csv, os, sys
 out, name, case, eps_f = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
+f_sf, f_c = sys.argv[5], sys.argv[6]
 def rows(f):
     p = os.path.join(out, f)
     return list(csv.DictReader(open(p))) if os.path.exists(p) else []
@@ -77,7 +88,7 @@ x = v_at(eps_f)
 # (0.81, 0.91), (0.68, 1.20): this branch's V/V0 at their eps.
 ref = " / ".join(f"{v_at(x):.3f}" for x in (0.41, 0.80, 0.91, 1.20)) if case == "I" else ""
 lim = " / ".join(f"{l:.4f}" for l in limits) if limits else "none"
-print(f"{name},{case},{sph.get('4', float('nan')):.4f},{sph.get('5', float('nan')):.4f},{first},{lim},{x:.4f},{ref}")
+print(f"{name},{case},{sph.get('4', float('nan')):.4f},{sph.get('5', float('nan')):.4f},{first},{lim},{x:.4f},{ref},{f_sf},{f_c}")
 PY
   done
 done
@@ -86,8 +97,8 @@ cp readings.csv "$results/readings.csv"
   "$results/readings-case-I.png"
 /usr/bin/python3 - readings.csv <<'PY'
 import csv, sys
-print("| reading | case | first two sphere bifurcations ε | north-dimple folds ε | V/V0 at ε = 0.8 (I) / 0.6 (II) | V/V0 at ε = 0.41 / 0.80 / 0.91 / 1.20 (reference: 0.95 / 0.89 / 0.81 / 0.68) |")
-print("|---|---|---|---|---|---|")
+print("| reading | case | first two sphere bifurcations ε | north-dimple folds ε | V/V0 at ε = 0.8 (I) / 0.6 (II) | V/V0 at ε = 0.41 / 0.80 / 0.91 / 1.20 (reference: 0.95 / 0.89 / 0.81 / 0.68) | f_sf / f_c, static estimate (MHz) |")
+print("|---|---|---|---|---|---|---|")
 for r in csv.DictReader(open(sys.argv[1])):
-    print(f"| {r['reading']} | {r['case']} | {r['first_bifurcations']} | {r['north_limits']} | {r['V_over_V0_at_forcing']} | {r['V_over_V0_at_reference_eps']} |")
+    print(f"| {r['reading']} | {r['case']} | {r['first_bifurcations']} | {r['north_limits']} | {r['V_over_V0_at_forcing']} | {r['V_over_V0_at_reference_eps']} | {r['f_sf_static_MHz']} / {r['f_c_static_MHz']} |")
 PY
