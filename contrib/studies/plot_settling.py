@@ -8,7 +8,9 @@ periods, so that a period-doubled response is averaged over whole
 cycles). Writes DIR/settling.csv and
 DIR/settling.png; with the sweeps' sweep.csv files also
 DIR/speed_vs_frequency_settled.png, the ten-period sweep beside the
-periods 11-20 means of the longer runs.
+periods 11-20 means of the longer runs, and
+DIR/settling-ten-period-runs.csv, the two-period means of periods 7-8
+and 9-10 of every ten-period run and their relative change.
 
     plot_settling.py DIR [sweep.csv ...]
 """
@@ -52,6 +54,22 @@ fig.savefig(os.path.join(d, "settling.png"), dpi=110)
 print(open(os.path.join(d, "settling.csv")).read())
 
 if len(sys.argv) > 2:
+    # The ten-period runs of the sweeps: the two-period means of periods
+    # 7-8 and 9-10 (whole cycles also for a period-doubled response); their
+    # relative change says whether ten periods have settled the speed.
+    with open(os.path.join(d, "settling-ten-period-runs.csv"), "w") as out:
+        out.write("case,f_MHz,periods,u_mean_6_10,u_pair_7_8,u_pair_9_10,relative_change\n")
+        for f in sys.argv[2:]:
+            for r in csv.DictReader(open(f)):
+                folder = os.path.join(os.path.dirname(f), "f%gMHz-eps%g" % (float(r["f_MHz"]), float(r["eps"])))
+                rows = list(csv.DictReader(open(os.path.join(folder, "periods.csv"))))
+                u = [float(x["u_mean_m_per_s"]) for x in rows]
+                if len(u) < 10:
+                    out.write("%s,%s,%d,nan,nan,nan,nan\n" % (r["case"], r["f_MHz"], len(u)))
+                    continue
+                a, b = statistics.mean(u[6:8]), statistics.mean(u[8:10])
+                out.write("%s,%s,%d,%.4g,%.4g,%.4g,%.3f\n" % (r["case"], r["f_MHz"], len(u),
+                          statistics.mean(u[5:10]), a, b, (b - a) / max(abs(b), 1e-300)))
     settled = list(csv.DictReader(open(os.path.join(d, "settling.csv"))))
     sweeps = [list(csv.DictReader(open(f))) for f in sys.argv[2:]]
     fig, axes = plt.subplots(1, len(sweeps), figsize=(6 * len(sweeps), 4.3), squeeze=False)
