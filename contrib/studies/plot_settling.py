@@ -5,8 +5,9 @@ mean and spread over the second half of the first ten periods against
 those over periods 11 to the end, and the means over periods 11-14 and
 17-20 (equal if the speed has settled; blocks of an even number of
 periods, so that a period-doubled response is averaged over whole
-cycles). Writes DIR/settling.csv and
-DIR/settling.png; with the sweeps' sweep.csv files also
+cycles). Writes DIR/settling.csv,
+DIR/settling.png and DIR/sweep-case-<case>-peak.csv (the runs' sweep.csv
+rows: the tables of prm/sweep-case-{I,II}-frequency-peak.prm); with the sweeps' sweep.csv files also
 DIR/speed_vs_frequency_settled.png, the ten-period sweep beside the
 periods 11-20 means of the longer runs, and
 DIR/settling-ten-period-runs.csv, the two-period means of periods 7-8
@@ -44,6 +45,20 @@ with open(os.path.join(d, "settling.csv"), "w") as out:
         out.write("%s,%d,%.6g,%.3g,%.6g,%.3g,%.6g,%.6g,%.3g\n"
                   % (run, len(u), *stats, *halves, pair_std))
         ax.plot(range(1, len(u) + 1), u, marker="o", ms=3, color=f"C{k}", label=run)
+# The longer runs as the sweep tables of the peak studies
+# (prm/sweep-case-{I,II}-frequency-peak.prm): DIR/sweep-case-<case>-peak.csv.
+by_case = {}
+for run in runs:
+    p = os.path.join(d, run, "sweep.csv")
+    if run.endswith("-20periods") and os.path.exists(p):
+        with open(p) as f:
+            header = f.readline()
+            for line in f:
+                by_case.setdefault(line.split(",")[0], [header]).append(line)
+for case, lines in by_case.items():
+    body = sorted(lines[1:], key=lambda l: float(l.split(",")[1]))
+    with open(os.path.join(d, f"sweep-case-{case}-peak.csv"), "w") as f:
+        f.writelines([lines[0]] + body)
 ax.axvspan(5.5, 10.5, color="0.9", label="periods 6-10 (the 10-period mean)")
 ax.set_xlabel("period")
 ax.set_ylabel("period mean speed (m/s), + toward the dimple")
