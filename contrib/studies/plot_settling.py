@@ -6,7 +6,8 @@ those over periods 11 to the end, and the means over periods 11-14 and
 17-20 (equal if the speed has settled; blocks of an even number of
 periods, so that a period-doubled response is averaged over whole
 cycles). Writes DIR/settling.csv,
-DIR/settling.png and DIR/sweep-case-<case>-peak.csv (the runs' sweep.csv
+DIR/settling.png (runs named -30periods add the mean of periods 21-30)
+and DIR/sweep-case-<case>-peak.csv (the runs' sweep.csv
 rows: the tables of prm/sweep-case-{I,II}-frequency-peak.prm); with the sweeps' sweep.csv files also
 DIR/speed_vs_frequency_settled.png, the ten-period sweep beside the
 periods 11-20 means of the longer runs, and
@@ -29,7 +30,7 @@ runs = sorted(r for r in os.listdir(d) if os.path.exists(os.path.join(d, r, "per
 fig, ax = plt.subplots(figsize=(7, 4.5))
 with open(os.path.join(d, "settling.csv"), "w") as out:
     out.write("run,periods,u_mean_6_10,u_std_6_10,u_mean_11_end,u_std_11_end,"
-              "u_mean_11_14,u_mean_17_20,u_std_pairs_11_end\n")
+              "u_mean_11_14,u_mean_17_20,u_std_pairs_11_end,u_mean_21_30\n")
     for k, run in enumerate(runs):
         rows = list(csv.DictReader(open(os.path.join(d, run, "periods.csv"))))
         u = [float(r["u_mean_m_per_s"]) for r in rows]
@@ -42,8 +43,9 @@ with open(os.path.join(d, "settling.csv"), "w") as out:
         # alternates from one period to the next, its pairs do not.
         pairs = [(u[k] + u[k + 1]) / 2 for k in range(10, len(u) - 1, 2)]
         pair_std = statistics.stdev(pairs) if len(pairs) > 1 else float("nan")
-        out.write("%s,%d,%.6g,%.3g,%.6g,%.3g,%.6g,%.6g,%.3g\n"
-                  % (run, len(u), *stats, *halves, pair_std))
+        late = statistics.mean(u[20:30]) if len(u) >= 30 else float("nan")
+        out.write("%s,%d,%.6g,%.3g,%.6g,%.3g,%.6g,%.6g,%.3g,%.6g\n"
+                  % (run, len(u), *stats, *halves, pair_std, late))
         ax.plot(range(1, len(u) + 1), u, marker="o", ms=3, color=f"C{k}", label=run)
 # The longer runs as the sweep tables of the peak studies
 # (prm/sweep-case-{I,II}-frequency-peak.prm): DIR/sweep-case-<case>-peak.csv.
@@ -101,7 +103,8 @@ if len(sys.argv) > 2:
         pts = []
         for r in settled:
             name = r["run"]
-            if not name.startswith(f"case-{case}-f") or int(r["periods"]) < 20:
+            if not name.startswith(f"case-{case}-f") or not name.endswith("-20periods") \
+                    or int(r["periods"]) < 20:
                 continue
             pts.append((float(name.split("-f")[1].split("MHz")[0]),
                         float(r["u_mean_11_end"]), float(r["u_std_pairs_11_end"])))
@@ -110,12 +113,18 @@ if len(sys.argv) > 2:
             ax.errorbar([p[0] for p in pts], [p[1] for p in pts], yerr=[p[2] for p in pts],
                         fmt="s-", color="C3", capsize=3,
                         label="20 periods: mean of periods 11-20 (bar: spread of its two-period means)")
+        longer = sorted((float(r["run"].split("-f")[1].split("MHz")[0]), float(r["u_mean_21_30"]))
+                        for r in settled
+                        if r["run"].startswith(f"case-{case}-f") and r["run"].endswith("-30periods"))
+        if longer:
+            ax.plot([p[0] for p in longer], [p[1] for p in longer], "D", color="C0", ms=7,
+                    label="30 periods: mean of periods 21-30")
         stopped = [r for r in settled if r["run"].startswith(f"case-{case}-f") and int(r["periods"]) < 20]
         for r in stopped:
             fs = float(r["run"].split("-f")[1].split("MHz")[0])
             ax.plot(fs, float(r["u_mean_11_end"]), "v", color="C3", ms=8,
                     label=f"stopped by self-contact at period {r['periods']}")
-        ax.set_title(f"Case {case}: speed against frequency, 10 and 20 periods")
+        ax.set_title(f"Case {case}: speed against frequency, by run length")
         ax.set_xlabel("frequency (MHz)")
         ax.set_ylabel("mean speed (m/s), + toward the dimple")
         ax.grid(alpha=0.3)
