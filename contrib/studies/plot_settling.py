@@ -25,6 +25,20 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+
+
+def frequency_of(run):
+    """The forcing frequency (MHz) in a run's name, case-I-f1.6MHz-20periods."""
+    return float(run.split("-f")[1].split("MHz")[0])
+
+
+def finish(fig, ax, path):
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
 d = sys.argv[1]
 runs = sorted(r for r in os.listdir(d) if os.path.exists(os.path.join(d, r, "periods.csv")))
 fig, ax = plt.subplots(figsize=(7, 4.5))
@@ -41,7 +55,7 @@ with open(os.path.join(d, "settling.csv"), "w") as out:
                   for a, b in ((10, 14), (16, 20))]
         # Spread of the two-period means: a period-doubled response
         # alternates from one period to the next, its pairs do not.
-        pairs = [(u[k] + u[k + 1]) / 2 for k in range(10, len(u) - 1, 2)]
+        pairs = [(u[j] + u[j + 1]) / 2 for j in range(10, len(u) - 1, 2)]
         pair_std = statistics.stdev(pairs) if len(pairs) > 1 else float("nan")
         late = statistics.mean(u[20:30]) if len(u) >= 30 else float("nan")
         out.write("%s,%d,%.6g,%.3g,%.6g,%.3g,%.6g,%.6g,%.3g,%.6g\n"
@@ -64,10 +78,7 @@ for case, lines in by_case.items():
 ax.axvspan(5.5, 10.5, color="0.9", label="periods 6-10 (the 10-period mean)")
 ax.set_xlabel("period")
 ax.set_ylabel("period mean speed (m/s), + toward the dimple")
-ax.grid(alpha=0.3)
-ax.legend(fontsize=7)
-fig.tight_layout()
-fig.savefig(os.path.join(d, "settling.png"), dpi=110)
+finish(fig, ax, os.path.join(d, "settling.png"))
 print(open(os.path.join(d, "settling.csv")).read())
 
 if len(sys.argv) > 2:
@@ -106,14 +117,14 @@ if len(sys.argv) > 2:
             if not name.startswith(f"case-{case}-f") or not name.endswith("-20periods") \
                     or int(r["periods"]) < 20:
                 continue
-            pts.append((float(name.split("-f")[1].split("MHz")[0]),
+            pts.append((frequency_of(name),
                         float(r["u_mean_11_end"]), float(r["u_std_pairs_11_end"])))
         pts.sort()
         if pts:
             ax.errorbar([p[0] for p in pts], [p[1] for p in pts], yerr=[p[2] for p in pts],
                         fmt="s-", color="C3", capsize=3,
                         label="20 periods: mean of periods 11-20 (bar: spread of its two-period means)")
-        longer = sorted((float(r["run"].split("-f")[1].split("MHz")[0]), float(r["u_mean_21_30"]))
+        longer = sorted((frequency_of(r["run"]), float(r["u_mean_21_30"]))
                         for r in settled
                         if r["run"].startswith(f"case-{case}-f") and r["run"].endswith("-30periods"))
         if longer:
@@ -121,13 +132,9 @@ if len(sys.argv) > 2:
                     label="30 periods: mean of periods 21-30")
         stopped = [r for r in settled if r["run"].startswith(f"case-{case}-f") and int(r["periods"]) < 20]
         for r in stopped:
-            fs = float(r["run"].split("-f")[1].split("MHz")[0])
-            ax.plot(fs, float(r["u_mean_11_end"]), "v", color="C3", ms=8,
+            ax.plot(frequency_of(r["run"]), float(r["u_mean_11_end"]), "v", color="C3", ms=8,
                     label=f"stopped by self-contact at period {r['periods']}")
         ax.set_title(f"Case {case}: speed against frequency, by run length")
         ax.set_xlabel("frequency (MHz)")
         ax.set_ylabel("mean speed (m/s), + toward the dimple")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(d, "speed_vs_frequency_settled.png"), dpi=110)
+        finish(fig, ax, os.path.join(d, "speed_vs_frequency_settled.png"))

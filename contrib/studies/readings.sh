@@ -52,6 +52,7 @@ for entry in "${readings[@]}"; do
     "$here/contrib/benchmarks/prm_variant.py" "$here/prm/static-case-$c.prm" "$run.prm" "${args[@]}" > /dev/null
     [ -f "out-$run/critical-points.csv" ] || "$build/mbshell-static" "$run.prm" > "$run.log" 2>&1 || true
     eps_f=$([ $c = I ] && echo 0.8 || echo 0.6)
+    eps_step=$([ $c = I ] && echo 0.9 || echo 0.7)
     # Breathing frequencies from the branch's volume stiffness (the static
     # estimate of doc/resonance.md, within 1-2 % of the step responses):
     # stress-free (0 -> 0.1) and compressed (eps_f -> eps_f + 0.1); "n/a"
@@ -61,7 +62,7 @@ for entry in "${readings[@]}"; do
         sed -n 's/.*secant f = \([0-9.]*\) MHz.*/\1/p' | grep . || echo n/a
     }
     f_sf=$(estimate 0 0.1)
-    f_c=$(estimate "$eps_f" "$(/usr/bin/python3 -c "print($eps_f + 0.1)")")
+    f_c=$(estimate "$eps_f" "$eps_step")
     /usr/bin/python3 - "out-$run" "$name" "$c" "$eps_f" "$f_sf" "$f_c" >> readings.csv <<'PY'
 import csv, os, sys
 out, name, case, eps_f = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])

@@ -50,15 +50,18 @@ namespace mbshell
                       "lambda_p k_p - k_p0 (model.md); false: k - k0, the "
                       "change of curvature alone (a reading studied in "
                       "doc/resonance.md).");
-    prm.add_parameter(
-      "Membrane law",
-      membrane_law,
-      "Mooney-Rivlin: W = (chi/6)[(1-b)(I1-3) + b(I2-3)] "
-      "(model.md); Hookean: W = chi/(1+nu_m) (E_s^2 + 2 nu_m "
-      "E_s E_p + E_p^2) in the Green strains E = (lambda^2-1)/2, "
-      "with the same area modulus chi and the shear modulus "
-      "chi (1-nu_m)/(1+nu_m) (a reading, doc/readings.md).",
-      Patterns::Selection("Mooney-Rivlin|Hookean"));
+    static const SelectionNames<MembraneLaw> membrane_law_names = {
+      {MembraneLaw::mooney_rivlin, "Mooney-Rivlin"},
+      {MembraneLaw::hookean, "Hookean"}};
+    add_selection(prm,
+                  "Membrane law",
+                  membrane_law,
+                  membrane_law_names,
+                  "Mooney-Rivlin: W = (chi/6)[(1-b)(I1-3) + b(I2-3)] "
+                  "(model.md); Hookean: W = chi/(1+nu_m) (E_s^2 + 2 nu_m "
+                  "E_s E_p + E_p^2) in the Green strains E = (lambda^2-1)/2, "
+                  "with the same area modulus chi and the shear modulus "
+                  "chi (1-nu_m)/(1+nu_m) (a reading, doc/readings.md).");
     prm.add_parameter("Membrane Poisson ratio nu_m",
                       membrane_nu,
                       "Poisson ratio of the Hookean membrane law (unused by "
@@ -101,7 +104,7 @@ namespace mbshell
   void
   PhysicalParameters::check() const
   {
-    const bool hookean = (membrane_law == "Hookean");
+    const bool hookean = (membrane_law == MembraneLaw::hookean);
     if (!hookean && membrane_nu != 0.5)
       throw BadParameter("Case/Membrane Poisson ratio nu_m",
                          format(membrane_nu),
@@ -127,12 +130,13 @@ namespace mbshell
     Re_s = (p.mu_s > 0 ? p.rho * omega * std::pow(length, 3) / p.mu_s : 1e300);
     Re_sh =
       (p.mu_sh > 0 ? p.rho * omega * std::pow(length, 3) / p.mu_sh : 1e300);
-    P_st                     = p.p_st / pressure;
-    gamma                    = p.gamma;
-    softness_b               = p.softness_b;
-    poisson_nu               = p.poisson_nu;
-    stretched_curvature      = p.stretched_curvature;
-    hookean_membrane         = (p.membrane_law == "Hookean");
+    P_st                = p.p_st / pressure;
+    gamma               = p.gamma;
+    softness_b          = p.softness_b;
+    poisson_nu          = p.poisson_nu;
+    stretched_curvature = p.stretched_curvature;
+    hookean_membrane =
+      (p.membrane_law == PhysicalParameters::MembraneLaw::hookean);
     membrane_nu              = p.membrane_nu;
     bending_per_current_area = p.bending_per_current_area;
   }

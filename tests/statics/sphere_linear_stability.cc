@@ -118,7 +118,7 @@ main()
   PhysicalParameters phys;
   out << "Mooney-Rivlin membrane" << std::endl;
   check_material(phys, out);
-  phys.membrane_law = "Hookean";
+  phys.membrane_law = PhysicalParameters::MembraneLaw::hookean;
   phys.membrane_nu  = 0.8;
   out << "Hookean membrane, nu_m = 0.8" << std::endl;
   check_material(phys, out);

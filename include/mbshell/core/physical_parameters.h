@@ -25,10 +25,15 @@ namespace mbshell
     double poisson_nu = 0.8;      // bending Poisson ratio
     // Bending strains lambda k - k0 (true) or k - k0 (doc/resonance.md).
     bool stretched_curvature = true;
-    // Membrane law (doc/readings.md): "Mooney-Rivlin" (model.md) or
-    // "Hookean", a 2D St Venant-Kirchhoff law with the same area modulus chi
-    // and the membrane Poisson ratio below.
-    std::string membrane_law = "Mooney-Rivlin";
+    // Membrane law (doc/readings.md): Mooney-Rivlin (model.md) or Hookean,
+    // a 2D St Venant-Kirchhoff law with the same area modulus chi and the
+    // membrane Poisson ratio below.
+    enum class MembraneLaw
+    {
+      mooney_rivlin,
+      hookean
+    };
+    MembraneLaw membrane_law = MembraneLaw::mooney_rivlin;
     double      membrane_nu  = 0.5; // Hookean only; 0.5 = shear chi/3 as MR
     // Bending energy per reference area (model.md) or per current area.
     bool   bending_per_current_area = false;
