@@ -117,7 +117,7 @@ namespace mbshell
           flow.linear_solver == flow::LinearSolverType::block)
         throw BadParameter("Flow/Linear solver",
                            "block",
-                           "direct or gmres for the coupled bubble (the "
+                           "direct, gmres or chord for the coupled bubble (the "
                            "block preconditioner has no shell block)");
       if (model == Model::coupled)
         mesh.check_fits_in_memory();

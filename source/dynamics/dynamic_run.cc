@@ -209,6 +209,8 @@ namespace mbshell
       {
         bubble.integrator().run(t_end, [&](const time::StepReport &r) {
           stepped = true;
+          newton_iterations += r.newton_iterations;
+          linear_iterations += r.linear_iterations;
           observer(r);
         });
       }
@@ -221,6 +223,17 @@ namespace mbshell
         s << "coupled solver: " << n_steps << " steps (" << n_rejected
           << " rejected), final V/V0 = "
           << model.volume(bubble.shape()) / model.reference_volume();
+        if (!run.prm.output.test_mode)
+          {
+            // The work behind the wall time (not in golden outputs).
+            const auto &mesh = bubble.integrator().mesh_motion();
+            s << "\nwork: " << newton_iterations << " Newton and "
+              << linear_iterations
+              << " linear iterations; mesh: " << mesh.solves() << " solves ("
+              << mesh.newton_iterations() << " Winslow Newton iterations, "
+              << mesh.factorisations() << " factorisations), "
+              << mesh.corrections() << " corrections";
+          }
         return s.str();
       }
       std::string
@@ -240,7 +253,8 @@ namespace mbshell
     private:
       const DynamicRun    &run;
       time::CoupledBubble &bubble;
-      bool                 stepped = false;
+      bool                 stepped           = false;
+      unsigned long        newton_iterations = 0, linear_iterations = 0;
     };
 
     DynamicRun::DynamicRun(const DynamicParameters &parameters,

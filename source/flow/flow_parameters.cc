@@ -15,10 +15,14 @@ namespace mbshell
     const SelectionNames<LinearSolverType> FlowParameters::linear_solver_names =
       {{LinearSolverType::direct, "direct"},
        {LinearSolverType::gmres, "gmres"},
-       {LinearSolverType::block, "block"}};
+       {LinearSolverType::block, "block"},
+       {LinearSolverType::chord, "chord"}};
     const SelectionNames<MeshMotionType> FlowParameters::mesh_motion_names = {
       {MeshMotionType::laplace, "laplace"},
       {MeshMotionType::winslow, "winslow"}};
+    const SelectionNames<MeshSolves> FlowParameters::mesh_solves_names = {
+      {MeshSolves::every_newton_iteration, "every Newton iteration"},
+      {MeshSolves::once_per_step, "once per step"}};
 
     void
     FlowParameters::add_parameters(ParameterHandler &prm)
@@ -38,7 +42,16 @@ namespace mbshell
                     "GMRES preconditioned by a lagged factorisation, "
                     "refactorised when GMRES needs too many iterations; "
                     "block: GMRES with the block-triangular preconditioner "
-                    "(AMG velocity block, Cahouet-Chabard Schur complement).");
+                    "(AMG velocity block, Cahouet-Chabard Schur complement); "
+                    "chord: the lagged factorisation applied to the "
+                    "residual, which alone is assembled, refactorised when "
+                    "the iteration contracts by less than Chord contraction "
+                    "(doc/flow.md).");
+      prm.add_parameter("Chord contraction",
+                        chord_contraction,
+                        "With the chord solver: refactorise when an update "
+                        "is larger than this fraction of the one before.",
+                        Patterns::Double(1e-3, 0.9));
       prm.add_parameter("Direct solver",
                         direct_solver,
                         "Trilinos Amesos package for the factorisation.",
@@ -72,6 +85,24 @@ namespace mbshell
                     "winslow, the nonlinear Winslow (inverse-harmonic) "
                     "functional, which keeps the cells' shapes and cannot "
                     "fold a cell (doc/flow.md).");
+      add_selection(
+        prm,
+        "Mesh motion solves",
+        mesh_solves,
+        mesh_solves_names,
+        "With a coupled shell and Flow/Mesh motion = winslow: every Newton "
+        "iteration, the mesh is the Winslow minimiser for the shell "
+        "iterate; once per step, the mesh is solved for the predicted shell "
+        "and follows the Newton corrections of the shell (and the converged "
+        "shell) by the Laplace extension of their change (doc/flow.md).");
+      prm.add_parameter("Winslow tolerance",
+                        winslow_tolerance,
+                        "Max-norm of the last Newton update of the Winslow "
+                        "mesh (units of R0). The interior mesh enters the "
+                        "solution only through the cells' geometry and the "
+                        "mesh velocity, so 1e-8 leaves a mesh-velocity error "
+                        "of about a0 1e-8 (doc/flow.md).",
+                        Patterns::Double(1e-14, 1e-4));
       prm.add_parameter("Mesh stiffening",
                         mesh_stiffening,
                         "Cells weighted by |K_ref|^-stiffening in the mesh "

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mbshell
 {
@@ -44,10 +45,12 @@ namespace mbshell
         {
           solver.reset();
         }
-        double
-        coefficient() const
+        /// A factorisation of a step more than 25 % away is dropped.
+        void
+        drop_if_step_changed(const double a0)
         {
-          return factorised_a0;
+          if (exists() && std::abs(a0 - factorised_a0) > 0.25 * std::abs(a0))
+            drop();
         }
         /// As a preconditioner.
         void
@@ -68,14 +71,14 @@ namespace mbshell
       /// the iterations (GMRES's, plus one for the fallback).
       template <typename Preconditioner>
       unsigned int
-      gmres_or_factorise(SolverControl              &control,
-                         const unsigned int          restart,
-                         const SystemMatrices       &m,
-                         Vector                     &du,
-                         const Vector               &rhs,
-                         const Preconditioner       &P,
-                         Factorisation              &fallback,
-                         const double                a0)
+      gmres_or_factorise(SolverControl        &control,
+                         const unsigned int    restart,
+                         const SystemMatrices &m,
+                         Vector               &du,
+                         const Vector         &rhs,
+                         const Preconditioner &P,
+                         Factorisation        &fallback,
+                         const double          a0)
       {
         SolverGMRES<Vector> gmres(control,
                                   SolverGMRES<Vector>::AdditionalData(restart));
@@ -129,9 +132,7 @@ namespace mbshell
         void
         new_step(const double a0) override
         {
-          if (factorisation.exists() &&
-              std::abs(a0 - factorisation.coefficient()) > 0.25 * std::abs(a0))
-            factorisation.drop();
+          factorisation.drop_if_step_changed(a0);
         }
         unsigned int
         solve(const SystemMatrices &m,
@@ -155,6 +156,59 @@ namespace mbshell
         Factorisation      factorisation;
         const unsigned int max_iterations;
         const double       tolerance;
+      };
+
+      /// The chord (simplified Newton) iteration: the last factorisation
+      /// applied to the residual of the current iterate, across Newton
+      /// iterations and steps. It is refactorised from the current
+      /// Jacobian at the start, when the step changed much, and after an
+      /// update larger than the contraction factor times the one before
+      /// (the factorisation no longer describes the system).
+      class Chord : public LinearSolverStrategy
+      {
+      public:
+        explicit Chord(const FlowParameters &p)
+          : factorisation(p.direct_solver)
+          , contraction(p.chord_contraction)
+        {
+        }
+        void
+        new_step(const double a0) override
+        {
+          factorisation.drop_if_step_changed(a0);
+          // The first update of a step measures the predictor, not the
+          // factorisation.
+          previous_norm = std::numeric_limits<double>::infinity();
+        }
+        bool
+        needs_jacobian() const override
+        {
+          return !factorisation.exists() || refactorise;
+        }
+        unsigned int
+        solve(const SystemMatrices &m,
+              Vector               &du,
+              const Vector         &rhs,
+              const double          a0) override
+        {
+          if (needs_jacobian())
+            {
+              factorisation.factorise(m.jacobian, a0);
+              refactorise = false;
+            }
+          factorisation.vmult(du, rhs);
+          const double norm = du.linfty_norm();
+          if (norm > contraction * previous_norm)
+            refactorise = true;
+          previous_norm = norm;
+          return 1;
+        }
+
+      private:
+        Factorisation factorisation;
+        const double  contraction;
+        double        previous_norm = std::numeric_limits<double>::infinity();
+        bool          refactorise   = false;
       };
 
       /// GMRES with the block-triangular preconditioner (doc/flow.md),
@@ -205,6 +259,8 @@ namespace mbshell
             return std::make_unique<LaggedFactorisationGMRES>(p);
           case LinearSolverType::block:
             return std::make_unique<BlockPreconditionedGMRES>(p);
+          case LinearSolverType::chord:
+            return std::make_unique<Chord>(p);
         }
       return nullptr;
     }

@@ -140,12 +140,14 @@ namespace mbshell
     MeshMotion::MeshMotion(const parallel::distributed::Triangulation<2> &tria,
                            const MeshMotionType                           type,
                            const double       stiffening,
-                           const std::string &direct_solver)
+                           const std::string &direct_solver,
+                           const double       winslow_tolerance)
       : tria(tria)
       , comm(tria.get_communicator())
       , type(type)
       , stiffening(stiffening)
       , direct_solver(direct_solver)
+      , winslow_tolerance(winslow_tolerance)
       , fe(FE_Q<2>(2), 2)
       , dofs(tria)
       , reference(2)
@@ -276,9 +278,10 @@ namespace mbshell
       c.distribute(d_owned);
     }
 
-    void
-    MeshMotion::update(const InterfaceDisplacement &interface_displacement,
-                       const double                 shift_z)
+    AffineConstraints<double>
+    MeshMotion::boundary_data(
+      const InterfaceDisplacement &interface_displacement,
+      const double                 shift_z) const
     {
       AffineConstraints<double> c;
       make_constraints(dofs,
@@ -287,6 +290,16 @@ namespace mbshell
                        FunctionFromTensor(interface_displacement),
                        shift_z,
                        c);
+      return c;
+    }
+
+    void
+    MeshMotion::update(const InterfaceDisplacement &interface_displacement,
+                       const double                 shift_z)
+    {
+      const AffineConstraints<double> c =
+        boundary_data(interface_displacement, shift_z);
+      ++total_solves;
       if (type == MeshMotionType::winslow)
         {
           winslow_solve(c);
@@ -295,6 +308,50 @@ namespace mbshell
       Vector d;
       harmonic_extension(c, d);
       set_displacement(d);
+    }
+
+    AffineConstraints<double>
+    MeshMotion::boundary_increment(const AffineConstraints<double> &c,
+                                   const Vector                    &d_start,
+                                   const double                     s,
+                                   const Vector &current) const
+    {
+      AffineConstraints<double> increment;
+      increment.reinit(relevant);
+      for (const auto &line : c.get_lines())
+        {
+          increment.add_line(line.index);
+          increment.add_entries(line.index, line.entries);
+          if (line.entries.empty())
+            increment.set_inhomogeneity(line.index,
+                                        d_start[line.index] +
+                                          s * (line.inhomogeneity -
+                                               d_start[line.index]) -
+                                          current[line.index]);
+        }
+      increment.close();
+      return increment;
+    }
+
+    void
+    MeshMotion::correct(const InterfaceDisplacement &interface_displacement,
+                        const double                 shift_z)
+    {
+      if (type == MeshMotionType::laplace)
+        {
+          // The Laplace extension is linear: the same mesh as update().
+          update(interface_displacement, shift_z);
+          return;
+        }
+      const AffineConstraints<double> c =
+        boundary_data(interface_displacement, shift_z);
+      Vector d;
+      harmonic_extension(
+        boundary_increment(c, displacement_ghosted, 1., displacement_ghosted),
+        d);
+      add_owned(1., displacement_ghosted, d);
+      set_displacement(d);
+      ++total_corrections;
     }
 
     void
@@ -314,22 +371,9 @@ namespace mbshell
         {
           const double s_next = std::min(1., s + ds);
           ghosted             = current;
-          AffineConstraints<double> increment;
-          increment.reinit(relevant);
-          for (const auto &line : c.get_lines())
-            {
-              increment.add_line(line.index);
-              increment.add_entries(line.index, line.entries);
-              if (line.entries.empty())
-                increment.set_inhomogeneity(line.index,
-                                            d_start[line.index] +
-                                              s_next * (line.inhomogeneity -
-                                                        d_start[line.index]) -
-                                              ghosted[line.index]);
-            }
-          increment.close();
           Vector guess;
-          harmonic_extension(increment, guess);
+          harmonic_extension(boundary_increment(c, d_start, s_next, ghosted),
+                             guess);
           add_owned(1., current, guess);
           if (winslow_newton(guess))
             {
@@ -362,7 +406,7 @@ namespace mbshell
     bool
     MeshMotion::winslow_newton(Vector &d_owned)
     {
-      const double       tolerance      = 1e-10; // max-norm of the update, R0
+      const double       tolerance      = winslow_tolerance;
       const unsigned int max_iterations = 30;
       Vector             d(owned, relevant, comm), trial(owned, relevant, comm);
       d        = d_owned;

@@ -226,7 +226,11 @@ namespace mbshell
             update_geometry(solution);
           {
             const auto scope = timed_section(timer, "flow assembly");
-            assemble(data, solution, homogeneous, rhs, &matrices);
+            assemble(data,
+                     solution,
+                     homogeneous,
+                     rhs,
+                     linear_solver->needs_jacobian() ? &matrices : nullptr);
           }
           report.residual = rhs.linfty_norm();
           if (!std::isfinite(report.residual))

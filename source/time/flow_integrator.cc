@@ -82,14 +82,17 @@ namespace mbshell
       , control(step_control)
       , P_inf(P_inf)
       , far_field(flow_parameters.far_field, flow::outer_radius(tria))
+      , mesh_solves(flow_parameters.mesh_solves)
       , history(0.)
       , dt_next(step_control.initial)
     {
-      mesh = std::make_unique<flow::MeshMotion>(tria,
-                                                flow_parameters.mesh_motion,
-                                                flow_parameters.mesh_stiffening,
-                                                flow_parameters.direct_solver);
-      ns   = std::make_unique<flow::AxisymmetricNavierStokes>(tria,
+      mesh =
+        std::make_unique<flow::MeshMotion>(tria,
+                                           flow_parameters.mesh_motion,
+                                           flow_parameters.mesh_stiffening,
+                                           flow_parameters.direct_solver,
+                                           flow_parameters.winslow_tolerance);
+      ns = std::make_unique<flow::AxisymmetricNavierStokes>(tria,
                                                             *mesh,
                                                             flow_parameters,
                                                             coupling);
@@ -134,14 +137,18 @@ namespace mbshell
     }
 
     void
-    FlowIntegrator::move_mesh(const double t1)
+    FlowIntegrator::move_mesh(const double t1, const bool correction)
     {
       if (following)
-        mesh->update(
-          [&](const Point<2> &X) {
+        {
+          const auto interface = [&](const Point<2> &X) {
             return following->displacement(shape_iterate, X);
-          },
-          following->shift(shape_iterate));
+          };
+          if (correction)
+            mesh->correct(interface, following->shift(shape_iterate));
+          else
+            mesh->update(interface, following->shift(shape_iterate));
+        }
       else
         mesh->update(
           [&](const Point<2> &X) { return prescribed->displacement(X, t1); },
@@ -151,13 +158,14 @@ namespace mbshell
     void
     FlowIntegrator::update_geometry(const double               t1,
                                     const std::vector<double> &a,
-                                    StepReport                &report)
+                                    StepReport                &report,
+                                    const bool                 correction)
     {
       {
         const auto scope = timed_section(timer, "mesh motion");
         try
           {
-            move_mesh(t1);
+            move_mesh(t1, correction);
           }
         catch (const SolverFailure &e)
           {
@@ -260,25 +268,48 @@ namespace mbshell
       if (coupled)
         {
           shape_iterate = ns->extra_values(solution);
-          follow_shell  = [&](const Vector &iterate) {
-            shape_iterate = ns->extra_values(iterate);
-            update_geometry(t1, a, report);
+          // The mesh is already where an unchanged iterate puts it (the
+          // first Newton iteration starts from the predicted shell).
+          follow_shell = [&](const Vector &iterate) {
+            dealii::Vector<double> Y = ns->extra_values(iterate);
+            if (Y == shape_iterate)
+              return;
+            shape_iterate = std::move(Y);
+            update_geometry(t1,
+                            a,
+                            report,
+                            mesh_solves == flow::MeshSolves::once_per_step);
           };
+        }
+      // The Winslow iteration starts from the extrapolated mesh (the
+      // interior moves smoothly in time), if no cell of it folds; the
+      // minimiser does not depend on the start.
+      if (mesh->motion_type() == flow::MeshMotionType::winslow && d.size() > 1)
+        {
+          std::vector<const Vector *> levels;
+          for (unsigned int i = 0;
+               i < std::min<std::size_t>(order + 1, d.size());
+               ++i)
+            levels.push_back(&d[i]);
+          Vector d_predicted(mesh->new_vector());
+          combine(history.predictor(t1, levels.size() - 1),
+                  levels,
+                  d_predicted);
+          mesh->set_displacement(d_predicted);
+          if (mesh->min_jacobian_ratio() < minimum_jacobian_ratio_allowed())
+            mesh->set_displacement(d.front());
         }
       // The step data (BDF weights, levels) before Newton sets up the
       // constraints with them.
-      update_geometry(t1, a, report);
+      update_geometry(t1, a, report, false);
       const flow::NewtonReport newton =
         ns->solve(step_data, solution, follow_shell);
       report.newton_iterations = newton.iterations;
       report.linear_iterations = newton.linear_iterations;
+      // The mesh of the converged shell (it moved by at most the last
+      // Newton update).
       if (coupled && newton.converged)
-        {
-          // The mesh of the converged shell (it moved by at most the last
-          // Newton update).
-          shape_iterate = ns->extra_values(solution);
-          update_geometry(t1, a, report);
-        }
+        follow_shell(solution);
       if (!newton.converged)
         {
           mesh->set_displacement(d.front());

@@ -26,7 +26,8 @@ namespace mbshell
     {
       direct, // factorise every Newton iteration
       gmres,  // GMRES preconditioned by a lagged factorisation
-      block   // GMRES with the block-triangular preconditioner
+      block,  // GMRES with the block-triangular preconditioner
+      chord   // a lagged factorisation applied to the residual
     };
 
     /// How the interior of the mesh follows the interface (doc/flow.md).
@@ -36,23 +37,34 @@ namespace mbshell
       winslow  // nonlinear: the Winslow functional, Newton (flow/winslow.h)
     };
 
+    /// When the Winslow mesh is solved within a coupled time step.
+    enum class MeshSolves
+    {
+      every_newton_iteration, // for every shell iterate
+      once_per_step // for the predicted shell; Laplace-extended corrections
+    };
+
     struct FlowParameters
     {
       static const SelectionNames<FarFieldCondition> far_field_names;
       static const SelectionNames<LinearSolverType>  linear_solver_names;
       static const SelectionNames<MeshMotionType>    mesh_motion_names;
+      static const SelectionNames<MeshSolves>        mesh_solves_names;
 
       double            Re            = 100.;
       FarFieldCondition far_field     = FarFieldCondition::potential_correction;
       LinearSolverType  linear_solver = LinearSolverType::direct;
       /// The Trilinos Amesos package name, handed to Trilinos as it is.
-      std::string    direct_solver    = "Amesos_Klu"; // | Amesos_Mumps
-      double         newton_tolerance = 1e-9;         // max-norm of the update
-      unsigned int   max_newton       = 12;
-      unsigned int   max_gmres        = 30; // refactorise above this count
-      double gmres_tolerance = 1e-10; // relative to the Newton residual
-      MeshMotionType mesh_motion      = MeshMotionType::laplace;
-      double mesh_stiffening = 1.; // cells weighted by |K_ref|^-stiffening
+      std::string  direct_solver    = "Amesos_Klu"; // | Amesos_Mumps
+      double       newton_tolerance = 1e-9;         // max-norm of the update
+      unsigned int max_newton       = 12;
+      unsigned int max_gmres        = 30;    // refactorise above this count
+      double       gmres_tolerance  = 1e-10; // relative to the Newton residual
+      double chord_contraction   = 0.2; // refactorise above this update ratio
+      MeshMotionType mesh_motion = MeshMotionType::laplace;
+      MeshSolves     mesh_solves = MeshSolves::every_newton_iteration;
+      double winslow_tolerance   = 1e-10; // max-norm of the last update, R0
+      double mesh_stiffening     = 1.; // cells weighted by |K_ref|^-stiffening
 
       /// The Flow subsection, bound to the members.
       void

@@ -48,8 +48,16 @@ namespace mbshell
       new_step(const double /*a0*/)
       {
       }
+      /// Whether the next solve needs the Jacobian of the current iterate
+      /// (a chord iteration assembles the residual alone while it keeps
+      /// its factorisation).
+      virtual bool
+      needs_jacobian() const
+      {
+        return true;
+      }
       /// Solve; returns the number of linear iterations (1 for a direct
-      /// solve).
+      /// solve). Without needs_jacobian(), m holds an older Jacobian.
       virtual unsigned int
       solve(const SystemMatrices                        &m,
             dealii::TrilinosWrappers::MPI::Vector       &du,

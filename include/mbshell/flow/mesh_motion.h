@@ -66,7 +66,8 @@ namespace mbshell
       MeshMotion(const dealii::parallel::distributed::Triangulation<2> &tria,
                  const MeshMotionType type          = MeshMotionType::laplace,
                  const double         stiffening    = 1.,
-                 const std::string   &direct_solver = "Amesos_Klu");
+                 const std::string   &direct_solver = "Amesos_Klu",
+                 const double         winslow_tolerance = 1e-10);
       ~MeshMotion();
 
       /// The displacement of the interface point with reference position X.
@@ -78,6 +79,16 @@ namespace mbshell
       void
       update(const InterfaceDisplacement &interface_displacement,
              const double                 shift_z);
+
+      /// A small change of the interface (a Newton correction within a
+      /// time step): the current displacement plus the Laplace extension
+      /// of the change of the boundary data, without a Winslow solve. The
+      /// cells keep the shapes of the last solve up to the size of the
+      /// change; the caller checks min_jacobian_ratio(). For laplace the
+      /// same as update().
+      void
+      correct(const InterfaceDisplacement &interface_displacement,
+              const double                 shift_z);
 
       MeshMotionType
       motion_type() const
@@ -137,6 +148,17 @@ namespace mbshell
       {
         return total_factorisations;
       }
+      /// Winslow solves (update()) and corrections (correct()) so far.
+      unsigned int
+      solves() const
+      {
+        return total_solves;
+      }
+      unsigned int
+      corrections() const
+      {
+        return total_corrections;
+      }
 
     private:
       struct ReferenceCells;
@@ -146,6 +168,19 @@ namespace mbshell
       void
       harmonic_extension(const dealii::AffineConstraints<double> &c,
                          Vector &d_owned) const;
+      /// The constraints of the boundary data: the interface displacement,
+      /// the rigid shift of the outer sphere, d_x = 0 on the axis.
+      dealii::AffineConstraints<double>
+      boundary_data(const InterfaceDisplacement &interface_displacement,
+                    const double                 shift_z) const;
+      /// The boundary data of c, moved from those of d_start by the
+      /// fraction s, minus those of current: the data of the Laplace
+      /// extension that takes current there.
+      dealii::AffineConstraints<double>
+      boundary_increment(const dealii::AffineConstraints<double> &c,
+                         const Vector                            &d_start,
+                         const double                             s,
+                         const Vector &current) const;
       /// Minimise the Winslow functional for the boundary data of c.
       void
       winslow_solve(const dealii::AffineConstraints<double> &c);
@@ -159,11 +194,13 @@ namespace mbshell
       double
       winslow_energy(const Vector &d) const;
 
-      const dealii::parallel::distributed::Triangulation<2>  &tria;
-      MPI_Comm                                                comm;
-      const MeshMotionType                                    type;
-      const double                                            stiffening;
-      const std::string                                       direct_solver;
+      const dealii::parallel::distributed::Triangulation<2> &tria;
+      MPI_Comm                                               comm;
+      const MeshMotionType                                   type;
+      const double                                           stiffening;
+      const std::string                                      direct_solver;
+      /// Max-norm of the last Winslow Newton update (units of R0).
+      const double                                            winslow_tolerance;
       dealii::FESystem<2>                                     fe;
       dealii::DoFHandler<2>                                   dofs;
       dealii::MappingQ<2>                                     reference;
@@ -177,6 +214,7 @@ namespace mbshell
       std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> hessian_solver;
       bool         hessian_current         = false;
       unsigned int total_newton_iterations = 0, total_factorisations = 0;
+      unsigned int total_solves = 0, total_corrections = 0;
       dealii::TrilinosWrappers::MPI::Vector displacement_ghosted;
       /// MappingQEulerian adds its vector to the straight (Q1) cells: the
       /// mapping vector is d + (X_curved - X_Q1), X_curved the Q2

@@ -171,9 +171,10 @@ namespace mbshell
         const dealii::Vector<double>                          &Y0,
         const std::function<double(double)>                   &P_inf);
       /// The mesh at t1 for the boundary: prescribed at t1, or where the
-      /// current shape iterate puts it.
+      /// current shape iterate puts it (solved, or as a correction of the
+      /// current mesh: MeshMotion::correct).
       void
-      move_mesh(const double t1);
+      move_mesh(const double t1, const bool correction = false);
       bool
       try_step(const double dt, StepReport &report);
       /// Mesh at t1 from the boundary, mesh velocity, far-field pressure and
@@ -181,7 +182,8 @@ namespace mbshell
       void
       update_geometry(const double               t1,
                       const std::vector<double> &a,
-                      StepReport                &report);
+                      StepReport                &report,
+                      const bool                 correction);
 
       /// The mesh's enclosed volume, or the coupled shell's.
       double
@@ -197,6 +199,7 @@ namespace mbshell
       const StepControl                                  control;
       const std::function<double(double)>                P_inf;
       const flow::FarField                               far_field;
+      const flow::MeshSolves                             mesh_solves;
       std::unique_ptr<flow::MeshMotion>                  mesh;
       std::unique_ptr<flow::AxisymmetricNavierStokes>    ns;
       TimeHistory                                        history;
