@@ -38,26 +38,17 @@ fast=("Flow/Direct solver=Amesos_Mumps" "Flow/GMRES tolerance=1e-3"
       "Flow/Newton tolerance=1e-4")
 medium=("Mesh/Growth ratio=1.2" "Mesh/Outer radius=15")
 
+source "$here/contrib/benchmarks/pinned_run.sh"
 run() { # name periods steps-per-period order halvings [overrides...]
   local name=$1 periods=$2 n=$3 order=$4 halvings=$5
   shift 5
-  [ -f "out-$name/wall_time" ] && return 0
   local dt
   dt=$(/usr/bin/python3 -c "import math; print(2 * math.pi / $n)")
-  "$here/contrib/benchmarks/prm_variant.py" "$base" "$name.prm" \
+  pinned_run "$name" "$base" \
     "Forcing/Duration in periods=$periods" "Time stepping/Adaptive=false" \
     "Time stepping/Initial step=$dt" "Time stepping/Maximum step=$dt" \
     "Time stepping/BDF order=$order" "Time stepping/Startup halvings=$halvings" \
-    "Output/Directory=out-$name" "$@"
-  local start
-  start=$(date +%s.%N)
-  if taskset -c "$core" env OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 \
-       "$build/mbshell-dynamics" "$name.prm" > "$name.log" 2>&1; then
-    /usr/bin/python3 -c "print($(date +%s.%N) - $start)" > "out-$name/wall_time"
-  else
-    echo "$name: failed (see $work/$name.log)"; tail -n 3 "$name.log"
-    echo nan > "out-$name/wall_time"
-  fi
+    "$@"
 }
 
 declare -A study
@@ -103,6 +94,6 @@ mkdir -p "$results" "$figures"
 table "$results/work-precision-dynamics-1period.csv" ref1 "${one[@]:1}"
 table "$results/work-precision-dynamics-10periods.csv" ref10 "${ten[@]:1}"
 /usr/bin/python3 "$here/contrib/benchmarks/plot_work_precision.py" \
-  "$results/work-precision-dynamics-1period.csv" \
-  "$results/work-precision-dynamics-10periods.csv" \
-  "$figures/work-precision-dynamics.png"
+  --target-seconds 300 "$figures/work-precision-dynamics.png" \
+  "$results/work-precision-dynamics-1period.csv=dimpled Case I, 0.5 MHz, eps = 0.8: one period" \
+  "$results/work-precision-dynamics-10periods.csv=dimpled Case I, 0.5 MHz, eps = 0.8: ten periods"

@@ -228,8 +228,9 @@ namespace mbshell
             // The work behind the wall time (not in golden outputs).
             const auto &mesh = bubble.integrator().mesh_motion();
             s << "\nwork: " << newton_iterations << " Newton and "
-              << linear_iterations
-              << " linear iterations; mesh: " << mesh.solves() << " solves ("
+              << linear_iterations << " linear iterations, "
+              << bubble.integrator().navier_stokes().factorisations()
+              << " factorisations; mesh: " << mesh.solves() << " solves ("
               << mesh.newton_iterations() << " Winslow Newton iterations, "
               << mesh.factorisations() << " factorisations), "
               << mesh.corrections() << " corrections";

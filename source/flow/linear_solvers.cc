@@ -3,6 +3,7 @@
 #include <deal.II/lac/trilinos_solver.h>
 
 #include <mbshell/flow/block_preconditioner.h>
+#include <mbshell/flow/direct_factorisation.h>
 #include <mbshell/flow/linear_solvers.h>
 
 #include <algorithm>
@@ -18,52 +19,48 @@ namespace mbshell
 
     namespace
     {
-      /// A sparse direct factorisation of the Jacobian that can be kept.
+      /// A sparse direct factorisation of the Jacobian that can be kept
+      /// (its symbolic analysis is kept for good: the pattern is fixed).
       class Factorisation
       {
       public:
         explicit Factorisation(const std::string &package)
-          : package(package)
+          : factors(package)
         {
         }
         void
         factorise(const TrilinosWrappers::SparseMatrix &J, const double a0)
         {
-          solver = std::make_unique<TrilinosWrappers::SolverDirect>(
-            control,
-            TrilinosWrappers::SolverDirect::AdditionalData(false, package));
-          solver->initialize(J);
+          factors.factorise(J);
           factorised_a0 = a0;
         }
         bool
         exists() const
         {
-          return solver != nullptr;
-        }
-        void
-        drop()
-        {
-          solver.reset();
+          return factors.exists();
         }
         /// A factorisation of a step more than 25 % away is dropped.
         void
         drop_if_step_changed(const double a0)
         {
           if (exists() && std::abs(a0 - factorised_a0) > 0.25 * std::abs(a0))
-            drop();
+            factors.drop();
+        }
+        unsigned int
+        count() const
+        {
+          return factors.factorisations();
         }
         /// As a preconditioner.
         void
         vmult(Vector &dst, const Vector &src) const
         {
-          solver->solve(dst, src);
+          factors.solve(dst, src);
         }
 
       private:
-        const std::string                               package;
-        SolverControl                                   control;
-        std::unique_ptr<TrilinosWrappers::SolverDirect> solver;
-        double                                          factorised_a0 = 0.;
+        DirectFactorisation factors;
+        double              factorised_a0 = 0.;
       };
 
       /// GMRES to the control's tolerance with the preconditioner P; if it
@@ -114,6 +111,12 @@ namespace mbshell
           return 1;
         }
 
+        unsigned int
+        factorisations() const override
+        {
+          return factorisation.count();
+        }
+
       private:
         Factorisation factorisation;
       };
@@ -150,6 +153,12 @@ namespace mbshell
           // deal.II's default restart length.
           return gmres_or_factorise(
             control, 30, m, du, rhs, factorisation, factorisation, a0);
+        }
+
+        unsigned int
+        factorisations() const override
+        {
+          return factorisation.count();
         }
 
       private:
@@ -204,6 +213,12 @@ namespace mbshell
           return 1;
         }
 
+        unsigned int
+        factorisations() const override
+        {
+          return factorisation.count();
+        }
+
       private:
         Factorisation factorisation;
         const double  contraction;
@@ -240,6 +255,12 @@ namespace mbshell
           SolverControl control(max_iterations, 1e-8 * rhs.l2_norm());
           return gmres_or_factorise(
             control, 100, m, du, rhs, preconditioner, factorisation, a0);
+        }
+
+        unsigned int
+        factorisations() const override
+        {
+          return factorisation.count();
         }
 
       private:

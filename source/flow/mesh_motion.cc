@@ -8,6 +8,7 @@
 
 #include <mbshell/core/exceptions.h>
 #include <mbshell/flow/boundary_faces.h>
+#include <mbshell/flow/direct_factorisation.h>
 #include <mbshell/flow/exterior_mesh.h>
 #include <mbshell/flow/mesh_motion.h>
 #include <mbshell/flow/vector_helpers.h>
@@ -167,7 +168,11 @@ namespace mbshell
       SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, relevant);
       matrix.reinit(owned, owned, dsp, comm);
       if (type == MeshMotionType::winslow)
-        hessian.reinit(owned, owned, dsp, comm);
+        {
+          hessian.reinit(owned, owned, dsp, comm);
+          hessian_factors =
+            std::make_unique<DirectFactorisation>(direct_solver);
+        }
 
       const QGauss<2>        quadrature(3);
       const QGaussLobatto<2> check_points(3);
@@ -210,10 +215,8 @@ namespace mbshell
           homogeneous.distribute_local_to_global(A, c.indices, matrix);
         }
       matrix.compress(VectorOperation::add);
-      solver = std::make_unique<TrilinosWrappers::SolverDirect>(
-        solver_control,
-        TrilinosWrappers::SolverDirect::AdditionalData(false, direct_solver));
-      solver->initialize(matrix);
+      laplace_factors = std::make_unique<DirectFactorisation>(direct_solver);
+      laplace_factors->factorise(matrix);
 
       displacement_ghosted.reinit(owned, relevant, comm);
       {
@@ -274,7 +277,7 @@ namespace mbshell
         }
       rhs.compress(VectorOperation::add);
       d_owned.reinit(owned, comm);
-      solver->solve(d_owned, rhs);
+      laplace_factors->solve(d_owned, rhs);
       c.distribute(d_owned);
     }
 
@@ -422,11 +425,7 @@ namespace mbshell
           if (!hessian_current)
             {
               assemble_winslow(d, residual, true);
-              hessian_solver = std::make_unique<TrilinosWrappers::SolverDirect>(
-                solver_control,
-                TrilinosWrappers::SolverDirect::AdditionalData(false,
-                                                               direct_solver));
-              hessian_solver->initialize(hessian);
+              hessian_factors->factorise(hessian);
               hessian_current = true;
               fresh           = true;
               ++total_factorisations;
@@ -435,7 +434,7 @@ namespace mbshell
             assemble_winslow(d, residual, false);
           ++total_newton_iterations;
           residual *= -1.;
-          hessian_solver->solve(update, residual);
+          hessian_factors->solve(update, residual);
           homogeneous.distribute(update);
           const double norm  = update.linfty_norm();
           const double slope = -(residual * update); // gradient . update

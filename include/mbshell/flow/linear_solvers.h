@@ -56,6 +56,12 @@ namespace mbshell
       {
         return true;
       }
+      /// Numeric factorisations of the Jacobian so far.
+      virtual unsigned int
+      factorisations() const
+      {
+        return 0;
+      }
       /// Solve; returns the number of linear iterations (1 for a direct
       /// solve). Without needs_jacobian(), m holds an older Jacobian.
       virtual unsigned int

@@ -9,8 +9,6 @@
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/fe/mapping_q_eulerian.h>
 #include <deal.II/lac/affine_constraints.h>
-#include <deal.II/lac/solver_control.h>
-#include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
@@ -23,6 +21,8 @@ namespace mbshell
 {
   namespace flow
   {
+    class DirectFactorisation;
+
     /// Shape measures of the deformed mesh.
     struct MeshQuality
     {
@@ -200,19 +200,18 @@ namespace mbshell
       const double                                           stiffening;
       const std::string                                      direct_solver;
       /// Max-norm of the last Winslow Newton update (units of R0).
-      const double                                            winslow_tolerance;
-      dealii::FESystem<2>                                     fe;
-      dealii::DoFHandler<2>                                   dofs;
-      dealii::MappingQ<2>                                     reference;
-      dealii::IndexSet                                        owned, relevant;
-      std::unique_ptr<ReferenceCells>                         cells;
-      dealii::AffineConstraints<double>                       homogeneous;
-      dealii::TrilinosWrappers::SparseMatrix                  matrix;
-      dealii::SolverControl                                   solver_control;
-      std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> solver;
-      dealii::TrilinosWrappers::SparseMatrix                  hessian;
-      std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> hessian_solver;
-      bool         hessian_current         = false;
+      const double                           winslow_tolerance;
+      dealii::FESystem<2>                    fe;
+      dealii::DoFHandler<2>                  dofs;
+      dealii::MappingQ<2>                    reference;
+      dealii::IndexSet                       owned, relevant;
+      std::unique_ptr<ReferenceCells>        cells;
+      dealii::AffineConstraints<double>      homogeneous;
+      dealii::TrilinosWrappers::SparseMatrix matrix, hessian;
+      /// The Laplace matrix's (once) and the Winslow Hessian's (kept while
+      /// the iteration contracts; the analysis for good).
+      std::unique_ptr<DirectFactorisation> laplace_factors, hessian_factors;
+      bool                                 hessian_current = false;
       unsigned int total_newton_iterations = 0, total_factorisations = 0;
       unsigned int total_solves = 0, total_corrections = 0;
       dealii::TrilinosWrappers::MPI::Vector displacement_ghosted;

@@ -201,6 +201,13 @@ namespace mbshell
         return prm;
       }
 
+      /// Numeric factorisations of the Jacobian so far.
+      unsigned int
+      factorisations() const
+      {
+        return linear_solver->factorisations();
+      }
+
     private:
       /// The sparsity and index sets of the block preconditioner's
       /// matrices.
