@@ -15,7 +15,7 @@ periods.csv) and a file wall_time (seconds). Printed per run, as CSV:
     mean speed passes through zero);
   * u_err_worst_period: the same difference relative to |u_ref,k| of its
     own period, worst period (for the record);
-  * z_err_um: |z_cm(end) - z_cm_ref(end)|.
+  * z_err_um: |z_cm - z_cm_ref| at the last time both runs reach.
 With --first N, u_err_rel and u_err_worst_period are taken over periods
 1..N only. With --late A B, also
   * u_late, u_late_ref: the mean of the per-period speeds over periods
@@ -30,14 +30,25 @@ import numpy as np
 
 
 def load(folder):
-    ts = np.genfromtxt(f"{folder}/timeseries.csv", delimiter=",", names=True)
+    """timeseries.csv (None if the folder keeps only periods.csv, as the
+    committed results do), periods.csv and the wall time."""
+    try:
+        ts = np.genfromtxt(f"{folder}/timeseries.csv", delimiter=",",
+                           names=True)
+    except OSError:
+        ts = None
     periods = np.genfromtxt(f"{folder}/periods.csv", delimiter=",", names=True)
     periods = np.atleast_1d(periods)
     try:
         with open(f"{folder}/wall_time") as f:
             wall = float(f.read())
     except OSError:
-        wall = float("nan")
+        try:  # a sweep's run folder keeps it in sweep.csv
+            sweep = np.genfromtxt(f"{folder}/sweep.csv", delimiter=",",
+                                  names=True, dtype=None, encoding=None)
+            wall = float(np.atleast_1d(sweep["wall_s"])[0])
+        except (OSError, ValueError):
+            wall = float("nan")
     return ts, periods, wall
 
 
@@ -66,12 +77,23 @@ def late_mean(periods, a, b):
     return mean, np.max(np.abs(pairs - mean)) / abs(mean)
 
 
-def errors(ref, run, first=None, late=None):
-    ts_r, p_r, _ = ref
-    ts, p, wall = run
+def series_errors(ts_r, ts):
+    """max |V/V0 - ref| over the common times and |z_cm - ref| at the last
+    one (nan without both time series)."""
+    if ts is None or ts_r is None:
+        return float("nan"), float("nan")
     t_common = ts["t"] <= ts_r["t"][-1] + 1e-12
     V = cubic_at(ts["t"][t_common], ts_r["t"], ts_r["V_over_V0"])
     V_err = np.max(np.abs(ts["V_over_V0"][t_common] - V))
+    last = np.nonzero(t_common)[0][-1]
+    z_ref = cubic_at(ts["t"][last:last + 1], ts_r["t"], ts_r["z_cm_um"])[0]
+    return V_err, abs(ts["z_cm_um"][last] - z_ref)
+
+
+def errors(ref, run, first=None, late=None):
+    ts_r, p_r, _ = ref
+    ts, p, wall = run
+    V_err, z_err = series_errors(ts_r, ts)
     n = min(len(p), len(p_r))
     if first:
         n = min(n, first)
@@ -79,8 +101,9 @@ def errors(ref, run, first=None, late=None):
     diff = np.abs(u - u_r)
     u_err = np.max(diff) / np.max(np.abs(u_r))
     worst = np.max(diff / np.maximum(np.abs(u_r), 1e-300))
-    z_err = abs(ts["z_cm_um"][-1] - ts_r["z_cm_um"][-1])
-    e = dict(steps=len(ts) - 1, newton=int(np.sum(ts["newton_its"])),
+    steps = len(ts) - 1 if ts is not None else float("nan")
+    newton = int(np.sum(ts["newton_its"])) if ts is not None else float("nan")
+    e = dict(steps=steps, newton=newton,
              wall_s=wall, V_err=V_err, u_err_rel=u_err,
              u_err_worst_period=worst, z_err_um=z_err, periods=n)
     if late:
