@@ -54,7 +54,7 @@ for ax, (path, title) in zip(axes[0], panels):
                             xytext=(3, 3), textcoords="offset points")
         legend_text.append(f"{k}: {r['run']}")
     for key, _, color, _, level in series:
-        if table and key in table[0]:
+        if any(key in r and math.isfinite(float(r[key])) for r in table):
             ax.axhline(level, color=color, ls=":", lw=1)
     if target:
         ax.axvline(target, color="k", ls=":", lw=1)
