@@ -7,7 +7,8 @@
 //    1e-3 at 200 steps per period;
 //  * BDF3 (eps = 0.1, with the start-up ramp of 3 halvings): 25/50/100
 //    steps per period; the error must fall at order >= 2.5 and be below
-//    BDF2's at 200 steps per period at 100 (half the steps);
+//    BDF2's at 200 steps per period at 100 (half the steps); the same with
+//    the chord iteration instead of GMRES must give the same errors;
 //  * mesh: at 100 steps per period over half a period, the shell elements
 //    and the fluid mesh refined together (global refinement of the fluid
 //    mesh) against the finest of three levels (the same time discretisation,
@@ -39,7 +40,8 @@ namespace
     const std::vector<unsigned int>                   &steps_per_period,
     const std::function<time::StepControl(double dt)> &make_steps,
     const std::string                                 &label,
-    std::ostream                                      &out)
+    std::ostream                                      &out,
+    const flow::LinearSolverType linear_solver = flow::LinearSolverType::gmres)
   {
     dealii::ConvergenceTable table;
     std::vector<double>      errors;
@@ -49,7 +51,9 @@ namespace
                       forcing,
                       Resolution(),
                       make_steps(2. * M_PI / n),
-                      MPI_COMM_WORLD);
+                      MPI_COMM_WORLD,
+                      {},
+                      linear_solver);
         const double e = max_radius_error(run, forcing);
         errors.push_back(e);
         table.add_value("steps per period", n);
@@ -96,29 +100,46 @@ main(int argc, char **argv)
       MBSHELL_CHECK(errors[2] < 1e-3, "error " << errors[2]);
     }
 
-  // BDF3 on the same run.
+  // BDF3 on the same run, with GMRES on a lagged factorisation and with
+  // the chord iteration (both to the Newton tolerance 1e-9): the chord
+  // solves the same equations, so the errors must agree to 1e-3 of
+  // themselves and keep the order.
   {
     Forcing forcing;
-    forcing.amplitude                = 0.1;
-    forcing.periods                  = 3.;
+    forcing.amplitude = 0.1;
+    forcing.periods   = 3.;
+    const auto bdf3   = [](const double dt) {
+      time::StepControl steps = fixed_steps(dt);
+      steps.order             = 3;
+      steps.startup_halvings  = 3;
+      return steps;
+    };
     const std::vector<double> errors = time_convergence(
-      physical,
-      forcing,
-      {25u, 50u, 100u},
-      [](const double dt) {
-        time::StepControl steps = fixed_steps(dt);
-        steps.order             = 3;
-        steps.startup_halvings  = 3;
-        return steps;
-      },
-      "BDF3, eps = 0.1",
-      out);
+      physical, forcing, {25u, 50u, 100u}, bdf3, "BDF3, eps = 0.1", out);
     const double order = std::log2(errors[1] / errors[2]);
     out << "BDF3: order >= 2.5: " << (order >= 2.5)
         << ", below BDF2 at 200 steps per period (1.21e-4) at 100: "
         << (errors[2] < 1.21e-4) << std::endl;
     MBSHELL_CHECK(order >= 2.5, "BDF3 order " << order);
     MBSHELL_CHECK(errors[2] < 1.21e-4, "BDF3 error " << errors[2]);
+
+    const std::vector<double> chord =
+      time_convergence(physical,
+                       forcing,
+                       {25u, 50u, 100u},
+                       bdf3,
+                       "BDF3 with the chord iteration, eps = 0.1",
+                       out,
+                       flow::LinearSolverType::chord);
+    const double chord_order = std::log2(chord[1] / chord[2]);
+    bool         same        = true;
+    for (unsigned int k = 0; k < chord.size(); ++k)
+      same = same && std::abs(chord[k] - errors[k]) < 1e-3 * errors[k];
+    out << "BDF3 with the chord iteration: order >= 2.5: "
+        << (chord_order >= 2.5)
+        << ", errors as with GMRES to 1e-3 of themselves: " << same
+        << std::endl;
+    MBSHELL_CHECK(chord_order >= 2.5 && same, "chord iteration");
   }
 
   // Mesh self-convergence at a fixed time discretisation.
