@@ -75,12 +75,7 @@ study[ten_old]='run ten_old 10 250 2 0 "${old[@]}"'
 one=(ref1 old1 b2_250r b2_500 b3_100 b3_150 b3_200 b3_200_klu b3_200_gm10
      b3_200_n6 b3_200_g13 b3_200_r10 b3_200_f48)
 ten=(ref10 ten_b3_200_g13 ten_b3_250_g13 ten_b3_250_g13r10 ten_old)
-names=("$@")
-[ ${#names[@]} -eq 0 ] && names=("${one[@]}" "${ten[@]}")
-for name in "${names[@]}"; do
-  [ -n "${study[$name]:-}" ] || { echo "unknown run $name"; exit 1; }
-  eval "${study[$name]}"
-done
+if [ $# -gt 0 ]; then run_studies "$@"; else run_studies "${one[@]}" "${ten[@]}"; fi
 
 table() { # output reference runs...
   local out=$1 ref=$2

@@ -55,15 +55,7 @@ study[fast_n4]='pinned_run fast_n4 "$base" "Forcing/Duration in periods=$periods
 study[fast_200]='pinned_run fast_200 "$base" "Forcing/Duration in periods=$periods" $(step 200)'
 study[fast_150]='pinned_run fast_150 "$base" "Forcing/Duration in periods=$periods" $(step 150)'
 all=(ref before fast fast_n4 fast_200 fast_150)
-names=("$@")
-[ ${#names[@]} -eq 0 ] && names=("${all[@]}")
-old_ifs=$IFS
-for name in "${names[@]}"; do
-  [ -n "${study[$name]:-}" ] || { echo "unknown run $name"; exit 1; }
-  IFS=$'\n' # the step entries hold spaces
-  eval "${study[$name]}"
-  IFS=$old_ifs
-done
+if [ $# -gt 0 ]; then run_studies "$@"; else run_studies "${all[@]}"; fi
 
 have=()
 for r in "${all[@]:1}"; do [ -f "out-$r/wall_time" ] && have+=("out-$r"); done

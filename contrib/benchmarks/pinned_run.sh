@@ -29,3 +29,19 @@ s = $seconds; print(s if math.isnan(b) else min(b, s))")
   done
   echo "$best" > "out-$name/wall_time"
 }
+
+#   run_studies NAME ...
+#
+# runs the command that the caller's associative array study holds for
+# each NAME (a string evaluated with IFS set to a newline, so that a
+# command substitution in it yields one word per line); an unknown NAME
+# stops the script.
+run_studies() {
+  local name old_ifs=$IFS
+  for name in "$@"; do
+    [ -n "${study[$name]:-}" ] || { echo "unknown run $name"; exit 1; }
+    IFS=$'\n'
+    eval "${study[$name]}"
+    IFS=$old_ifs
+  done
+}

@@ -63,6 +63,25 @@ namespace mbshell
         double              factorised_a0 = 0.;
       };
 
+      /// A strategy that keeps a factorisation of the Jacobian (to solve
+      /// with, to precondition with, or to fall back on).
+      class FactorisingStrategy : public LinearSolverStrategy
+      {
+      public:
+        explicit FactorisingStrategy(const FlowParameters &p)
+          : factorisation(p.direct_solver)
+        {
+        }
+        unsigned int
+        factorisations() const override
+        {
+          return factorisation.count();
+        }
+
+      protected:
+        Factorisation factorisation;
+      };
+
       /// GMRES to the control's tolerance with the preconditioner P; if it
       /// does not converge, a fresh factorisation solves instead. Returns
       /// the iterations (GMRES's, plus one for the fallback).
@@ -93,11 +112,11 @@ namespace mbshell
           }
       }
 
-      class DirectSolve : public LinearSolverStrategy
+      class DirectSolve : public FactorisingStrategy
       {
       public:
         explicit DirectSolve(const FlowParameters &p)
-          : factorisation(p.direct_solver)
+          : FactorisingStrategy(p)
         {
         }
         unsigned int
@@ -110,24 +129,15 @@ namespace mbshell
           factorisation.vmult(du, rhs);
           return 1;
         }
-
-        unsigned int
-        factorisations() const override
-        {
-          return factorisation.count();
-        }
-
-      private:
-        Factorisation factorisation;
       };
 
       /// GMRES preconditioned by a lagged factorisation, refactorised when
       /// GMRES needs more than max_gmres iterations or the step changed.
-      class LaggedFactorisationGMRES : public LinearSolverStrategy
+      class LaggedFactorisationGMRES : public FactorisingStrategy
       {
       public:
         explicit LaggedFactorisationGMRES(const FlowParameters &p)
-          : factorisation(p.direct_solver)
+          : FactorisingStrategy(p)
           , max_iterations(p.max_gmres)
           , tolerance(p.gmres_tolerance)
         {
@@ -155,14 +165,7 @@ namespace mbshell
             control, 30, m, du, rhs, factorisation, factorisation, a0);
         }
 
-        unsigned int
-        factorisations() const override
-        {
-          return factorisation.count();
-        }
-
       private:
-        Factorisation      factorisation;
         const unsigned int max_iterations;
         const double       tolerance;
       };
@@ -173,11 +176,11 @@ namespace mbshell
       /// Jacobian at the start, when the step changed much, and after an
       /// update larger than the contraction factor times the one before
       /// (the factorisation no longer describes the system).
-      class Chord : public LinearSolverStrategy
+      class Chord : public FactorisingStrategy
       {
       public:
         explicit Chord(const FlowParameters &p)
-          : factorisation(p.direct_solver)
+          : FactorisingStrategy(p)
           , contraction(p.chord_contraction)
         {
         }
@@ -213,26 +216,19 @@ namespace mbshell
           return 1;
         }
 
-        unsigned int
-        factorisations() const override
-        {
-          return factorisation.count();
-        }
-
       private:
-        Factorisation factorisation;
-        const double  contraction;
-        double        previous_norm = std::numeric_limits<double>::infinity();
-        bool          refactorise   = false;
+        const double contraction;
+        double       previous_norm = std::numeric_limits<double>::infinity();
+        bool         refactorise   = false;
       };
 
       /// GMRES with the block-triangular preconditioner (doc/flow.md),
       /// with a factorisation as the fallback while it is not robust.
-      class BlockPreconditionedGMRES : public LinearSolverStrategy
+      class BlockPreconditionedGMRES : public FactorisingStrategy
       {
       public:
         explicit BlockPreconditionedGMRES(const FlowParameters &p)
-          : factorisation(p.direct_solver)
+          : FactorisingStrategy(p)
           , max_iterations(std::max(p.max_gmres, 300u))
         {
         }
@@ -257,14 +253,7 @@ namespace mbshell
             control, 100, m, du, rhs, preconditioner, factorisation, a0);
         }
 
-        unsigned int
-        factorisations() const override
-        {
-          return factorisation.count();
-        }
-
       private:
-        Factorisation      factorisation;
         const unsigned int max_iterations;
       };
     } // namespace

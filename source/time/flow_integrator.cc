@@ -27,6 +27,23 @@ namespace mbshell
         for (unsigned int i = 0; i < w.size(); ++i)
           flow::add_owned(w[i], *v[i], out);
       }
+
+      /// The extrapolation predictor at t through the newest
+      /// min(order + 1, levels.size()) levels (newest first) into out.
+      void
+      extrapolate(const TimeHistory         &history,
+                  const double               t,
+                  const unsigned int         order,
+                  const std::vector<Vector> &levels,
+                  Vector                    &out)
+      {
+        std::vector<const Vector *> used;
+        for (unsigned int i = 0;
+             i < std::min<std::size_t>(order + 1, levels.size());
+             ++i)
+          used.push_back(&levels[i]);
+        combine(history.predictor(t, used.size() - 1), used, out);
+      }
     } // namespace
 
     FlowIntegrator::FlowIntegrator(
@@ -252,12 +269,8 @@ namespace mbshell
       report.order                = order;
 
       // Newton from the extrapolated solution.
-      std::vector<const Vector *> previous;
-      for (unsigned int i = 0; i < std::min<std::size_t>(order + 1, u.size());
-           ++i)
-        previous.push_back(&u[i]);
       Vector predicted(ns->owned_dofs(), tria.get_communicator());
-      combine(history.predictor(t1, previous.size() - 1), previous, predicted);
+      extrapolate(history, t1, order, u, predicted);
       Vector solution = ns->new_vector();
       solution        = predicted;
 
@@ -281,20 +294,15 @@ namespace mbshell
                             mesh_solves == flow::MeshSolves::once_per_step);
           };
         }
-      // The Winslow iteration starts from the extrapolated mesh (the
-      // interior moves smoothly in time), if no cell of it folds; the
-      // minimiser does not depend on the start.
+      // The extrapolated mesh: the Winslow iteration starts from it (the
+      // interior moves smoothly in time) if no cell of it folds, since the
+      // minimiser does not depend on the start; the error estimate below
+      // compares the new mesh with it.
+      Vector d_predicted(mesh->new_vector());
+      if (d.size() > 1)
+        extrapolate(history, t1, order, d, d_predicted);
       if (mesh->motion_type() == flow::MeshMotionType::winslow && d.size() > 1)
         {
-          std::vector<const Vector *> levels;
-          for (unsigned int i = 0;
-               i < std::min<std::size_t>(order + 1, d.size());
-               ++i)
-            levels.push_back(&d[i]);
-          Vector d_predicted(mesh->new_vector());
-          combine(history.predictor(t1, levels.size() - 1),
-                  levels,
-                  d_predicted);
           mesh->set_displacement(d_predicted);
           if (mesh->min_jacobian_ratio() < minimum_jacobian_ratio_allowed())
             mesh->set_displacement(d.front());
@@ -324,14 +332,8 @@ namespace mbshell
           // and with it the flow, is slaved to the BDF derivative of the
           // positions, so the predictor-corrector difference of the velocity
           // does not vanish as the step shrinks after a step change; the
-          // positions are the differential variables (doc/flow.md).
-          std::vector<const Vector *> positions;
-          for (unsigned int i = 0; i <= order; ++i)
-            positions.push_back(&d[i]);
-          Vector d_predicted(mesh->new_vector());
-          combine(history.predictor(t1, positions.size() - 1),
-                  positions,
-                  d_predicted);
+          // positions are the differential variables (doc/flow.md); here
+          // d has order + 1 levels, so d_predicted is that predictor.
           double max_difference = 0.;
           for (const auto i : d_predicted.locally_owned_elements())
             max_difference =
