@@ -77,9 +77,10 @@ namespace mbshell
       }
     } // namespace
 
+    // A request is not cleared: a process answers it once, by stopping
+    // (a handler nested in another, a run's in a sweep's, keeps it).
     StopRequestHandler::StopRequestHandler()
     {
-      received      = 0;
       previous_int  = std::signal(SIGINT, record_stop_request);
       previous_term = std::signal(SIGTERM, record_stop_request);
     }

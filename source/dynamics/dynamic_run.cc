@@ -16,6 +16,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 namespace mbshell
@@ -413,47 +414,107 @@ namespace mbshell
       return prm.output.directory + "/checkpoint.bin";
     }
 
+    namespace
+    {
+      /// The parameter file as a run with these parameters reads it, but for
+      /// the entries a resumed run may change (ShortPRM text).
+      std::string
+      identity_of(DynamicParameters p)
+      {
+        ParameterHandler handler;
+        p.add_parameters(handler);
+        std::ostringstream text;
+        handler.print_parameters(text, ParameterHandler::ShortPRM);
+        std::istringstream lines(text.str());
+        std::string        line, kept;
+        while (std::getline(lines, line))
+          if (line.find("set Duration in periods ") == std::string::npos &&
+              line.find("set Checkpoint interval in periods ") ==
+                std::string::npos &&
+              line.find("set Directory ") == std::string::npos &&
+              line.find("set Test mode ") == std::string::npos)
+            kept += line + '\n';
+        return kept;
+      }
+    } // namespace
+
     std::string
     DynamicRun::identity() const
     {
-      DynamicParameters copy = prm;
-      ParameterHandler  handler;
-      copy.add_parameters(handler);
-      std::ostringstream text;
-      handler.print_parameters(text, ParameterHandler::ShortPRM);
-      std::istringstream lines(text.str());
-      std::string        line, kept;
-      while (std::getline(lines, line))
-        if (line.find("set Duration in periods ") == std::string::npos &&
-            line.find("set Checkpoint interval in periods ") ==
-              std::string::npos &&
-            line.find("set Directory ") == std::string::npos &&
-            line.find("set Test mode ") == std::string::npos)
-          kept += line + '\n';
-      return kept;
+      return identity_of(prm);
     }
 
     namespace
     {
       const std::string checkpoint_format = "mbshell-dynamics checkpoint 2";
 
-      /// The first line in which two parameter texts differ.
       std::string
-      first_difference(const std::string &a, const std::string &b)
+      trim(const std::string &w)
       {
-        std::istringstream la(a), lb(b);
-        std::string        x, y;
-        while (true)
+        const auto b = w.find_first_not_of(' ');
+        const auto e = w.find_last_not_of(' ');
+        return b == std::string::npos ? std::string() : w.substr(b, e - b + 1);
+      }
+
+      /// Section/.../Entry -> value of a ShortPRM text.
+      std::map<std::string, std::string>
+      entries(const std::string &text)
+      {
+        std::map<std::string, std::string> found;
+        std::vector<std::string>           sections;
+        std::istringstream                 lines(text);
+        std::string                        line;
+        while (std::getline(lines, line))
           {
-            const bool more_a = bool(std::getline(la, x));
-            const bool more_b = bool(std::getline(lb, y));
-            if (!more_a && !more_b)
-              return "";
-            if (!more_a || !more_b || x != y)
-              return "'" + (more_a ? x : std::string("(nothing)")) +
-                     "' in the checkpoint, '" +
-                     (more_b ? y : std::string("(nothing)")) + "' now";
+            const std::string l = trim(line);
+            if (l.rfind("subsection ", 0) == 0)
+              sections.push_back(trim(l.substr(11)));
+            else if (l == "end" && !sections.empty())
+              sections.pop_back();
+            else if (l.rfind("set ", 0) == 0 &&
+                     l.find('=') != std::string::npos)
+              {
+                std::string key;
+                for (const auto &s : sections)
+                  key += s + '/';
+                const auto eq                          = l.find('=');
+                found[key + trim(l.substr(4, eq - 4))] = trim(l.substr(eq + 1));
+              }
           }
+        return found;
+      }
+
+      /// The first entry in which the checkpoint's parameters and the run's
+      /// differ ("" if none). An entry the checkpoint does not hold (one
+      /// that a later build added) counts as equal at its default value, so
+      /// that a run checkpointed by an older build resumes.
+      std::string
+      first_difference(const std::string &checkpoint, const std::string &now)
+      {
+        const auto then     = entries(checkpoint);
+        const auto current  = entries(now);
+        const auto defaults = entries(identity_of(DynamicParameters()));
+        for (const auto &[key, value] : then)
+          {
+            const auto it = current.find(key);
+            if (it == current.end())
+              return "'" + key + " = " + value +
+                     "' in the checkpoint, no such entry now";
+            if (it->second != value)
+              return "'" + key + " = " + value + "' in the checkpoint, '" +
+                     it->second + "' now";
+          }
+        for (const auto &[key, value] : current)
+          if (then.count(key) == 0)
+            {
+              const auto d = defaults.find(key);
+              if (d == defaults.end() || d->second != value)
+                return "'" + key + " = " + value +
+                       "' now; the checkpoint's build had no such entry, and "
+                       "it resumes only at the default" +
+                       (d == defaults.end() ? std::string() : " " + d->second);
+            }
+        return "";
       }
     } // namespace
 
@@ -497,11 +558,12 @@ namespace mbshell
                     ExcMessage(checkpoint_file() + " is not a checkpoint of " +
                                checkpoint_format));
         archive >> written_with >> ranks;
-        if (written_with != identity())
+        const std::string difference =
+          first_difference(written_with, identity());
+        if (!difference.empty())
           throw std::runtime_error(
             "the checkpoint " + checkpoint_file() +
-            " was written with other parameters (" +
-            first_difference(written_with, identity()) +
+            " was written with other parameters (" + difference +
             "); a resumed run may change only Forcing/Duration in periods, "
             "Output/Checkpoint interval in periods, Output/Directory and "
             "Output/Test mode");

@@ -9,6 +9,7 @@
 #include <mbshell/flow/boundary_faces.h>
 #include <mbshell/flow/exterior_mesh.h>
 #include <mbshell/flow/navier_stokes.h>
+#include <mbshell/flow/newton_stop.h>
 #include <mbshell/flow/vector_helpers.h>
 
 #include <cmath>
@@ -220,6 +221,7 @@ namespace mbshell
       boundary_values.distribute(u);
       solution = u;
       NewtonReport report;
+      NewtonStop   stop(prm.newton_tolerance);
       for (unsigned int it = 0; it < prm.max_newton; ++it)
         {
           if (update_geometry)
@@ -244,8 +246,7 @@ namespace mbshell
           u += du;
           solution          = u;
           report.iterations = it + 1;
-          if (du.linfty_norm() <
-              prm.newton_tolerance * std::max(1., u.linfty_norm()))
+          if (stop.converged(du.linfty_norm(), u.linfty_norm()))
             {
               report.converged = true;
               return report;

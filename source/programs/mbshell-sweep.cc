@@ -16,6 +16,7 @@
 #include <mbshell/dynamics/sweep.h>
 
 #include <chrono>
+#include <exception>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -117,7 +118,10 @@ namespace
     }
     ~RunQueue()
     {
-      MPI_Win_free(&window);
+      // Collective: not while a rank leaves by an exception, which would
+      // wait here for ranks that do not come.
+      if (std::uncaught_exceptions() == 0)
+        MPI_Win_free(&window);
     }
     unsigned int
     next()
@@ -168,10 +172,26 @@ namespace
       // run (an atomic counter on rank 0), so no rank idles while runs wait.
       RunQueue                                                 queue;
       std::vector<std::pair<unsigned int, dynamics::SweepRow>> mine;
+      // SIGINT/SIGTERM only record a stop request for the whole sweep, also
+      // between runs and while a rank waits for the others: a stopped run
+      // checkpoints, no new run starts, and every rank comes to the
+      // exchange below, so that none waits for a rank that left.
+      const checkpoint::StopRequestHandler stop_requests;
+      std::string                          stopped;
       for (unsigned int i = queue.next(); i < runs.size(); i = queue.next())
         {
+          if (checkpoint::StopRequestHandler::signal() != 0)
+            break;
           bool skipped = false;
-          mine.emplace_back(i, run_one(runs[i], parameters, skipped));
+          try
+            {
+              mine.emplace_back(i, run_one(runs[i], parameters, skipped));
+            }
+          catch (const checkpoint::Interrupted &e)
+            {
+              stopped = runs[i].name + ": " + e.what();
+              break;
+            }
           // Formatted apart, so that std::cout keeps its own settings.
           std::ostringstream line;
           line << "[rank " << rank << "] " << runs[i].name << ": "
@@ -181,6 +201,17 @@ namespace
                << mine.back().second.wall_s << " s";
           std::cout << line.str() << std::endl;
         }
+      const int signal =
+        Utilities::MPI::max(checkpoint::StopRequestHandler::signal(),
+                            MPI_COMM_WORLD);
+      if (signal != 0)
+        throw checkpoint::Interrupted(
+          signal,
+          stopped.empty() ?
+            "stopped by signal " + std::to_string(signal) +
+              " with no run of this rank under way; the runs with a "
+              "checkpoint continue with --resume" :
+            stopped);
       const auto all = Utilities::MPI::gather(MPI_COMM_WORLD, mine, 0);
       if (rank != 0)
         return 0;

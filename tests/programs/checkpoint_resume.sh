@@ -8,7 +8,9 @@
 # 2. SIGTERM after the first checkpoint: exit 128 + 15, a message, whole rows
 #    only; --resume gives the uninterrupted run again;
 # 3. --resume refuses other parameters (naming the entry), a missing
-#    checkpoint, and a program without checkpoints;
+#    checkpoint, and a program without checkpoints; it accepts a checkpoint
+#    that lacks an entry (one written by an older build) with that entry at
+#    its default;
 # 4. mbshell-sweep killed in its second run and started again with --resume
 #    skips the first run and continues the second: sweep.csv equals the
 #    uninterrupted sweep's (wall times aside).
@@ -77,6 +79,24 @@ grep -q "no checkpoint nothing/checkpoint.bin" nothing.log || { cat nothing.log;
 "$static" --resume part.prm > static.log 2>&1
 [ $? -eq 2 ] || fail "mbshell-static accepted --resume"
 echo "refusals: other parameters, no checkpoint, mbshell-static"
+
+# 3b. A checkpoint of a build that did not have an entry yet (the entry
+# removed from the checkpoint's parameter text) resumes with that entry at
+# its default, and is refused with it at another value.
+here=$(cd "$(dirname "$0")" && pwd)
+coarse older 0.5 > older-half.prm
+coarse older 1 > older.prm
+"$dyn" older-half.prm > older-half.log 2>&1 || { cat older-half.log; fail "half run"; }
+cp older/checkpoint.bin older-checkpoint.bin
+"$here/drop_checkpoint_entry.py" older/checkpoint.bin "Mesh stiffening" || fail "test setup: entry not removed"
+"$dyn" --resume older.prm > older.log 2>&1 || { cat older.log; fail "a checkpoint without the entry did not resume"; }
+same_run full older
+cp older-checkpoint.bin older/checkpoint.bin
+"$here/drop_checkpoint_entry.py" older/checkpoint.bin "Mesh stiffening"
+printf 'subsection Flow\n  set Mesh stiffening = 2\nend\n' | cat older.prm - > older-other.prm
+"$dyn" --resume older-other.prm > older-other.log 2>&1 && fail "resumed with a new entry off its default"
+grep -q "Mesh stiffening = 2' now; the checkpoint's build had no such entry" older-other.log || { cat older-other.log; fail "the new entry is not named"; }
+echo "a checkpoint of an older build: resumed at the new entry's default (same files), refused off it"
 
 # 4. A sweep killed in its second run.
 sweep_prm() { # directory

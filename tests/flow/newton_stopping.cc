@@ -1,0 +1,110 @@
+// The Newton stopping test (flow::NewtonStop) on iterations whose contraction
+// is known: x_{k+1} - x* = rho (x_k - x*) in every component, for rho from
+// 0.01 to 0.6, of either sign, from starting errors of 1e-2 to 10 and
+// solutions of size 1e-3 to 1e3. When the test reports convergence, the
+// error left must be below tolerance max(1, |x|_inf); for rho < 1/2 the
+// stop must not come later than the plain update test's (|delta| below the
+// same bound), which is no bound for rho > 1/2; and for rho <= 0.3 it must
+// save an iteration in some of the cases. An
+// iteration that does not contract (rho = 1.2) must never stop. A bound
+// without the 1 / (1 - rho) factor, or a ratio of the wrong updates, leaves
+// errors above the tolerance here.
+
+#include <mbshell/flow/newton_stop.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <vector>
+
+#include "../tests.h"
+
+using mbshell::flow::NewtonStop;
+
+namespace
+{
+  struct Outcome
+  {
+    bool         converged  = false;
+    unsigned int iterations = 0, plain_iterations = 0;
+    double       error_ratio = 0.; // error left / (tolerance max(1, |x|))
+  };
+
+  Outcome
+  iterate(const double rho,
+          const double start_error,
+          const double size,
+          const double tolerance)
+  {
+    std::vector<double> x_star{size, -0.5 * size, 0.1 * size};
+    std::vector<double> x(x_star.size());
+    for (unsigned int i = 0; i < x.size(); ++i)
+      x[i] = x_star[i] + start_error * (i == 1 ? -1. : 1.) * (1. + 0.3 * i);
+    NewtonStop stop(tolerance);
+    Outcome    o;
+    for (unsigned int k = 0; k < 200; ++k)
+      {
+        double update = 0., norm = 0., error = 0.;
+        for (unsigned int i = 0; i < x.size(); ++i)
+          {
+            const double next = x_star[i] + rho * (x[i] - x_star[i]);
+            update            = std::max(update, std::abs(next - x[i]));
+            x[i]              = next;
+            norm              = std::max(norm, std::abs(x[i]));
+            error             = std::max(error, std::abs(x[i] - x_star[i]));
+          }
+        const double scale = tolerance * std::max(1., norm);
+        if (o.plain_iterations == 0 && update < scale)
+          o.plain_iterations = k + 1;
+        if (!o.converged && stop.converged(update, norm))
+          {
+            o.converged   = true;
+            o.iterations  = k + 1;
+            o.error_ratio = error / scale;
+          }
+        if (o.converged && o.plain_iterations > 0)
+          break;
+      }
+    return o;
+  }
+} // namespace
+
+int
+main()
+{
+  std::ofstream out         = golden_output(0., 0.);
+  const double  tol         = 1e-6;
+  double        worst       = 0.;
+  bool          never_later = true, always_converged = true;
+  unsigned int  saved = 0, cases = 0;
+  for (const double rho : {0.01, 0.05, 0.1, 0.2, 0.3, 0.45, 0.6})
+    for (const double sign : {1., -1.})
+      for (const double start : {1e-2, 1., 10.})
+        for (const double size : {1e-3, 1., 1e3})
+          {
+            const Outcome o = iterate(sign * rho, start, size, tol);
+            ++cases;
+            always_converged = always_converged && o.converged;
+            worst            = std::max(worst, o.error_ratio);
+            never_later =
+              never_later && (rho > 0.5 || o.iterations <= o.plain_iterations);
+            if (rho <= 0.3 && o.iterations < o.plain_iterations)
+              ++saved;
+          }
+  const Outcome diverging = iterate(1.2, 1., 1., tol);
+  std::cout << cases << " cases: largest error left / bound " << worst
+            << "; an iteration saved in " << saved << " of them (rho <= 0.3)"
+            << std::endl;
+  out << "every case converged: " << always_converged << std::endl;
+  out << "error left below the tolerance: " << (worst < 1.) << std::endl;
+  out << "never later than the update test for rho < 1/2: " << never_later
+      << std::endl;
+  out << "iterations saved at rho <= 0.3: " << (saved > 0) << std::endl;
+  out << "a diverging iteration never stops: " << !diverging.converged
+      << std::endl;
+  MBSHELL_CHECK(always_converged, "a contracting iteration did not stop");
+  MBSHELL_CHECK(worst < 1., "error left above the tolerance: " << worst);
+  MBSHELL_CHECK(never_later, "stopped later than the plain update test");
+  MBSHELL_CHECK(saved > 0, "no iteration saved");
+  MBSHELL_CHECK(!diverging.converged, "a diverging iteration stopped");
+}
