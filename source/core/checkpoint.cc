@@ -102,8 +102,14 @@ namespace mbshell
                      const std::string &header,
                      const bool         append)
     : filename(filename)
-    , out(filename, append ? std::ios::app : std::ios::trunc)
   {
+    // Not created again: its rows before the checkpoint would be lost.
+    if (append && !std::filesystem::exists(filename))
+      throw std::runtime_error(
+        "cannot resume: " + filename +
+        " is missing, and the checkpoint continues it; the run's outputs no "
+        "longer match its checkpoint (start it afresh without --resume)");
+    out.open(filename, append ? std::ios::app : std::ios::trunc);
     if (!append)
       out << header << '\n';
     end_row();
@@ -127,7 +133,19 @@ namespace mbshell
   CsvTable::truncate(const std::uintmax_t size)
   {
     out.close();
-    std::error_code error;
+    // A table that is missing or shorter than the checkpoint records lost
+    // rows the resumed run would not write again (resize_file would pad it
+    // with NUL bytes): refused.
+    std::error_code      error;
+    const std::uintmax_t length = std::filesystem::file_size(filename, error);
+    if (error || length < size)
+      throw std::runtime_error(
+        "cannot resume: " + filename +
+        (error ? std::string(" is missing (") + error.message() + ")" :
+                 " holds " + std::to_string(length) + " bytes") +
+        ", and the checkpoint needs its first " + std::to_string(size) +
+        " bytes; the run's outputs no longer match its checkpoint (start it "
+        "afresh without --resume)");
     std::filesystem::resize_file(filename, size, error);
     if (error)
       throw std::runtime_error("cannot cut " + filename +

@@ -39,25 +39,28 @@ namespace mbshell
                   "acoustic: P_inf = P_st (1 + eps cos(omega t)); step: "
                   "P_inf = P_st (1 + eps) for t > 0. omega = 2 pi f with "
                   "f the case's Frequency.");
-    prm.add_parameter("Amplitude",
-                      amplitude,
-                      "eps, relative to the ambient pressure.",
-                      Double(-0.99, 10.));
+    add_parameter(prm,
+                  "Amplitude",
+                  amplitude,
+                  "eps, relative to the ambient pressure.",
+                  Double(-0.99, 10.));
     add_selection(prm,
                   "Initial state",
                   initial_state,
                   initial_state_names,
                   "Start at rest from the stress-free shape, or from the "
                   "static equilibrium at 'Initial eps'.");
-    prm.add_parameter("Initial eps",
-                      initial_eps,
-                      "Overpressure of the static initial state (used with "
-                      "Initial state = static).",
-                      Double(-0.99, 10.));
-    prm.add_parameter("Duration in periods",
-                      periods,
-                      "Simulated time in forcing periods 1/f.",
-                      Double(0.));
+    add_parameter(prm,
+                  "Initial eps",
+                  initial_eps,
+                  "Overpressure of the static initial state (used with "
+                  "Initial state = static).",
+                  Double(-0.99, 10.));
+    add_parameter(prm,
+                  "Duration in periods",
+                  periods,
+                  "Simulated time in forcing periods 1/f.",
+                  Double(0.));
     prm.leave_subsection();
   }
 

@@ -1,5 +1,7 @@
 #include <mbshell/core/parameters.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 namespace mbshell
@@ -17,16 +19,18 @@ namespace mbshell
       return s.str();
     }
 
-    /// The shortest decimal that reads back as x.
-    std::string
-    shortest(const double x)
-    {
-      for (int digits = 6; digits < 17; ++digits)
-        if (std::stod(with_precision(x, digits)) == x)
-          return with_precision(x, digits);
-      return with_precision(x, 17);
-    }
   } // namespace
+
+  std::string
+  exact_text(const double x)
+  {
+    if (!std::isfinite(x))
+      return with_precision(x, 6);
+    for (int digits = 6; digits < 17; ++digits)
+      if (std::strtod(with_precision(x, digits).c_str(), nullptr) == x)
+        return with_precision(x, digits);
+    return with_precision(x, 17);
+  }
 
   ExactDouble::ExactDouble(const double lower_bound, const double upper_bound)
     : Patterns::Double(lower_bound, upper_bound)
@@ -43,7 +47,7 @@ namespace mbshell
     for (const double bound : {lower, upper})
       {
         const std::string rounded = with_precision(bound, 6),
-                          exact   = shortest(bound);
+                          exact   = exact_text(bound);
         if (rounded == exact)
           continue;
         for (std::size_t at = text.find(rounded); at != std::string::npos;

@@ -16,40 +16,48 @@ namespace mbshell
   {
     const auto positive = Patterns::Double(1e-300);
     prm.enter_subsection("Case");
-    prm.add_parameter("Equivalent radius R0 (um)",
-                      R0_um,
-                      "Radius of the sphere with the bubble's initial volume.",
-                      positive);
-    prm.add_parameter("Area dilatation modulus chi (N/m)",
-                      chi,
-                      "Shell area dilatation modulus.",
-                      positive);
-    prm.add_parameter("Bending modulus kb (N m)",
-                      k_b,
-                      "Shell bending modulus.",
-                      Patterns::Double(0.));
-    prm.add_parameter("Shell dilatational viscosity mu_s (kg/s)",
-                      mu_s,
-                      "Used by the viscous membrane law (dynamics only).",
-                      Patterns::Double(0.));
-    prm.add_parameter("Shell shear viscosity mu_sh (kg/s)",
-                      mu_sh,
-                      "Used by the viscous membrane law (dynamics only).",
-                      Patterns::Double(0.));
-    prm.add_parameter("Mooney-Rivlin softness b",
-                      softness_b,
-                      "b = 0 is neo-Hookean.",
-                      Patterns::Double(0., 1.));
-    prm.add_parameter("Bending Poisson ratio nu",
-                      poisson_nu,
-                      "Poisson ratio of the bending law.",
-                      Patterns::Double(-1., 1.));
-    prm.add_parameter("Bending strain lambda k - k0",
-                      stretched_curvature,
-                      "true: the bending strains are lambda_s k_s - k_s0 and "
-                      "lambda_p k_p - k_p0 (model.md); false: k - k0, the "
-                      "change of curvature alone (a reading studied in "
-                      "doc/resonance.md).");
+    add_parameter(prm,
+                  "Equivalent radius R0 (um)",
+                  R0_um,
+                  "Radius of the sphere with the bubble's initial volume.",
+                  positive);
+    add_parameter(prm,
+                  "Area dilatation modulus chi (N/m)",
+                  chi,
+                  "Shell area dilatation modulus.",
+                  positive);
+    add_parameter(prm,
+                  "Bending modulus kb (N m)",
+                  k_b,
+                  "Shell bending modulus.",
+                  Patterns::Double(0.));
+    add_parameter(prm,
+                  "Shell dilatational viscosity mu_s (kg/s)",
+                  mu_s,
+                  "Used by the viscous membrane law (dynamics only).",
+                  Patterns::Double(0.));
+    add_parameter(prm,
+                  "Shell shear viscosity mu_sh (kg/s)",
+                  mu_sh,
+                  "Used by the viscous membrane law (dynamics only).",
+                  Patterns::Double(0.));
+    add_parameter(prm,
+                  "Mooney-Rivlin softness b",
+                  softness_b,
+                  "b = 0 is neo-Hookean.",
+                  Patterns::Double(0., 1.));
+    add_parameter(prm,
+                  "Bending Poisson ratio nu",
+                  poisson_nu,
+                  "Poisson ratio of the bending law.",
+                  Patterns::Double(-1., 1.));
+    add_parameter(prm,
+                  "Bending strain lambda k - k0",
+                  stretched_curvature,
+                  "true: the bending strains are lambda_s k_s - k_s0 and "
+                  "lambda_p k_p - k_p0 (model.md); false: k - k0, the "
+                  "change of curvature alone (a reading studied in "
+                  "doc/resonance.md).");
     static const SelectionNames<MembraneLaw> membrane_law_names = {
       {MembraneLaw::mooney_rivlin, "Mooney-Rivlin"},
       {MembraneLaw::hookean, "Hookean"}};
@@ -62,42 +70,47 @@ namespace mbshell
                   "E_s E_p + E_p^2) in the Green strains E = (lambda^2-1)/2, "
                   "with the same area modulus chi and the shear modulus "
                   "chi (1-nu_m)/(1+nu_m) (a reading, doc/readings.md).");
-    prm.add_parameter("Membrane Poisson ratio nu_m",
-                      membrane_nu,
-                      "Poisson ratio of the Hookean membrane law (unused by "
-                      "Mooney-Rivlin, whose small-strain value is 0.5).",
-                      Patterns::Double(-0.99, 0.99));
-    prm.add_parameter("Bending energy per current area",
-                      bending_per_current_area,
-                      "false: the bending energy is per unit reference area "
-                      "(model.md); true: per unit current area, i.e. "
-                      "multiplied by lambda_s lambda_p (a reading, "
-                      "doc/readings.md).");
-    prm.add_parameter("Surface tension sigma (N/m)",
-                      sigma,
-                      "Gas-liquid surface tension.",
-                      Patterns::Double(0.));
-    prm.add_parameter("Liquid density (kg/m3)",
-                      rho,
-                      "Liquid density rho.",
-                      positive);
-    prm.add_parameter("Liquid viscosity (Pa s)",
-                      mu,
-                      "Liquid dynamic viscosity mu.",
-                      positive);
-    prm.add_parameter("Ambient pressure (Pa)",
-                      p_st,
-                      "Static ambient pressure p_st.",
-                      positive);
-    prm.add_parameter("Polytropic exponent gamma",
-                      gamma,
-                      "Gas law P V^gamma = const.",
-                      ExactDouble(1., 5. / 3.));
-    prm.add_parameter("Reference frequency (MHz)",
-                      frequency_MHz,
-                      "Time scale 1/omega, omega = 2 pi f. Statics: any value; "
-                      "results are reported dimensionally.",
-                      positive);
+    add_parameter(prm,
+                  "Membrane Poisson ratio nu_m",
+                  membrane_nu,
+                  "Poisson ratio of the Hookean membrane law (unused by "
+                  "Mooney-Rivlin, whose small-strain value is 0.5).",
+                  Patterns::Double(-0.99, 0.99));
+    add_parameter(prm,
+                  "Bending energy per current area",
+                  bending_per_current_area,
+                  "false: the bending energy is per unit reference area "
+                  "(model.md); true: per unit current area, i.e. "
+                  "multiplied by lambda_s lambda_p (a reading, "
+                  "doc/readings.md).");
+    add_parameter(prm,
+                  "Surface tension sigma (N/m)",
+                  sigma,
+                  "Gas-liquid surface tension.",
+                  Patterns::Double(0.));
+    add_parameter(
+      prm, "Liquid density (kg/m3)", rho, "Liquid density rho.", positive);
+    add_parameter(prm,
+                  "Liquid viscosity (Pa s)",
+                  mu,
+                  "Liquid dynamic viscosity mu.",
+                  positive);
+    add_parameter(prm,
+                  "Ambient pressure (Pa)",
+                  p_st,
+                  "Static ambient pressure p_st.",
+                  positive);
+    add_parameter(prm,
+                  "Polytropic exponent gamma",
+                  gamma,
+                  "Gas law P V^gamma = const.",
+                  ExactDouble(1., 5. / 3.));
+    add_parameter(prm,
+                  "Reference frequency (MHz)",
+                  frequency_MHz,
+                  "Time scale 1/omega, omega = 2 pi f. Statics: any value; "
+                  "results are reported dimensionally.",
+                  positive);
     prm.leave_subsection();
   }
 

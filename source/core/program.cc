@@ -4,6 +4,7 @@
 #include <mbshell/core/checkpoint.h>
 #include <mbshell/core/command_line.h>
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/parameters.h>
 #include <mbshell/core/program.h>
 
 #include <cstdlib>
@@ -20,13 +21,15 @@ namespace mbshell
   OutputParameters::add_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Output");
-    prm.add_parameter("Directory",
-                      directory,
-                      "Everything is written here.",
-                      Patterns::FileName(Patterns::FileName::output));
-    prm.add_parameter("Test mode",
-                      test_mode,
-                      "Suppress wall times (deterministic output for tests).");
+    add_parameter(prm,
+                  "Directory",
+                  directory,
+                  "Everything is written here.",
+                  Patterns::FileName(Patterns::FileName::output));
+    add_parameter(prm,
+                  "Test mode",
+                  test_mode,
+                  "Suppress wall times (deterministic output for tests).");
     prm.leave_subsection();
   }
 

@@ -39,19 +39,22 @@ namespace mbshell
         "(only for a perfect sphere); coupled: the axisymmetric flow solver "
         "coupled to the B-spline shell; auto: reduced when Imperfection/"
         "Location is none, coupled otherwise.");
-      prm.add_parameter("Reduced model tolerance",
-                        reduced_tolerance,
-                        "Local error per step of the reduced model's "
-                        "Dormand-Prince integrator.",
-                        Patterns::Double(1e-15, 1e-3));
+      add_parameter(prm,
+                    "Reduced model tolerance",
+                    reduced_tolerance,
+                    "Local error per step of the reduced model's "
+                    "Dormand-Prince integrator.",
+                    Patterns::Double(1e-15, 1e-3));
       prm.leave_subsection();
       prm.enter_subsection("Output");
-      prm.add_parameter("Interval in periods",
-                        output_interval,
-                        "Shapes, fields and a progress line are written at "
-                        "this interval (in forcing periods).",
-                        Patterns::Double(1e-6));
-      prm.add_parameter(
+      add_parameter(prm,
+                    "Interval in periods",
+                    output_interval,
+                    "Shapes, fields and a progress line are written at "
+                    "this interval (in forcing periods).",
+                    Patterns::Double(1e-6));
+      add_parameter(
+        prm,
         "Checkpoint interval in periods",
         checkpoint_interval,
         "The whole state (shell, flow, mesh, BDF history, the outputs' "
@@ -61,24 +64,28 @@ namespace mbshell
         Patterns::Double(0.));
       prm.leave_subsection();
       prm.enter_subsection("Resonance");
-      prm.add_parameter("Analyse step response",
-                        resonance.analyse,
-                        "Frequency and damping of the breathing mode from the "
-                        "equivalent radius after a step (Forcing/Type = "
-                        "step): resonance.csv and spectrum.csv.");
-      prm.add_parameter("Case label",
-                        resonance.label,
-                        "The case column of resonance.csv.",
-                        Patterns::Anything());
-      prm.add_parameter("Zero padding factor",
-                        resonance.padding,
-                        "The FFT length is the power of two at or above this "
-                        "times the record length (Hann window).",
-                        Patterns::Integer(1, 64));
-      prm.add_parameter("Skip (us)",
-                        resonance.skip_us,
-                        "The analysed record starts at this time.",
-                        Patterns::Double(0.));
+      add_parameter(prm,
+                    "Analyse step response",
+                    resonance.analyse,
+                    "Frequency and damping of the breathing mode from the "
+                    "equivalent radius after a step (Forcing/Type = "
+                    "step): resonance.csv and spectrum.csv.");
+      add_parameter(prm,
+                    "Case label",
+                    resonance.label,
+                    "The case column of resonance.csv.",
+                    Patterns::Anything());
+      add_parameter(prm,
+                    "Zero padding factor",
+                    resonance.padding,
+                    "The FFT length is the power of two at or above this "
+                    "times the record length (Hann window).",
+                    Patterns::Integer(1, 64));
+      add_parameter(prm,
+                    "Skip (us)",
+                    resonance.skip_us,
+                    "The analysed record starts at this time.",
+                    Patterns::Double(0.));
       prm.leave_subsection();
     }
 

@@ -14,6 +14,8 @@
 #include <boost/serialization/string.hpp>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -267,6 +269,10 @@ namespace mbshell
       , sc(parameters.physical)
       , curve(parameters.shell.n_elements)
     {
+      // Before the outputs, which a resumed run continues, are opened.
+      if (prm.output.resume && !std::filesystem::exists(checkpoint_file()))
+        throw std::runtime_error("no checkpoint " + checkpoint_file() +
+                                 " to resume from");
       static_scene = std::make_unique<statics::StaticScene>(
         curve, sc, prm.shape, prm.shell.n_quadrature);
       const double   eps0 = prm.forcing.initial_overpressure();
@@ -446,7 +452,11 @@ namespace mbshell
 
     namespace
     {
-      const std::string checkpoint_format = "mbshell-dynamics checkpoint 2";
+      // Format 3 holds the parameters' numbers exactly, format 2 (read
+      // too) to 6 digits; the rest of the two is the same.
+      const std::string checkpoint_format = "mbshell-dynamics checkpoint 3";
+      const std::string checkpoint_format_6_digits =
+        "mbshell-dynamics checkpoint 2";
 
       std::string
       trim(const std::string &w)
@@ -489,8 +499,26 @@ namespace mbshell
       /// that a later build added) counts as equal at its default value, so
       /// that a run checkpointed by an older build resumes.
       std::string
-      first_difference(const std::string &checkpoint, const std::string &now)
+      first_difference(const std::string &checkpoint,
+                       const std::string &now,
+                       const bool         six_digits)
       {
+        // A value the checkpoint holds against the run's; a checkpoint of
+        // format 2 holds numbers rounded to 6 digits.
+        const auto same = [six_digits](const std::string &then,
+                                       const std::string &value) {
+          if (then == value)
+            return true;
+          if (!six_digits)
+            return false;
+          char        *end = nullptr;
+          const double x   = std::strtod(value.c_str(), &end);
+          if (end == value.c_str() || *end != '\0')
+            return false;
+          std::ostringstream rounded;
+          rounded << x;
+          return rounded.str() == then;
+        };
         const auto then     = entries(checkpoint);
         const auto current  = entries(now);
         const auto defaults = entries(identity_of(DynamicParameters()));
@@ -500,7 +528,7 @@ namespace mbshell
             if (it == current.end())
               return "'" + key + " = " + value +
                      "' in the checkpoint, no such entry now";
-            if (it->second != value)
+            if (!same(value, it->second))
               return "'" + key + " = " + value + "' in the checkpoint, '" +
                      it->second + "' now";
           }
@@ -554,12 +582,15 @@ namespace mbshell
         std::string  format, written_with, scene_state;
         unsigned int ranks, n;
         archive >> format;
-        AssertThrow(format == checkpoint_format,
+        AssertThrow(format == checkpoint_format ||
+                      format == checkpoint_format_6_digits,
                     ExcMessage(checkpoint_file() + " is not a checkpoint of " +
                                checkpoint_format));
         archive >> written_with >> ranks;
         const std::string difference =
-          first_difference(written_with, identity());
+          first_difference(written_with,
+                           identity(),
+                           format == checkpoint_format_6_digits);
         if (!difference.empty())
           throw std::runtime_error(
             "the checkpoint " + checkpoint_file() +

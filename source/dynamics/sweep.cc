@@ -2,6 +2,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/parameters.h>
 #include <mbshell/dynamics/sweep.h>
 
 #include <boost/archive/binary_iarchive.hpp>
@@ -25,25 +26,29 @@ namespace mbshell
     {
       DynamicParameters::add_parameters(prm);
       prm.enter_subsection("Sweep");
-      prm.add_parameter("Frequencies (MHz)",
-                        frequencies_MHz,
-                        "The forcing frequencies; each replaces Case/"
-                        "Reference frequency (empty: that one alone).",
-                        Patterns::List(Patterns::Double(1e-3, 100.)));
-      prm.add_parameter("Amplitudes",
-                        amplitudes,
-                        "The forcing amplitudes eps; each replaces Forcing/"
-                        "Amplitude (empty: that one alone).",
-                        Patterns::List(Patterns::Double(0., 10.)));
-      prm.add_parameter("Buckling threshold",
-                        buckling_threshold,
-                        "A run is 'buckled' if the largest |a_n| (n = 2..6) "
-                        "over it exceeds this (doc/sweeps.md).",
-                        Patterns::Double(0., 1.));
-      prm.add_parameter("Case label",
-                        case_label,
-                        "The case column of sweep.csv.",
-                        Patterns::Anything());
+      add_parameter(prm,
+                    "Frequencies (MHz)",
+                    frequencies_MHz,
+                    "The forcing frequencies; each replaces Case/"
+                    "Reference frequency (empty: that one alone).",
+                    Patterns::List(Patterns::Double(1e-3, 100.)));
+      add_parameter(prm,
+                    "Amplitudes",
+                    amplitudes,
+                    "The forcing amplitudes eps; each replaces Forcing/"
+                    "Amplitude (empty: that one alone).",
+                    Patterns::List(Patterns::Double(0., 10.)));
+      add_parameter(prm,
+                    "Buckling threshold",
+                    buckling_threshold,
+                    "A run is 'buckled' if the largest |a_n| (n = 2..6) "
+                    "over it exceeds this (doc/sweeps.md).",
+                    Patterns::Double(0., 1.));
+      add_parameter(prm,
+                    "Case label",
+                    case_label,
+                    "The case column of sweep.csv.",
+                    Patterns::Anything());
       prm.leave_subsection();
     }
 
@@ -61,6 +66,12 @@ namespace mbshell
       };
       unique(frequencies_MHz, "Sweep/Frequencies (MHz)");
       unique(amplitudes, "Sweep/Amplitudes");
+      // The label is the first column of sweep.csv, unquoted.
+      if (case_label.find_first_of(",\"\n\r") != std::string::npos)
+        throw BadParameter("Sweep/Case label",
+                           case_label,
+                           "a label without commas, quotes or line breaks "
+                           "(it is a column of sweep.csv)");
     }
 
     std::vector<SweepRun>
@@ -83,9 +94,9 @@ namespace mbshell
             r.parameters = static_cast<const DynamicParameters &>(p);
             r.parameters.physical.frequency_MHz = f;
             r.parameters.forcing.amplitude      = e;
-            std::ostringstream name;
-            name << "f" << f << "MHz-eps" << e;
-            r.name                        = name.str();
+            // Exact values: folders of values that agree to 6 digits do
+            // not collide.
+            r.name = "f" + exact_text(f) + "MHz-eps" + exact_text(e);
             r.parameters.output.directory = p.output.directory + "/" + r.name;
             // Steps are in units of 1/omega: their number does not depend
             // on the frequency; a larger amplitude costs more iterations.
@@ -192,10 +203,11 @@ namespace mbshell
              "wall_s\n";
       for (const SweepRow &r : rows)
         {
-          out << case_label << ',' << r.f_MHz << ',' << r.eps << ','
-              << r.periods_run << ',' << r.u_mean << ',' << r.u_std << ','
-              << r.u_last << ',' << r.z_total_um << ',' << r.V_min << ','
-              << r.V_max;
+          // f and eps exactly: a resumed sweep compares them with its own.
+          out << case_label << ',' << exact_text(r.f_MHz) << ','
+              << exact_text(r.eps) << ',' << r.periods_run << ',' << r.u_mean
+              << ',' << r.u_std << ',' << r.u_last << ',' << r.z_total_um << ','
+              << r.V_min << ',' << r.V_max;
           for (const double a : r.max_abs_a)
             out << ',' << a;
           out << ',' << r.dominant_mode << ',' << r.buckled << ',' << r.status

@@ -6,6 +6,7 @@
 #include <deal.II/grid/tria.h>
 
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/parameters.h>
 #include <mbshell/flow/exterior_mesh.h>
 #include <mbshell/shell/reference_shape.h>
 
@@ -25,25 +26,30 @@ namespace mbshell
     ExteriorMeshParameters::add_parameters(ParameterHandler &prm)
     {
       prm.enter_subsection("Mesh");
-      prm.add_parameter("Outer radius",
-                        outer_radius,
-                        "Truncation radius R_inf in units of R0.",
-                        Patterns::Double(1.5, 1e4));
-      prm.add_parameter("First cell thickness",
-                        first_cell,
-                        "Radial size of the cells at the bubble (units of R0); "
-                        "the Stokes layer is sqrt(2/Re).",
-                        Patterns::Double(1e-5, 1.));
-      prm.add_parameter("Growth ratio",
-                        growth,
-                        "Ratio of the radial sizes of neighbouring cells.",
-                        Patterns::Double(1., 2.));
-      prm.add_parameter("Interface faces",
-                        interface_faces,
-                        "Cells along the bubble from pole to pole (before "
-                        "refinement), uniform in the polar angle.",
-                        Patterns::Integer(2, 4096));
-      prm.add_parameter(
+      add_parameter(prm,
+                    "Outer radius",
+                    outer_radius,
+                    "Truncation radius R_inf in units of R0.",
+                    Patterns::Double(1.5, 1e4));
+      add_parameter(prm,
+                    "First cell thickness",
+                    first_cell,
+                    "Radial size of the cells at the bubble (units of R0); "
+                    "the Stokes layer is sqrt(2/Re).",
+                    Patterns::Double(1e-5, 1.));
+      add_parameter(prm,
+                    "Growth ratio",
+                    growth,
+                    "Ratio of the radial sizes of neighbouring cells.",
+                    Patterns::Double(1., 2.));
+      add_parameter(prm,
+                    "Interface faces",
+                    interface_faces,
+                    "Cells along the bubble from pole to pole (before "
+                    "refinement), uniform in the polar angle.",
+                    Patterns::Integer(2, 4096));
+      add_parameter(
+        prm,
         "Pole grading",
         pole_grading,
         "c in theta(xi) = pi xi - (c/2) sin(2 pi xi) for the interface faces, "
@@ -52,10 +58,11 @@ namespace mbshell
         "shell element has Interface faces / Number of elements faces; 0 is "
         "uniform in theta.",
         Patterns::Double(0., 0.8));
-      prm.add_parameter("Global refinements",
-                        refinements,
-                        "Each halves every cell in both directions.",
-                        Patterns::Integer(0, 10));
+      add_parameter(prm,
+                    "Global refinements",
+                    refinements,
+                    "Each halves every cell in both directions.",
+                    Patterns::Integer(0, 10));
       prm.leave_subsection();
     }
 

@@ -47,35 +47,41 @@ namespace mbshell
                     "residual, which alone is assembled, refactorised when "
                     "the iteration contracts by less than Chord contraction "
                     "(doc/flow.md).");
-      prm.add_parameter("Chord contraction",
-                        chord_contraction,
-                        "With the chord solver: refactorise when an update "
-                        "is larger than this fraction of the one before.",
-                        Patterns::Double(1e-3, 0.9));
-      prm.add_parameter("Direct solver",
-                        direct_solver,
-                        "Trilinos Amesos package for the factorisation.",
-                        Patterns::Selection("Amesos_Klu|Amesos_Mumps"));
-      prm.add_parameter("Newton tolerance",
-                        newton_tolerance,
-                        "Max-norm of the Newton update, relative.",
-                        Patterns::Double(1e-15, 1e-3));
-      prm.add_parameter("Maximum Newton iterations",
-                        max_newton,
-                        "A step is rejected (and retried smaller) beyond this.",
-                        Patterns::Integer(1, 100));
-      prm.add_parameter("Maximum GMRES iterations",
-                        max_gmres,
-                        "With the gmres solver: refactorise beyond this.",
-                        Patterns::Integer(1, 1000));
-      prm.add_parameter("GMRES tolerance",
-                        gmres_tolerance,
-                        "With the gmres solver: the linear residual of each "
-                        "Newton update relative to the nonlinear residual "
-                        "(an inexact Newton method: the Newton iteration "
-                        "contracts by about this factor, or by its own rate "
-                        "if that is slower).",
-                        Patterns::Double(1e-14, 0.5));
+      add_parameter(prm,
+                    "Chord contraction",
+                    chord_contraction,
+                    "With the chord solver: refactorise when an update "
+                    "is larger than this fraction of the one before.",
+                    Patterns::Double(1e-3, 0.9));
+      add_parameter(prm,
+                    "Direct solver",
+                    direct_solver,
+                    "Trilinos Amesos package for the factorisation.",
+                    Patterns::Selection("Amesos_Klu|Amesos_Mumps"));
+      add_parameter(prm,
+                    "Newton tolerance",
+                    newton_tolerance,
+                    "Max-norm of the Newton update, relative.",
+                    Patterns::Double(1e-15, 1e-3));
+      add_parameter(prm,
+                    "Maximum Newton iterations",
+                    max_newton,
+                    "A step is rejected (and retried smaller) beyond this.",
+                    Patterns::Integer(1, 100));
+      add_parameter(prm,
+                    "Maximum GMRES iterations",
+                    max_gmres,
+                    "With the gmres solver: refactorise beyond this.",
+                    Patterns::Integer(1, 1000));
+      add_parameter(prm,
+                    "GMRES tolerance",
+                    gmres_tolerance,
+                    "With the gmres solver: the linear residual of each "
+                    "Newton update relative to the nonlinear residual "
+                    "(an inexact Newton method: the Newton iteration "
+                    "contracts by about this factor, or by its own rate "
+                    "if that is slower).",
+                    Patterns::Double(1e-14, 0.5));
       add_selection(prm,
                     "Mesh motion",
                     mesh_motion,
@@ -95,20 +101,22 @@ namespace mbshell
         "iterate; once per step, the mesh is solved for the predicted shell "
         "and follows the Newton corrections of the shell (and the converged "
         "shell) by the Laplace extension of their change (doc/flow.md).");
-      prm.add_parameter("Winslow tolerance",
-                        winslow_tolerance,
-                        "Max-norm of the last Newton update of the Winslow "
-                        "mesh (units of R0). The interior mesh enters the "
-                        "solution only through the cells' geometry and the "
-                        "mesh velocity, so 1e-8 leaves a mesh-velocity error "
-                        "of about a0 1e-8 (doc/flow.md).",
-                        Patterns::Double(1e-14, 1e-4));
-      prm.add_parameter("Mesh stiffening",
-                        mesh_stiffening,
-                        "Cells weighted by |K_ref|^-stiffening in the mesh "
-                        "motion, so that the small cells at the bubble deform "
-                        "least (0: unweighted).",
-                        Patterns::Double(0., 3.));
+      add_parameter(prm,
+                    "Winslow tolerance",
+                    winslow_tolerance,
+                    "Max-norm of the last Newton update of the Winslow "
+                    "mesh (units of R0). The interior mesh enters the "
+                    "solution only through the cells' geometry and the "
+                    "mesh velocity, so 1e-8 leaves a mesh-velocity error "
+                    "of about a0 1e-8 (doc/flow.md).",
+                    Patterns::Double(1e-14, 1e-4));
+      add_parameter(prm,
+                    "Mesh stiffening",
+                    mesh_stiffening,
+                    "Cells weighted by |K_ref|^-stiffening in the mesh "
+                    "motion, so that the small cells at the bubble deform "
+                    "least (0: unweighted).",
+                    Patterns::Double(0., 3.));
       prm.leave_subsection();
     }
   } // namespace flow

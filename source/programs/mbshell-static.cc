@@ -52,14 +52,16 @@ namespace
       shell.add_parameters(prm);
       output.add_parameters(prm);
       prm.enter_subsection("Study");
-      prm.add_parameter("Spherical branch",
-                        spherical,
-                        "Follow the perfect sphere's spherical branch.");
-      prm.add_parameter("Number of post-buckling branches",
-                        n_post,
-                        "Branches switched onto at the first bifurcation "
-                        "points of the spherical branch (named P<mode>).",
-                        Patterns::Integer(0, 10));
+      add_parameter(prm,
+                    "Spherical branch",
+                    spherical,
+                    "Follow the perfect sphere's spherical branch.");
+      add_parameter(prm,
+                    "Number of post-buckling branches",
+                    n_post,
+                    "Branches switched onto at the first bifurcation "
+                    "points of the spherical branch (named P<mode>).",
+                    Patterns::Integer(0, 10));
       prm.declare_entry("Imperfect branches",
                         "north, both",
                         Patterns::List(Patterns::Selection("north|both"), 0, 2),
@@ -80,23 +82,26 @@ namespace
             imperfect.push_back(l);
           }
       });
-      prm.add_parameter("Maximum eps",
-                        limits.eps_max,
-                        "A branch stops beyond this overpressure.",
-                        Patterns::Double(0.));
-      prm.add_parameter("Minimum eps",
-                        limits.eps_min,
-                        "A branch stops below this overpressure.",
-                        Patterns::Double(-1.));
-      prm.add_parameter("Minimum V/V0",
-                        limits.V_ratio_min,
-                        "A branch stops below this volume ratio.",
-                        Patterns::Double(0.05, 1.));
-      prm.add_parameter(
-        "Shape eps values",
-        shape_eps,
-        "Shapes are written wherever a branch crosses these eps.",
-        Patterns::List(Patterns::Double(-1.), 0, 100));
+      add_parameter(prm,
+                    "Maximum eps",
+                    limits.eps_max,
+                    "A branch stops beyond this overpressure.",
+                    Patterns::Double(0.));
+      add_parameter(prm,
+                    "Minimum eps",
+                    limits.eps_min,
+                    "A branch stops below this overpressure.",
+                    Patterns::Double(-1.));
+      add_parameter(prm,
+                    "Minimum V/V0",
+                    limits.V_ratio_min,
+                    "A branch stops below this volume ratio.",
+                    Patterns::Double(0.05, 1.));
+      add_parameter(prm,
+                    "Shape eps values",
+                    shape_eps,
+                    "Shapes are written wherever a branch crosses these eps.",
+                    Patterns::List(Patterns::Double(-1.), 0, 100));
       prm.leave_subsection();
     }
 

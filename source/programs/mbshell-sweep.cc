@@ -16,6 +16,7 @@
 #include <mbshell/dynamics/sweep.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <iomanip>
@@ -139,6 +140,23 @@ namespace
     MPI_Win window;
   };
 
+  /// Ends every rank of the job with the failure of one: its message,
+  /// then MPI_Abort with the exit status the program gives that failure.
+  [[noreturn]] void
+  abort_sweep(const unsigned int    rank,
+              const std::string    &run,
+              const std::exception &e)
+  {
+    const bool write = dynamic_cast<const WriteFailure *>(&e) != nullptr;
+    std::cerr << "mbshell-sweep: [rank " << rank << "] " << run << ": "
+              << (write ? "write error: " : "error: ") << e.what()
+              << "\nThe sweep stops on every rank; the runs keep their last "
+                 "checkpoints (continue with --resume)."
+              << std::endl;
+    MPI_Abort(MPI_COMM_WORLD, write ? 4 : 1);
+    std::abort(); // MPI_Abort does not return
+  }
+
   class SweepProgram : public ProgramWith<dynamics::SweepParameters>
   {
   public:
@@ -191,6 +209,16 @@ namespace
             {
               stopped = runs[i].name + ": " + e.what();
               break;
+            }
+          catch (const std::exception &e)
+            {
+              // A failure that stops the sweep (a write error, an unusable
+              // run folder) on one of several ranks: the others would wait
+              // for it at the exchange below, for the rest of their runs.
+              // The job ends now; each run keeps its last checkpoint.
+              if (size == 1)
+                throw;
+              abort_sweep(rank, runs[i].name, e);
             }
           // Formatted apart, so that std::cout keeps its own settings.
           std::ostringstream line;

@@ -45,31 +45,34 @@ namespace mbshell
                     profile_names,
                     "w = w0 exp(-theta/theta0) (exponential, the reference "
                     "study's) or w0 exp(-(theta/theta0)^2).");
-      prm.add_parameter("Amplitude w0",
-                        w0,
-                        "Depth of the dimple relative to R_sph.",
-                        Patterns::Double(0., 0.5));
+      add_parameter(prm,
+                    "Amplitude w0",
+                    w0,
+                    "Depth of the dimple relative to R_sph.",
+                    Patterns::Double(0., 0.5));
       add_selection(prm,
                     "Width from",
                     width_from,
                     width_from_names,
                     "Give theta0 directly, or solve theta0 so that the "
                     "discrete shape has R0/R_sph = target ratio.");
-      prm.add_parameter("Width theta0",
-                        theta0,
-                        "Dimple width (rad), used if Width from = theta0.",
-                        Patterns::Double(1e-3, 1.5));
-      prm.add_parameter("Target R0/R_sph",
-                        target_ratio,
-                        "Equivalent radius over reference sphere radius.",
-                        Patterns::Double(0.5, 1.));
-      prm.add_parameter(
-        "Pole grading",
-        pole_grading,
-        "c in theta(xi) = pi xi - (c/2) sin(2 pi xi): the shell "
-        "elements are (1-c) pi/N long at the poles and "
-        "(1+c) pi/N at the equator (0: uniform in theta).",
-        Patterns::Double(0., 0.8));
+      add_parameter(prm,
+                    "Width theta0",
+                    theta0,
+                    "Dimple width (rad), used if Width from = theta0.",
+                    Patterns::Double(1e-3, 1.5));
+      add_parameter(prm,
+                    "Target R0/R_sph",
+                    target_ratio,
+                    "Equivalent radius over reference sphere radius.",
+                    Patterns::Double(0.5, 1.));
+      add_parameter(prm,
+                    "Pole grading",
+                    pole_grading,
+                    "c in theta(xi) = pi xi - (c/2) sin(2 pi xi): the shell "
+                    "elements are (1-c) pi/N long at the poles and "
+                    "(1+c) pi/N at the equator (0: uniform in theta).",
+                    Patterns::Double(0., 0.8));
       prm.leave_subsection();
     }
 

@@ -32,47 +32,57 @@ namespace mbshell
                     method,
                     method_names,
                     "Natural continuation in eps cannot pass limit points.");
-      prm.add_parameter("Initial step",
-                        initial_step,
-                        "First step (arclength, or eps for natural).",
-                        Patterns::Double(1e-8, 1.));
-      prm.add_parameter("Minimum step",
-                        min_step,
-                        "A branch stops with a diagnosis below this step.",
-                        Patterns::Double(1e-12, 1.));
-      prm.add_parameter("Maximum step",
-                        max_step,
-                        "Largest step.",
-                        Patterns::Double(1e-8, 1.));
-      prm.add_parameter("Target Newton iterations",
-                        target_iterations,
-                        "The step grows or shrinks to meet this count.",
-                        Patterns::Integer(1, 20));
-      prm.add_parameter("Maximum points per branch",
-                        max_points,
-                        "Safety bound.",
-                        Patterns::Integer(2, 100000));
-      prm.add_parameter("Location tolerance",
-                        location_tolerance,
-                        "Critical points are located to this accuracy in eps.",
-                        Patterns::Double(1e-12, 1e-3));
-      prm.add_parameter("Branch switching step",
-                        switch_step,
-                        "Size of the first step off a bifurcation point.",
-                        Patterns::Double(1e-6, 0.5));
-      prm.add_parameter("Maximum turning angle (degrees)",
-                        max_turn_degrees,
-                        "A step whose tangent turns further (in the metric) "
-                        "is halved: a sharp fold is not cut across.",
-                        Patterns::Double(1., 90.));
-      prm.add_parameter("Newton tolerance",
-                        newton.tolerance,
-                        "Max-norm of the Newton update.",
-                        Patterns::Double(1e-15, 1e-4));
-      prm.add_parameter("Maximum Newton iterations",
-                        newton.max_iterations,
-                        "Per corrector.",
-                        Patterns::Integer(1, 100));
+      add_parameter(prm,
+                    "Initial step",
+                    initial_step,
+                    "First step (arclength, or eps for natural).",
+                    Patterns::Double(1e-8, 1.));
+      add_parameter(prm,
+                    "Minimum step",
+                    min_step,
+                    "A branch stops with a diagnosis below this step.",
+                    Patterns::Double(1e-12, 1.));
+      add_parameter(prm,
+                    "Maximum step",
+                    max_step,
+                    "Largest step.",
+                    Patterns::Double(1e-8, 1.));
+      add_parameter(prm,
+                    "Target Newton iterations",
+                    target_iterations,
+                    "The step grows or shrinks to meet this count.",
+                    Patterns::Integer(1, 20));
+      add_parameter(prm,
+                    "Maximum points per branch",
+                    max_points,
+                    "Safety bound.",
+                    Patterns::Integer(2, 100000));
+      add_parameter(prm,
+                    "Location tolerance",
+                    location_tolerance,
+                    "Critical points are located to this accuracy in eps.",
+                    Patterns::Double(1e-12, 1e-3));
+      add_parameter(prm,
+                    "Branch switching step",
+                    switch_step,
+                    "Size of the first step off a bifurcation point.",
+                    Patterns::Double(1e-6, 0.5));
+      add_parameter(prm,
+                    "Maximum turning angle (degrees)",
+                    max_turn_degrees,
+                    "A step whose tangent turns further (in the metric) "
+                    "is halved: a sharp fold is not cut across.",
+                    Patterns::Double(1., 90.));
+      add_parameter(prm,
+                    "Newton tolerance",
+                    newton.tolerance,
+                    "Max-norm of the Newton update.",
+                    Patterns::Double(1e-15, 1e-4));
+      add_parameter(prm,
+                    "Maximum Newton iterations",
+                    newton.max_iterations,
+                    "Per corrector.",
+                    Patterns::Integer(1, 100));
       prm.leave_subsection();
     }
 

@@ -1,6 +1,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/parameters.h>
 #include <mbshell/time/bdf.h>
 
 #include <algorithm>
@@ -89,43 +90,50 @@ namespace mbshell
     StepControl::add_parameters(ParameterHandler &prm)
     {
       prm.enter_subsection("Time stepping");
-      prm.add_parameter("Adaptive",
-                        adaptive,
-                        "Choose the step from the local error estimate; "
-                        "otherwise every step is Initial step.",
-                        Patterns::Bool());
-      prm.add_parameter("Tolerance",
-                        tolerance,
-                        "Relative local error per step.",
-                        Patterns::Double(1e-12, 1.));
-      prm.add_parameter("Initial step",
-                        initial,
-                        "First step (dimensionless time 1/omega).",
-                        Patterns::Double(1e-12, 10.));
-      prm.add_parameter("Minimum step",
-                        minimum,
-                        "A run stops with a diagnosis below this step.",
-                        Patterns::Double(1e-14, 1.));
-      prm.add_parameter("Maximum step",
-                        maximum,
-                        "Largest step.",
-                        Patterns::Double(1e-12, 10.));
-      prm.add_parameter("BDF order",
-                        order,
-                        "Order of the variable-step BDF method (the first "
-                        "steps ramp up from BDF1). 2 is A-stable; 3 is "
-                        "A(86 deg)-stable and much more "
-                        "accurate per step (doc/benchmarks.md).",
-                        Patterns::Integer(1, 3));
-      prm.add_parameter("Startup halvings",
-                        startup_halvings,
-                        "m: the run starts with the steps dt/2^m, dt/2^m, "
-                        "dt/2^(m-1), ..., dt/2 (together one step dt = "
-                        "Initial step), which resolves the low-order first "
-                        "steps and the impulsive start of the forcing; 0: "
-                        "no ramp. Fixed steps only (adaptive runs start "
-                        "at Initial step).",
-                        Patterns::Integer(0, 10));
+      add_parameter(prm,
+                    "Adaptive",
+                    adaptive,
+                    "Choose the step from the local error estimate; "
+                    "otherwise every step is Initial step.",
+                    Patterns::Bool());
+      add_parameter(prm,
+                    "Tolerance",
+                    tolerance,
+                    "Relative local error per step.",
+                    Patterns::Double(1e-12, 1.));
+      add_parameter(prm,
+                    "Initial step",
+                    initial,
+                    "First step (dimensionless time 1/omega).",
+                    Patterns::Double(1e-12, 10.));
+      add_parameter(prm,
+                    "Minimum step",
+                    minimum,
+                    "A run stops with a diagnosis below this step.",
+                    Patterns::Double(1e-14, 1.));
+      add_parameter(prm,
+                    "Maximum step",
+                    maximum,
+                    "Largest step.",
+                    Patterns::Double(1e-12, 10.));
+      add_parameter(prm,
+                    "BDF order",
+                    order,
+                    "Order of the variable-step BDF method (the first "
+                    "steps ramp up from BDF1). 2 is A-stable; 3 is "
+                    "A(86 deg)-stable and much more "
+                    "accurate per step (doc/benchmarks.md).",
+                    Patterns::Integer(1, 3));
+      add_parameter(prm,
+                    "Startup halvings",
+                    startup_halvings,
+                    "m: the run starts with the steps dt/2^m, dt/2^m, "
+                    "dt/2^(m-1), ..., dt/2 (together one step dt = "
+                    "Initial step), which resolves the low-order first "
+                    "steps and the impulsive start of the forcing; 0: "
+                    "no ramp. Fixed steps only (adaptive runs start "
+                    "at Initial step).",
+                    Patterns::Integer(0, 10));
       prm.leave_subsection();
     }
 

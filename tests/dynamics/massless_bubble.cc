@@ -20,8 +20,7 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  // |F_P| to 1e-6 relative; the force balance and the gas mass hold to
-  // the Newton tolerance and round-off, compared to 1e-10 absolute.
+  // |F_P| and the volume mismatch to 1e-6 relative.
   std::ofstream            out = golden_output(1e-6, 1e-10);
   const PhysicalParameters physical;
   Forcing                  forcing;
@@ -63,9 +62,10 @@ main(int argc, char **argv)
   std::cout << "max |F_P| " << max_force << ", max |F_P + F_V| " << max_net
             << ", max volume mismatch " << max_volume << ", gas mass "
             << max_mass << std::endl;
-  out << "max |F_P| = " << max_force << ", max |F_P + F_V| = " << max_net
-      << ", max |V_mesh/V_shell - 1| = " << max_volume
-      << ", max gas mass error = " << max_mass << std::endl;
+  // The force balance and the gas mass are checked below against their
+  // bounds, not recorded: their size is the Newton iteration's error left.
+  out << "max |F_P| = " << max_force
+      << ", max |V_mesh/V_shell - 1| = " << max_volume << std::endl;
   out << "forces are not small: " << (max_force > 1e-3) << std::endl
       << "F_P + F_V below 1e-6 |F_P|: " << (max_net < 1e-6 * max_force)
       << std::endl

@@ -42,9 +42,10 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  // Fitted frequencies and decay rates to 1e-6 relative (their distance
-  // to the exact normal mode is some 1e-3).
-  std::ofstream out = golden_output(1e-6, 1e-12);
+  // Fitted frequencies and decay rates to 1e-6 relative, their relative
+  // distances to the references (some 1e-3) to 1e-6 absolute: the Newton
+  // error left by the stopping test moves those by 2e-7.
+  std::ofstream out = golden_output(1e-6, 1e-6);
   // Optional arguments for studies by hand: one mode, steps per period,
   // periods, liquid viscosity (Pa s), shell elements (default 8 n), first
   // cell.

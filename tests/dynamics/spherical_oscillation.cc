@@ -78,9 +78,10 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  // Errors to 1e-5 relative: Newton and GMRES tolerances are far below,
-  // a change of the scheme moves them by much more.
-  std::ofstream            out = golden_output(1e-5, 1e-12);
+  // Errors to 1e-4 relative: the Newton error that the stopping test
+  // leaves (below 1e-9 |u|inf) moves the smallest by 2e-5, a change of the
+  // scheme moves them by much more.
+  std::ofstream            out = golden_output(1e-4, 1e-12);
   const PhysicalParameters physical; // Case I at 1 MHz
 
   for (const double eps : {0.1, 0.5})

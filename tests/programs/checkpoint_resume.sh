@@ -10,10 +10,16 @@
 # 3. --resume refuses other parameters (naming the entry), a missing
 #    checkpoint, and a program without checkpoints; it accepts a checkpoint
 #    that lacks an entry (one written by an older build) with that entry at
-#    its default;
+#    its default; it refuses a checkpoint whose tables are missing or
+#    shorter than it records; it refuses a number changed beyond its 6th digit;
+#    sweep values that agree to 6 digits, or have more than 10, get folders
+#    of their own and are skipped when resumed;
 # 4. mbshell-sweep killed in its second run and started again with --resume
 #    skips the first run and continues the second: sweep.csv equals the
-#    uninterrupted sweep's (wall times aside).
+#    uninterrupted sweep's (wall times aside);
+# 5. the same on two ranks, stopped by SIGTERM to mpirun;
+# 6. a write failure on one rank of a two-rank sweep ends the job in
+#    seconds with that rank's message.
 set -u
 . "$(dirname "$0")/coarse_coupled.sh"
 dyn=$1; sweep=$2; static=$3; prm=$4; dir=$5
@@ -73,12 +79,32 @@ sed 's/chi (N\/m) *= 2/chi (N\/m) = 1/' part.prm > other.prm
 grep -q "chi (N/m) = 1" other.prm || fail "test setup: chi not replaced"
 "$dyn" --resume other.prm > other.log 2>&1 && fail "resumed with another chi"
 grep -q "other parameters .*Area dilatation modulus chi" other.log || { cat other.log; fail "the changed entry is not named"; }
+sed 's/Reference frequency (MHz) *= *\([0-9.]*\)/Reference frequency (MHz) = \10000001/' part.prm > digits.prm
+grep -q "Reference frequency (MHz) = [0-9.]*0000001" digits.prm || fail "test setup: the frequency not changed"
+"$dyn" --resume digits.prm > digits.log 2>&1 && fail "resumed with the frequency changed beyond its 6th digit"
+grep -q "other parameters .*Reference frequency" digits.log || { cat digits.log; fail "the frequency changed beyond its 6th digit is not named"; }
 coarse nothing 1 > nothing.prm
 "$dyn" --resume nothing.prm > nothing.log 2>&1 && fail "resumed without a checkpoint"
 grep -q "no checkpoint nothing/checkpoint.bin" nothing.log || { cat nothing.log; fail "no message for a missing checkpoint"; }
 "$static" --resume part.prm > static.log 2>&1
 [ $? -eq 2 ] || fail "mbshell-static accepted --resume"
-echo "refusals: other parameters, no checkpoint, mbshell-static"
+echo "refusals: other parameters (also beyond the 6th digit), no checkpoint, mbshell-static"
+
+# 3a. A table the checkpoint appends to, missing or cut short: refused,
+# naming the file, and the table is not padded.
+for t in timeseries periods; do
+  cp -r full lost-$t
+  coarse lost-$t 1.25 > lost-$t.prm
+done
+rm lost-timeseries/timeseries.csv
+head -c 20 full/periods.csv > lost-periods/periods.csv
+for t in timeseries periods; do
+  "$dyn" --resume lost-$t.prm > lost-$t.log 2>&1 && fail "resumed with $t.csv lost"
+  grep -q "cannot resume: lost-$t/$t.csv" lost-$t.log || { cat lost-$t.log; fail "the lost $t.csv is not named"; }
+done
+[ ! -e lost-timeseries/timeseries.csv ] || fail "a missing timeseries.csv was created"
+[ "$(wc -c < lost-periods/periods.csv)" -eq 20 ] || fail "a short periods.csv was padded"
+echo "refusals: a missing and a short table"
 
 # 3b. A checkpoint of a build that did not have an entry yet (the entry
 # removed from the checkpoint's parameter text) resumes with that entry at
@@ -97,6 +123,19 @@ printf 'subsection Flow\n  set Mesh stiffening = 2\nend\n' | cat older.prm - > o
 "$dyn" --resume older-other.prm > older-other.log 2>&1 && fail "resumed with a new entry off its default"
 grep -q "Mesh stiffening = 2' now; the checkpoint's build had no such entry" older-other.log || { cat older-other.log; fail "the new entry is not named"; }
 echo "a checkpoint of an older build: resumed at the new entry's default (same files), refused off it"
+
+# 3c. Sweep values beyond 6 and 10 digits (the reduced model, a period):
+# distinct folders, and a resume skips every finished run.
+sed -e 's/Duration in periods = 3/Duration in periods = 1/' \
+    -e 's/Directory *= .*/Directory = digits-sweep/' \
+    "$(dirname "$prm")/dynamics-sphere-demo.prm" > digits-sweep.prm
+printf 'subsection Sweep\n  set Frequencies (MHz) = 0.1, 0.30000000000000004, 0.5, 0.5000001\nend\n' >> digits-sweep.prm
+"$sweep" digits-sweep.prm > digits-sweep.log 2>&1 || { cat digits-sweep.log; fail "the sweep of many digits"; }
+[ "$(ls -d digits-sweep/f*MHz-eps* | wc -l)" -eq 4 ] || { ls digits-sweep; fail "the sweep's runs share folders"; }
+[ "$(tail -n +2 digits-sweep/sweep.csv | wc -l)" -eq 4 ] || fail "not four rows"
+"$sweep" --resume digits-sweep.prm > digits-resume.log 2>&1 || { cat digits-resume.log; fail "the resume of the sweep of many digits"; }
+[ "$(grep -c "(finished before, skipped)" digits-resume.log)" -eq 4 ] || { cat digits-resume.log; fail "not every finished run skipped"; }
+echo "a sweep of values beyond 6 and 10 digits: four folders, all skipped on resume"
 
 # 4. A sweep killed in its second run.
 sweep_prm() { # directory
@@ -147,3 +186,20 @@ grep -q "resuming from" sweep-two-resume.log || { cat sweep-two-resume.log; fail
 same_run sweep-full/$first sweep-two/$first
 same_run sweep-full/$second sweep-two/$second
 echo "two-rank sweep stopped (status $status), resumed: same sweep.csv and runs"
+
+# 6. A write failure on one rank of a two-rank sweep (a directory where the
+# first run's checkpoint goes, in a sweep resumed before it ran): the whole
+# job ends within seconds, non-zero, with that rank's message naming the
+# file, while the other rank is still in its run.
+sweep_prm sweep-fail > sweep-fail.prm
+mkdir -p "sweep-fail/$first/checkpoint.bin.tmp"
+start=$(date +%s)
+timeout 60 mpirun -np 2 "$sweep" --resume sweep-fail.prm > sweep-fail.log 2>&1
+status=$?
+took=$(($(date +%s) - start))
+[ $status -ne 124 ] || { cat sweep-fail.log; fail "the two-rank sweep with a failing rank hangs"; }
+[ $status -ne 0 ] || { cat sweep-fail.log; fail "exit status 0 after a write failure"; }
+grep -q "\[rank [01]\] $first: write error: .*checkpoint.bin.tmp" sweep-fail.log || { cat sweep-fail.log; fail "the failing rank's message is missing"; }
+[ $took -lt 30 ] || fail "the failed sweep took $took s to end"
+[ -f sweep-fail/sweep.csv ] && fail "a failed two-rank sweep wrote sweep.csv"
+echo "a write failure on one of two ranks: the job ended in $took s (status $status) with its message"

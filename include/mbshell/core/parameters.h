@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <type_traits>
 
 namespace mbshell
 {
@@ -29,6 +30,37 @@ namespace mbshell
   private:
     const double lower, upper;
   };
+
+  /// The shortest decimal text that reads back as x (deal.II prints 6
+  /// digits).
+  std::string
+  exact_text(const double x);
+
+  /**
+   * ParameterHandler::add_parameter, but a double's default is printed with
+   * exact_text(), so that the printed parameters (parameters.prm, the
+   * checkpoint's identity) hold the values the run used, not 6-digit
+   * roundings of them.
+   */
+  template <typename T>
+  void
+  add_parameter(dealii::ParameterHandler            &prm,
+                const std::string                   &entry,
+                T                                   &value,
+                const std::string                   &documentation,
+                const dealii::Patterns::PatternBase &pattern =
+                  *dealii::Patterns::Tools::Convert<T>::to_pattern())
+  {
+    if constexpr (std::is_same_v<T, double>)
+      {
+        prm.declare_entry(entry, exact_text(value), pattern, documentation);
+        prm.add_action(entry, [&value](const std::string &text) {
+          value = dealii::Patterns::Tools::Convert<double>::to_value(text);
+        });
+      }
+    else
+      prm.add_parameter(entry, value, documentation, pattern);
+  }
 
   /**
    * Declare a selection entry bound to an enumeration, as
