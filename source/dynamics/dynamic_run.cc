@@ -575,34 +575,58 @@ namespace mbshell
         throw WriteFailure(error);
     }
 
-    void
-    DynamicRun::read_checkpoint()
+    namespace
     {
-      checkpoint::read(checkpoint_file(), [&](checkpoint::In &archive) {
-        std::string  format, written_with, scene_state;
-        unsigned int ranks, n;
+      /// Reads a checkpoint's format, identity and rank count, and throws
+      /// unless a run of this identity on comm may continue it.
+      void
+      check_header(checkpoint::In    &archive,
+                   const std::string &file,
+                   const std::string &identity,
+                   MPI_Comm           comm)
+      {
+        std::string  format, written_with;
+        unsigned int ranks;
         archive >> format;
-        AssertThrow(format == checkpoint_format ||
-                      format == checkpoint_format_6_digits,
-                    ExcMessage(checkpoint_file() + " is not a checkpoint of " +
-                               checkpoint_format));
+        AssertThrow(
+          format == checkpoint_format || format == checkpoint_format_6_digits,
+          ExcMessage(file + " is not a checkpoint of " + checkpoint_format));
         archive >> written_with >> ranks;
         const std::string difference =
           first_difference(written_with,
-                           identity(),
+                           identity,
                            format == checkpoint_format_6_digits);
         if (!difference.empty())
           throw std::runtime_error(
-            "the checkpoint " + checkpoint_file() +
-            " was written with other parameters (" + difference +
+            "the checkpoint " + file + " was written with other parameters (" +
+            difference +
             "); a resumed run may change only Forcing/Duration in periods, "
             "Output/Checkpoint interval in periods, Output/Directory and "
             "Output/Test mode");
         if (ranks != Utilities::MPI::n_mpi_processes(comm))
           throw std::runtime_error(
-            "the checkpoint " + checkpoint_file() + " was written by " +
+            "the checkpoint " + file + " was written by " +
             std::to_string(ranks) + " MPI ranks; resume it on as many (now " +
             std::to_string(Utilities::MPI::n_mpi_processes(comm)) + ")");
+      }
+    } // namespace
+
+    void
+    check_resumable(const DynamicParameters &p, MPI_Comm comm)
+    {
+      const std::string file = p.output.directory + "/checkpoint.bin";
+      checkpoint::read(file, [&](checkpoint::In &archive) {
+        check_header(archive, file, identity_of(p), comm);
+      });
+    }
+
+    void
+    DynamicRun::read_checkpoint()
+    {
+      checkpoint::read(checkpoint_file(), [&](checkpoint::In &archive) {
+        std::string  scene_state;
+        unsigned int n;
+        check_header(archive, checkpoint_file(), identity(), comm);
         archive >> counters >> scene_state >> n;
         model->load(scene_state);
         AssertThrow(n == postprocessors.size(),

@@ -24,6 +24,14 @@ namespace
     {
       return true;
     }
+    void
+    check_parameters() override
+    {
+      ProgramWith::check_parameters();
+      // A refused resume writes nothing (not even parameters.prm).
+      if (parameters.output.resume)
+        dynamics::check_resumable(parameters, MPI_COMM_WORLD);
+    }
     std::vector<std::string>
     owned_outputs() const override
     {

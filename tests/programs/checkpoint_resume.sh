@@ -7,7 +7,8 @@
 #    periods.csv and shell.pvd equal those of the uninterrupted run;
 # 2. SIGTERM after the first checkpoint: exit 128 + 15, a message, whole rows
 #    only; --resume gives the uninterrupted run again;
-# 3. --resume refuses other parameters (naming the entry), a missing
+# 3. --resume refuses other parameters (naming the entry, leaving
+#    parameters.prm as it was), a missing
 #    checkpoint, and a program without checkpoints; it accepts a checkpoint
 #    that lacks an entry (one written by an older build) with that entry at
 #    its default; it refuses a checkpoint whose tables are missing or
@@ -79,6 +80,7 @@ sed 's/chi (N\/m) *= 2/chi (N\/m) = 1/' part.prm > other.prm
 grep -q "chi (N/m) = 1" other.prm || fail "test setup: chi not replaced"
 "$dyn" --resume other.prm > other.log 2>&1 && fail "resumed with another chi"
 grep -q "other parameters .*Area dilatation modulus chi" other.log || { cat other.log; fail "the changed entry is not named"; }
+grep -q "chi (N/m) *= *2 *$" part/parameters.prm || fail "a refused resume rewrote parameters.prm"
 sed 's/Reference frequency (MHz) *= *\([0-9.]*\)/Reference frequency (MHz) = \10000001/' part.prm > digits.prm
 grep -q "Reference frequency (MHz) = [0-9.]*0000001" digits.prm || fail "test setup: the frequency not changed"
 "$dyn" --resume digits.prm > digits.log 2>&1 && fail "resumed with the frequency changed beyond its 6th digit"

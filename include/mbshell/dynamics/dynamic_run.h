@@ -162,6 +162,16 @@ namespace mbshell
       std::vector<std::unique_ptr<Postprocessor>> postprocessors;
       Counters                                    counters;
     };
+
+    /**
+     * Throws, with the reason, if a run of @p p cannot resume from the
+     * checkpoint in its output directory: none there, another format,
+     * other parameters, another number of ranks (doc/checkpoints.md). A
+     * program calls it before it writes anything, so that a refused resume
+     * leaves the directory as it was.
+     */
+    void
+    check_resumable(const DynamicParameters &p, MPI_Comm comm);
   } // namespace dynamics
 } // namespace mbshell
 
