@@ -3,16 +3,38 @@
 
 #include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
+#include <boost/crc.hpp>
 
 #include <csignal>
+#include <cstdint>
 #include <filesystem>
 #include <iomanip>
+#include <iterator>
 #include <sstream>
 
 namespace mbshell
 {
   namespace checkpoint
   {
+    namespace
+    {
+      /// What a checkpoint file starts with: this tag, the CRC-32 of the
+      /// payload (4 bytes, little-endian), the payload (a Boost archive).
+      const std::string checksum_tag = "mbshell checkpoint, CRC-32:\n";
+
+      std::string
+      crc32_bytes(const std::string &bytes)
+      {
+        boost::crc_32_type crc;
+        crc.process_bytes(bytes.data(), bytes.size());
+        const std::uint32_t c = crc.checksum();
+        std::string         out(4, '\0');
+        for (unsigned int k = 0; k < 4; ++k)
+          out[k] = static_cast<char>((c >> (8 * k)) & 0xff);
+        return out;
+      }
+    } // namespace
+
     void
     write_atomically(const std::string                &filename,
                      const std::function<void(Out &)> &write)
@@ -28,6 +50,9 @@ namespace mbshell
       {
         std::ofstream     file(temporary, std::ios::binary | std::ios::trunc);
         const std::string bytes = buffer.str();
+        const std::string crc   = crc32_bytes(bytes);
+        file.write(checksum_tag.data(), checksum_tag.size());
+        file.write(crc.data(), crc.size());
         file.write(bytes.data(), bytes.size());
         file.flush();
         if (!file)
@@ -54,9 +79,27 @@ namespace mbshell
       if (!file)
         throw std::runtime_error("no checkpoint " + filename +
                                  " to resume from");
+      const std::string content((std::istreambuf_iterator<char>(file)),
+                                std::istreambuf_iterator<char>());
+      // The payload, checked against its CRC-32; a checkpoint without the
+      // tag was written before checksums and is read as it is.
+      std::string payload = content;
+      if (content.compare(0, checksum_tag.size(), checksum_tag) == 0)
+        {
+          const std::size_t head = checksum_tag.size() + 4;
+          if (content.size() < head)
+            throw std::runtime_error("the checkpoint " + filename +
+                                     " is damaged: it ends in its header");
+          payload = content.substr(head);
+          if (crc32_bytes(payload) != content.substr(checksum_tag.size(), 4))
+            throw std::runtime_error(
+              "the checkpoint " + filename +
+              " is damaged: its CRC-32 checksum does not match its content");
+        }
+      std::istringstream stream(payload);
       try
         {
-          In archive(file);
+          In archive(stream);
           read(archive);
         }
       catch (const boost::archive::archive_exception &e)

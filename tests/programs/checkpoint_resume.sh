@@ -12,7 +12,7 @@
 #    checkpoint, and a program without checkpoints; it accepts a checkpoint
 #    that lacks an entry (one written by an older build) with that entry at
 #    its default; it refuses a checkpoint whose tables are missing or
-#    shorter than it records; it refuses a number changed beyond its 6th digit;
+#    shorter than it records, and a damaged one (a byte flipped); it refuses a number changed beyond its 6th digit;
 #    sweep values that agree to 6 digits, or have more than 10, get folders
 #    of their own and are skipped when resumed;
 # 4. mbshell-sweep killed in its second run and started again with --resume
@@ -107,6 +107,18 @@ done
 [ ! -e lost-timeseries/timeseries.csv ] || fail "a missing timeseries.csv was created"
 [ "$(wc -c < lost-periods/periods.csv)" -eq 20 ] || fail "a short periods.csv was padded"
 echo "refusals: a missing and a short table"
+
+# 3a'. A damaged checkpoint (one byte flipped, in the parameters, the
+# state or the outputs' part): refused as damaged, nothing resumed.
+size=$(wc -c < full/checkpoint.bin)
+for offset in 100 3000 10000 $((size / 2)) $((size - 10)); do
+  rm -rf damaged; cp -r full damaged
+  /usr/bin/python3 -c "import sys; f = open(sys.argv[1], 'r+b'); f.seek(int(sys.argv[2])); b = f.read(1); f.seek(int(sys.argv[2])); f.write(bytes([b[0] ^ 0x10]))" damaged/checkpoint.bin $offset
+  coarse damaged 1.25 > damaged.prm
+  "$dyn" --resume damaged.prm > damaged.log 2>&1 && fail "resumed from a checkpoint with byte $offset flipped"
+  grep -q "checkpoint damaged/checkpoint.bin is damaged" damaged.log || { cat damaged.log; fail "byte $offset flipped: not reported as damage"; }
+done
+echo "refusals: a checkpoint with one byte flipped (5 places of $size bytes)"
 
 # 3b. A checkpoint of a build that did not have an entry yet (the entry
 # removed from the checkpoint's parameter text) resumes with that entry at
