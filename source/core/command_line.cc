@@ -2,9 +2,12 @@
 
 #include <mbshell/core/command_line.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -20,14 +23,31 @@ namespace mbshell
      * reported: deal.II keeps the last value, which is the convention, so
      * it is a warning, not an error.
      */
-    void
-    check_parameter_file(const std::string &file, const std::string &program)
+    /// The text of a parameter file, without a UTF-8 byte order mark.
+    std::string
+    read_parameter_file(const std::string &file)
     {
       if (!std::filesystem::is_regular_file(file))
         throw std::runtime_error(file + (std::filesystem::exists(file) ?
                                            " is not a regular file" :
                                            " does not exist"));
-      std::ifstream                       in(file);
+      std::ifstream in(file, std::ios::binary);
+      if (!in)
+        throw std::runtime_error(file +
+                                 " cannot be read: " + std::strerror(errno));
+      std::string text((std::istreambuf_iterator<char>(in)),
+                       std::istreambuf_iterator<char>());
+      if (text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+        text.erase(0, 3);
+      return text;
+    }
+
+    void
+    check_parameter_file(const std::string &file,
+                         const std::string &text,
+                         const std::string &program)
+    {
+      std::istringstream                  in(text);
       std::vector<std::string>            path;
       std::map<std::string, unsigned int> first_line;
       unsigned int                        number = 0, n_set = 0;
@@ -123,12 +143,18 @@ namespace mbshell
                   << std::endl;
         return c;
       }
-    c.file   = argv[argc - 1];
-    c.action = !option               ? CommandLine::Action::run :
-               first == "--validate" ? CommandLine::Action::validate :
-                                       CommandLine::Action::resume;
-    check_parameter_file(c.file, program);
-    prm.parse_input(c.file);
+    c.file                 = argv[argc - 1];
+    c.action               = !option               ? CommandLine::Action::run :
+                             first == "--validate" ? CommandLine::Action::validate :
+                                                     CommandLine::Action::resume;
+    const std::string text = read_parameter_file(c.file);
+    check_parameter_file(c.file, text, program);
+    // From the file itself, so that deal.II's messages name it; a file
+    // that starts with a byte order mark from its text.
+    if (text.size() == std::filesystem::file_size(c.file))
+      prm.parse_input(c.file);
+    else
+      prm.parse_input_from_string(text, "", false);
     return c;
   }
 } // namespace mbshell

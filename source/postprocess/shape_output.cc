@@ -77,7 +77,14 @@ namespace mbshell
               const std::vector<std::pair<double, std::string>> &records)
     {
       std::ofstream out(filename);
-      DataOutBase::write_pvd_record(out, records);
+      try
+        {
+          DataOutBase::write_pvd_record(out, records);
+        }
+      catch (const ExceptionBase &)
+        {
+          out.setstate(std::ios::badbit); // deal.II's ExcIO: named below
+        }
       check_written(out, filename);
     }
   } // namespace postprocess

@@ -59,4 +59,20 @@ for exe in "$static" "$dynamics" "$sweep"; do
   grep -q "A floating point number v such that" log || fail "$exe --describe lists no ranges"
 done
 echo "file-level cases refused for all three programs"
+
+# A UTF-8 byte order mark (some editors write one) is accepted.
+here=$(cd "$(dirname "$0")/../.." && pwd)
+printf '\xEF\xBB\xBF' | cat - "$here/prm/static-case-I.prm" > bom.prm
+"$static" --validate bom.prm > log 2>&1 || { cat log; fail "a file with a byte order mark is refused"; }
+grep -q "bom.prm: valid" log || { cat log; fail "a file with a byte order mark: $(cat log)"; }
+# A file that cannot be read is named with the reason (as root, read by
+# the unprivileged user nobody, for whom a file of mode 000 is unreadable).
+cp "$here/prm/static-case-I.prm" unreadable.prm
+chmod 000 unreadable.prm
+as_user=()
+[ "$(id -u)" -eq 0 ] && as_user=(setpriv --reuid=65534 --regid=65534 --clear-groups)
+"${as_user[@]}" "$static" --validate unreadable.prm > log 2>&1 && fail "an unreadable file was read"
+grep -q "unreadable.prm cannot be read: Permission denied" log || { cat log; fail "unreadable file: $(cat log)"; }
+chmod 644 unreadable.prm
+echo "a byte order mark accepted; an unreadable file named with the reason"
 echo "ALL OK: $n table cases"
