@@ -7,7 +7,13 @@
 #include <mbshell/core/parameters.h>
 #include <mbshell/core/program.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -103,6 +109,46 @@ namespace mbshell
       return *name == *pattern && matches(pattern + 1, name + 1);
     }
 
+    /**
+     * Takes an exclusive lock (flock) on DIRECTORY/.mbshell-lock for the
+     * rest of the process, so that a second run cannot write into the
+     * directory of a run under way; returns why not ("" once held). The
+     * kernel releases the lock when the process ends, however it ends, so
+     * the lock file a killed run leaves is no obstacle.
+     */
+    std::string
+    lock_directory(const std::string &directory, const std::string &program)
+    {
+      const std::string file = directory + "/.mbshell-lock";
+      const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+      if (fd < 0)
+        return "cannot open the lock file " + file + ": " +
+               std::strerror(errno);
+      if (::flock(fd, LOCK_EX | LOCK_NB) != 0)
+        {
+          std::ifstream in(file);
+          std::string   holder;
+          std::getline(in, holder);
+          ::close(fd);
+          return "the output directory " + directory +
+                 " is in use by another run (" +
+                 (holder.empty() ? std::string("holder unknown") : holder) +
+                 "; lock file " + file +
+                 "): wait for it to end, or choose another Output/Directory";
+        }
+      char host[256] = "unknown";
+      ::gethostname(host, sizeof(host) - 1);
+      const std::string holder = program + ", PID " +
+                                 std::to_string(::getpid()) + " on host " +
+                                 host + "\n";
+      if (::ftruncate(fd, 0) != 0 ||
+          ::write(fd, holder.data(), holder.size()) !=
+            static_cast<ssize_t>(holder.size()))
+        return "cannot write the lock file " + file + ": " +
+               std::strerror(errno);
+      return ""; // fd stays open: the lock is held until the process ends
+    }
+
     /// Remove what an earlier run of the program left in directory;
     /// returns how many entries.
     unsigned int
@@ -153,11 +199,14 @@ namespace mbshell
         // Nothing is written before the whole file has been checked.
         const std::string &directory = program.output().directory;
         // Rank 0 prepares the directory; every rank learns whether it could.
-        std::string error;
+        std::string error, busy;
         if (root)
           try
             {
               std::filesystem::create_directories(directory);
+              busy = lock_directory(directory, name);
+              if (!busy.empty())
+                throw std::runtime_error(busy);
               if (!program.output().resume)
                 {
                   const unsigned int n =
@@ -183,7 +232,10 @@ namespace mbshell
             {
               error = e.what();
             }
+        busy  = Utilities::MPI::broadcast(MPI_COMM_WORLD, busy, 0);
         error = Utilities::MPI::broadcast(MPI_COMM_WORLD, error, 0);
+        if (!busy.empty())
+          throw std::runtime_error(busy);
         if (!error.empty())
           throw WriteFailure(error);
         MPI_Barrier(MPI_COMM_WORLD);

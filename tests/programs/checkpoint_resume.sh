@@ -14,7 +14,8 @@
 #    its default; it refuses a checkpoint whose tables are missing or
 #    shorter than it records, and a damaged one (a byte flipped); it refuses a number changed beyond its 6th digit;
 #    sweep values that agree to 6 digits, or have more than 10, get folders
-#    of their own and are skipped when resumed;
+#    of their own and are skipped when resumed; a second run in the
+#    directory of a run under way is refused;
 # 4. mbshell-sweep killed in its second run and started again with --resume
 #    skips the first run and continues the second: sweep.csv equals the
 #    uninterrupted sweep's (wall times aside);
@@ -137,6 +138,20 @@ printf 'subsection Flow\n  set Mesh stiffening = 2\nend\n' | cat older.prm - > o
 "$dyn" --resume older-other.prm > older-other.log 2>&1 && fail "resumed with a new entry off its default"
 grep -q "Mesh stiffening = 2' now; the checkpoint's build had no such entry" older-other.log || { cat older-other.log; fail "the new entry is not named"; }
 echo "a checkpoint of an older build: resumed at the new entry's default (same files), refused off it"
+
+# 3d. One directory, one run: a second run in the directory of a run under
+# way is refused, naming the holder; after the first has ended, its lock
+# file is no obstacle.
+coarse busy 1 > busy.prm
+coarse busy 0.25 > busy-short.prm
+"$dyn" busy.prm > busy.log 2>&1 &
+pid=$!
+for i in $(seq 1 600); do [ -f busy/timeseries.csv ] && break; sleep 0.05; done
+"$dyn" busy-short.prm > busy-second.log 2>&1 && fail "a second run wrote into the directory of a run under way"
+grep -q "busy is in use by another run (mbshell-dynamics, PID $pid on host" busy-second.log || { cat busy-second.log; fail "the holder is not named"; }
+wait $pid || { cat busy.log; fail "the first run failed beside the refused one"; }
+"$dyn" busy-short.prm > busy-after.log 2>&1 || { cat busy-after.log; fail "the directory stayed locked after its run ended"; }
+echo "one directory, one run: the second refused while the first ran, accepted after"
 
 # 3c. Sweep values beyond 6 and 10 digits (the reduced model, a period):
 # distinct folders, and a resume skips every finished run.
