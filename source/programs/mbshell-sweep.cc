@@ -16,6 +16,7 @@
 #include <mbshell/dynamics/sweep.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -39,14 +40,22 @@ namespace
     const std::string folder   = r.parameters.output.directory;
     const std::string row_file = folder + "/run.csv";
     const bool        resume   = sweep.output.resume;
-    skipped                    = resume && std::filesystem::exists(row_file);
-    if (skipped)
+    if (resume && std::filesystem::exists(row_file))
       {
         const auto rows = dynamics::read_sweep_table(row_file);
         AssertThrow(rows.size() == 1 && rows[0].f_MHz == r.f_MHz &&
                       rows[0].eps == r.eps,
                     ExcMessage(row_file + " is not the row of " + r.name));
-        return rows[0];
+        // A finished run is kept, unless the sweep is now longer: then it
+        // continues from its last checkpoint (a failed run is kept as it
+        // failed).
+        const bool longer = rows[0].status == "ok" &&
+                            rows[0].periods_run + 1e-9 <
+                              std::floor(r.parameters.forcing.periods + 1e-9) &&
+                            std::filesystem::exists(folder + "/checkpoint.bin");
+        skipped = !longer;
+        if (skipped)
+          return rows[0];
       }
     r.parameters.output.resume =
       resume && std::filesystem::exists(folder + "/checkpoint.bin");
@@ -164,6 +173,30 @@ namespace
     can_resume() const override
     {
       return true;
+    }
+    void
+    check_parameters() override
+    {
+      ProgramWith::check_parameters();
+      // Every run with a checkpoint, finished or not, must have been made
+      // with the parameters of this sweep: else its row would sit beside
+      // rows of other parameters. Refused before anything is written.
+      if (parameters.output.resume)
+        for (const auto &r : dynamics::plan_sweep(parameters))
+          if (std::filesystem::exists(r.parameters.output.directory +
+                                      "/checkpoint.bin"))
+            try
+              {
+                dynamics::check_resumable(r.parameters, MPI_COMM_SELF);
+              }
+            catch (const std::exception &e)
+              {
+                throw std::runtime_error(
+                  "--resume: the run " + r.name +
+                  " cannot continue in this sweep: " + e.what() +
+                  " (a resumed sweep keeps the parameters it was started "
+                  "with; run another sweep in another directory)");
+              }
     }
     /// The runs' folders and sweep.csv.
     std::vector<std::string>

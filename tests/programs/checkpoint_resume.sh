@@ -15,7 +15,9 @@
 #    shorter than it records, and a damaged one (a byte flipped); it refuses a number changed beyond its 6th digit;
 #    sweep values that agree to 6 digits, or have more than 10, get folders
 #    of their own and are skipped when resumed; a second run in the
-#    directory of a run under way is refused;
+#    directory of a run under way is refused; a resumed sweep refuses runs
+#    made with other parameters and continues finished runs it now needs
+#    longer;
 # 4. mbshell-sweep killed in its second run and started again with --resume
 #    skips the first run and continues the second: sweep.csv equals the
 #    uninterrupted sweep's (wall times aside);
@@ -165,6 +167,31 @@ printf 'subsection Sweep\n  set Frequencies (MHz) = 0.1, 0.30000000000000004, 0.
 "$sweep" --resume digits-sweep.prm > digits-resume.log 2>&1 || { cat digits-resume.log; fail "the resume of the sweep of many digits"; }
 [ "$(grep -c "(finished before, skipped)" digits-resume.log)" -eq 4 ] || { cat digits-resume.log; fail "not every finished run skipped"; }
 echo "a sweep of values beyond 6 and 10 digits: four folders, all skipped on resume"
+
+# 3e. A resumed sweep and the parameters of its finished runs: another chi
+# is refused (naming the run and the entry, parameters.prm kept); a longer
+# Duration continues the finished runs, which then equal those of a sweep
+# run that long from the start.
+sphere_sweep() { # directory periods chi
+  sed -e "s/Duration in periods = 3/Duration in periods = $2/" \
+      -e "s/Directory *= .*/Directory = $1/" \
+      -e "s/chi (N\/m) *= *2/chi (N\/m) = $3/" \
+      "$(dirname "$prm")/dynamics-sphere-demo.prm"
+  printf 'subsection Sweep\n  set Frequencies (MHz) = 0.5, 1.5\nend\n'
+}
+sphere_sweep longer 1 2 > longer-1.prm
+sphere_sweep longer 2 2 > longer-2.prm
+sphere_sweep longer 1 0.5 > longer-chi.prm
+sphere_sweep straight 2 2 > straight.prm
+"$sweep" longer-1.prm > longer-1.log 2>&1 || { cat longer-1.log; fail "the one-period sweep"; }
+"$sweep" --resume longer-chi.prm > longer-chi.log 2>&1 && fail "a sweep resumed with another chi"
+grep -q "the run f[0-9.]*MHz-eps0.1 cannot continue in this sweep: .*Area dilatation modulus chi" longer-chi.log || { cat longer-chi.log; fail "the changed chi is not named"; }
+grep -q "chi (N/m) *= *2 *$" longer/parameters.prm || fail "a refused sweep resume rewrote parameters.prm"
+"$sweep" --resume longer-2.prm > longer-2.log 2>&1 || { cat longer-2.log; fail "the sweep made longer"; }
+[ "$(grep -c "skipped" longer-2.log)" -eq 0 ] || { cat longer-2.log; fail "a finished run was skipped though the sweep is longer"; }
+"$sweep" straight.prm > straight.log 2>&1 || { cat straight.log; fail "the two-period sweep"; }
+[ "$(cut -d, -f1-18 longer/sweep.csv)" = "$(cut -d, -f1-18 straight/sweep.csv)" ] || { cat longer/sweep.csv straight/sweep.csv; fail "the lengthened sweep differs from the two-period one"; }
+echo "a resumed sweep: another chi refused, a longer Duration continues the finished runs (same rows)"
 
 # 4. A sweep killed in its second run.
 sweep_prm() { # directory
