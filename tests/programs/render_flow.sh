@@ -19,6 +19,14 @@ command -v xvfb-run > /dev/null || fail "no xvfb-run (contrib/setup.sh installs 
 [ "$(grep -c ',dynamic,' run/extremes.csv)" -eq 2 ] || fail "extremes.csv: $(cat run/extremes.csv)"
 xvfb-run -a pvbatch "$script" run > render.log 2>&1
 status=$?
+# The virtual X server, not the script, failed now and then on a loaded
+# machine ("bad X server connection"): once more, on a server number of
+# its own (the log of the first try is kept).
+if grep -q "bad X server connection" render.log; then
+  mv render.log render-first-try.log
+  xvfb-run -n $((200 + $$ % 100)) pvbatch "$script" run > render.log 2>&1
+  status=$?
+fi
 grep -q "wrote run/flow-expansion.png" render.log || { cat render.log; fail "pvbatch exit $status"; }
 /usr/bin/python3 - <<'PY' || fail "blank images"
 import sys
