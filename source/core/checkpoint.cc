@@ -141,6 +141,19 @@ namespace mbshell
     }
   } // namespace checkpoint
 
+  namespace
+  {
+    /// A table a resumed run would continue has lost rows (why: what).
+    std::runtime_error
+    lost_rows(const std::string &filename, const std::string &what)
+    {
+      return std::runtime_error(
+        "cannot resume: " + filename + what +
+        "; the run's outputs no longer match its checkpoint (start it afresh "
+        "without --resume)");
+    }
+  } // namespace
+
   CsvTable::CsvTable(const std::string &filename,
                      const std::string &header,
                      const bool         append)
@@ -148,10 +161,7 @@ namespace mbshell
   {
     // Not created again: its rows before the checkpoint would be lost.
     if (append && !std::filesystem::exists(filename))
-      throw std::runtime_error(
-        "cannot resume: " + filename +
-        " is missing, and the checkpoint continues it; the run's outputs no "
-        "longer match its checkpoint (start it afresh without --resume)");
+      throw lost_rows(filename, " is missing, and the checkpoint continues it");
     out.open(filename, append ? std::ios::app : std::ios::trunc);
     if (!append)
       out << header << '\n';
@@ -182,13 +192,11 @@ namespace mbshell
     std::error_code      error;
     const std::uintmax_t length = std::filesystem::file_size(filename, error);
     if (error || length < size)
-      throw std::runtime_error(
-        "cannot resume: " + filename +
-        (error ? std::string(" is missing (") + error.message() + ")" :
-                 " holds " + std::to_string(length) + " bytes") +
-        ", and the checkpoint needs its first " + std::to_string(size) +
-        " bytes; the run's outputs no longer match its checkpoint (start it "
-        "afresh without --resume)");
+      throw lost_rows(filename,
+                      (error ? " is missing (" + error.message() + ")" :
+                               " holds " + std::to_string(length) + " bytes") +
+                        ", and the checkpoint needs its first " +
+                        std::to_string(size) + " bytes");
     std::filesystem::resize_file(filename, size, error);
     if (error)
       throw std::runtime_error("cannot cut " + filename +

@@ -17,14 +17,15 @@ namespace mbshell
 {
   namespace
   {
-    /**
-     * A parameter file must be a regular file that sets something (an
-     * empty file would run the default study). An entry set twice is
-     * reported: deal.II keeps the last value, which is the convention, so
-     * it is a warning, not an error.
-     */
-    /// The text of a parameter file, without a UTF-8 byte order mark.
-    std::string
+    /// A parameter file's text, and whether a UTF-8 byte order mark (which
+    /// deal.II cannot parse) was taken off its start.
+    struct ParameterText
+    {
+      std::string text;
+      bool        had_byte_order_mark = false;
+    };
+
+    ParameterText
     read_parameter_file(const std::string &file)
     {
       if (!std::filesystem::is_regular_file(file))
@@ -35,13 +36,21 @@ namespace mbshell
       if (!in)
         throw std::runtime_error(file +
                                  " cannot be read: " + std::strerror(errno));
-      std::string text((std::istreambuf_iterator<char>(in)),
-                       std::istreambuf_iterator<char>());
-      if (text.compare(0, 3, "\xEF\xBB\xBF") == 0)
-        text.erase(0, 3);
-      return text;
+      ParameterText p;
+      p.text.assign(std::istreambuf_iterator<char>(in),
+                    std::istreambuf_iterator<char>());
+      p.had_byte_order_mark = p.text.compare(0, 3, "\xEF\xBB\xBF") == 0;
+      if (p.had_byte_order_mark)
+        p.text.erase(0, 3);
+      return p;
     }
 
+    /**
+     * A parameter file must be a regular file that sets something (an
+     * empty file would run the default study). An entry set twice is
+     * reported: deal.II keeps the last value, which is the convention, so
+     * it is a warning, not an error.
+     */
     void
     check_parameter_file(const std::string &file,
                          const std::string &text,
@@ -143,18 +152,18 @@ namespace mbshell
                   << std::endl;
         return c;
       }
-    c.file                 = argv[argc - 1];
-    c.action               = !option               ? CommandLine::Action::run :
-                             first == "--validate" ? CommandLine::Action::validate :
-                                                     CommandLine::Action::resume;
-    const std::string text = read_parameter_file(c.file);
-    check_parameter_file(c.file, text, program);
+    c.file                = argv[argc - 1];
+    c.action              = !option               ? CommandLine::Action::run :
+                            first == "--validate" ? CommandLine::Action::validate :
+                                                    CommandLine::Action::resume;
+    const ParameterText p = read_parameter_file(c.file);
+    check_parameter_file(c.file, p.text, program);
     // From the file itself, so that deal.II's messages name it; a file
     // that starts with a byte order mark from its text.
-    if (text.size() == std::filesystem::file_size(c.file))
-      prm.parse_input(c.file);
+    if (p.had_byte_order_mark)
+      prm.parse_input_from_string(p.text, "", false);
     else
-      prm.parse_input_from_string(text, "", false);
+      prm.parse_input(c.file);
     return c;
   }
 } // namespace mbshell

@@ -155,12 +155,18 @@ wait $pid || { cat busy.log; fail "the first run failed beside the refused one";
 "$dyn" busy-short.prm > busy-after.log 2>&1 || { cat busy-after.log; fail "the directory stayed locked after its run ended"; }
 echo "one directory, one run: the second refused while the first ran, accepted after"
 
-# 3c. Sweep values beyond 6 and 10 digits (the reduced model, a period):
-# distinct folders, and a resume skips every finished run.
-sed -e 's/Duration in periods = 3/Duration in periods = 1/' \
-    -e 's/Directory *= .*/Directory = digits-sweep/' \
-    "$(dirname "$prm")/dynamics-sphere-demo.prm" > digits-sweep.prm
-printf 'subsection Sweep\n  set Frequencies (MHz) = 0.1, 0.30000000000000004, 0.5, 0.5000001\nend\n' >> digits-sweep.prm
+# Sweeps of the reduced model (the sphere demo).
+sphere_sweep() { # directory periods chi frequencies
+  sed -e "s/Duration in periods = 3/Duration in periods = $2/" \
+      -e "s/Directory *= .*/Directory = $1/" \
+      -e "s/chi (N\/m) *= *2/chi (N\/m) = $3/" \
+      "$(dirname "$prm")/dynamics-sphere-demo.prm"
+  printf 'subsection Sweep\n  set Frequencies (MHz) = %s\nend\n' "$4"
+}
+
+# 3c. Sweep values beyond 6 and 10 digits (one period): distinct folders,
+# and a resume skips every finished run.
+sphere_sweep digits-sweep 1 2 "0.1, 0.30000000000000004, 0.5, 0.5000001" > digits-sweep.prm
 "$sweep" digits-sweep.prm > digits-sweep.log 2>&1 || { cat digits-sweep.log; fail "the sweep of many digits"; }
 [ "$(ls -d digits-sweep/f*MHz-eps* | wc -l)" -eq 4 ] || { ls digits-sweep; fail "the sweep's runs share folders"; }
 [ "$(tail -n +2 digits-sweep/sweep.csv | wc -l)" -eq 4 ] || fail "not four rows"
@@ -172,17 +178,10 @@ echo "a sweep of values beyond 6 and 10 digits: four folders, all skipped on res
 # is refused (naming the run and the entry, parameters.prm kept); a longer
 # Duration continues the finished runs, which then equal those of a sweep
 # run that long from the start.
-sphere_sweep() { # directory periods chi
-  sed -e "s/Duration in periods = 3/Duration in periods = $2/" \
-      -e "s/Directory *= .*/Directory = $1/" \
-      -e "s/chi (N\/m) *= *2/chi (N\/m) = $3/" \
-      "$(dirname "$prm")/dynamics-sphere-demo.prm"
-  printf 'subsection Sweep\n  set Frequencies (MHz) = 0.5, 1.5\nend\n'
-}
-sphere_sweep longer 1 2 > longer-1.prm
-sphere_sweep longer 2 2 > longer-2.prm
-sphere_sweep longer 1 0.5 > longer-chi.prm
-sphere_sweep straight 2 2 > straight.prm
+sphere_sweep longer 1 2 "0.5, 1.5" > longer-1.prm
+sphere_sweep longer 2 2 "0.5, 1.5" > longer-2.prm
+sphere_sweep longer 1 0.5 "0.5, 1.5" > longer-chi.prm
+sphere_sweep straight 2 2 "0.5, 1.5" > straight.prm
 "$sweep" longer-1.prm > longer-1.log 2>&1 || { cat longer-1.log; fail "the one-period sweep"; }
 "$sweep" --resume longer-chi.prm > longer-chi.log 2>&1 && fail "a sweep resumed with another chi"
 grep -q "the run f[0-9.]*MHz-eps0.1 cannot continue in this sweep: .*Area dilatation modulus chi" longer-chi.log || { cat longer-chi.log; fail "the changed chi is not named"; }

@@ -32,22 +32,15 @@ namespace mbshell
       bool
       converged(const double update, const double size)
       {
-        const double rho = previous > 0. ? update / previous : 1.;
-        bound            = rho < 1. ? update * rho / (1. - rho) : update;
-        previous         = update;
+        const double rho   = previous > 0. ? update / previous : 1.;
+        const double bound = rho < 1. ? update * rho / (1. - rho) : update;
+        previous           = update;
         return bound < tolerance * std::max(1., size);
-      }
-
-      /// The bound on the error left after the last update.
-      double
-      error_bound() const
-      {
-        return bound;
       }
 
     private:
       const double tolerance;
-      double       previous = 0., bound = 0.;
+      double       previous = 0.; // the update before, 0 before the first
     };
   } // namespace flow
 } // namespace mbshell
