@@ -25,6 +25,7 @@ With --first N, u_err_rel and u_err_worst_period are taken over periods
   * u_late_spread: the largest deviation of a two-period mean over A..B
     from u_late, relative to u_late (how settled the run is).
 """
+import csv
 import sys
 import numpy as np
 
@@ -44,10 +45,9 @@ def load(folder):
             wall = float(f.read())
     except OSError:
         try:  # a sweep's run folder keeps it in sweep.csv
-            sweep = np.genfromtxt(f"{folder}/sweep.csv", delimiter=",",
-                                  names=True, dtype=None, encoding=None)
-            wall = float(np.atleast_1d(sweep["wall_s"])[0])
-        except (OSError, ValueError):
+            with open(f"{folder}/sweep.csv") as f:  # quoted diagnosis
+                wall = float(next(csv.DictReader(f))["wall_s"])
+        except (OSError, ValueError, StopIteration, KeyError):
             wall = float("nan")
     return ts, periods, wall
 

@@ -20,8 +20,13 @@ os.makedirs(out, exist_ok=True)
 for source in sources:
     with open(os.path.join(source, "sweep.csv")) as f:
         reader = csv.DictReader(f)
-        header = header or reader.fieldnames
-        if reader.fieldnames != header:
+        # Tables of older builds lack the last columns (stopped_at_periods,
+        # diagnosis): the longer header is kept, their fields stay empty.
+        fields = reader.fieldnames
+        header = header or fields
+        if fields[:len(header)] == header:
+            header = fields
+        elif header[:len(fields)] != fields:
             sys.exit(source + "/sweep.csv has other columns")
         for r in reader:
             key = (float(r["f_MHz"]), float(r["eps"]))
@@ -36,7 +41,7 @@ for source in sources:
                             os.path.exists(target) and os.path.samefile(path, target)):
                         shutil.copy(path, target)
 with open(os.path.join(out, "sweep.csv"), "w", newline="") as f:
-    writer = csv.DictWriter(f, fieldnames=header, lineterminator="\n")
+    writer = csv.DictWriter(f, fieldnames=header, restval="", lineterminator="\n")
     writer.writeheader()
     for key in sorted(rows):
         writer.writerow(rows[key])

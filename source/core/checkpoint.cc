@@ -1,5 +1,7 @@
 #include <mbshell/core/checkpoint.h>
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/kill_point.h>
+#include <mbshell/core/output_manifest.h>
 
 #include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
@@ -47,6 +49,8 @@ namespace mbshell
         write(archive);
       }
       const std::string temporary = filename + ".tmp";
+      output_manifest::recorded(filename);
+      output_manifest::recorded(temporary);
       {
         std::ofstream     file(temporary, std::ios::binary | std::ios::trunc);
         const std::string bytes = buffer.str();
@@ -64,12 +68,14 @@ namespace mbshell
                                "checkpoint is kept");
           }
       }
+      kill_point("checkpoint-temporary");
       // rename() replaces the old file in one step (POSIX).
       std::error_code error;
       std::filesystem::rename(temporary, filename, error);
       if (error)
         throw WriteFailure("cannot replace the checkpoint " + filename + ": " +
                            error.message());
+      kill_point("checkpoint-renamed"); // before the tables go on
     }
 
     void
@@ -162,7 +168,8 @@ namespace mbshell
     // Not created again: its rows before the checkpoint would be lost.
     if (append && !std::filesystem::exists(filename))
       throw lost_rows(filename, " is missing, and the checkpoint continues it");
-    out.open(filename, append ? std::ios::app : std::ios::trunc);
+    out.open(output_manifest::recorded(filename),
+             append ? std::ios::app : std::ios::trunc);
     if (!append)
       out << header << '\n';
     end_row();
@@ -173,6 +180,7 @@ namespace mbshell
   CsvTable::end_row()
   {
     check_written(out, filename);
+    kill_point("row-written");
   }
 
   std::uintmax_t

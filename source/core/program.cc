@@ -4,6 +4,8 @@
 #include <mbshell/core/checkpoint.h>
 #include <mbshell/core/command_line.h>
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/kill_point.h>
+#include <mbshell/core/output_manifest.h>
 #include <mbshell/core/parameters.h>
 #include <mbshell/core/program.h>
 
@@ -97,24 +99,13 @@ namespace mbshell
 
   namespace
   {
-    /// name matches pattern, whose '*' stand for any characters.
-    bool
-    matches(const char *pattern, const char *name)
-    {
-      if (*pattern == '\0')
-        return *name == '\0';
-      if (*pattern == '*')
-        return matches(pattern + 1, name) ||
-               (*name != '\0' && matches(pattern, name + 1));
-      return *name == *pattern && matches(pattern + 1, name + 1);
-    }
-
     /**
      * Takes an exclusive lock (flock) on DIRECTORY/.mbshell-lock for the
      * rest of the process, so that a second run cannot write into the
-     * directory of a run under way; returns why not ("" once held). The
-     * kernel releases the lock when the process ends, however it ends, so
-     * the lock file a killed run leaves is no obstacle.
+     * directory of a run under way; returns the holder's refusal ("" once
+     * held), and throws WriteFailure if the lock file cannot be written.
+     * The kernel releases the lock when the process ends, however it ends,
+     * so the lock file a killed run leaves is no obstacle.
      */
     std::string
     lock_directory(const std::string &directory, const std::string &program)
@@ -122,8 +113,9 @@ namespace mbshell
       const std::string file = directory + "/.mbshell-lock";
       const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
       if (fd < 0)
-        return "cannot open the lock file " + file + ": " +
-               std::strerror(errno);
+        throw WriteFailure("cannot create the lock file " + file + ": " +
+                           std::strerror(errno) +
+                           " (the output directory must be writable)");
       if (::flock(fd, LOCK_EX | LOCK_NB) != 0)
         {
           std::ifstream in(file);
@@ -144,30 +136,28 @@ namespace mbshell
       if (::ftruncate(fd, 0) != 0 ||
           ::write(fd, holder.data(), holder.size()) !=
             static_cast<ssize_t>(holder.size()))
-        return "cannot write the lock file " + file + ": " +
-               std::strerror(errno);
+        throw WriteFailure("cannot write the lock file " + file + ": " +
+                           std::strerror(errno));
       return ""; // fd stays open: the lock is held until the process ends
     }
 
-    /// Remove what an earlier run of the program left in directory;
-    /// returns how many entries.
-    unsigned int
-    clear_outputs(const std::string              &directory,
-                  const std::vector<std::string> &patterns)
+    /// Why a new run may not start in directory ("" if it may): outputs
+    /// there that no record names (of a build that kept none), which it
+    /// would neither delete nor want to write beside.
+    std::string
+    unrecorded_refusal(const std::string              &directory,
+                       const std::vector<std::string> &patterns)
     {
-      unsigned int n = 0;
-      for (const auto &entry : std::filesystem::directory_iterator(directory))
-        {
-          const std::string name = entry.path().filename().string();
-          for (const auto &pattern : patterns)
-            if (matches(pattern.c_str(), name.c_str()))
-              {
-                std::filesystem::remove_all(entry.path());
-                ++n;
-                break;
-              }
-        }
-      return n;
+      const auto unknown =
+        output_manifest::unrecorded_outputs(directory, patterns);
+      if (unknown.empty())
+        return "";
+      return "the output directory " + directory + " holds " +
+             std::to_string(unknown.size()) + " outputs (" + unknown.front() +
+             (unknown.size() > 1 ? ", ..." : "") +
+             ") with no record of the run that wrote them (" +
+             output_manifest::file_name +
+             "): remove them, or choose another Output/Directory";
     }
   } // namespace
 
@@ -176,7 +166,24 @@ namespace mbshell
   {
     configure_singleton_mpi();
     Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-    const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    const unsigned int rank = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+    const bool         root = rank == 0;
+    // Until the run starts every rank fails alike (the same file, the
+    // checks, the directory's state broadcast from rank 0): rank 0 says
+    // why. In a run the failures a program decides on all ranks at once
+    // are said by rank 0 too; any other by each rank that has it.
+    bool running = false;
+    auto report  = [&](const std::string &message, const bool agreed) {
+      const bool once = !running || (agreed && program.failures_agreed());
+      if (once && !root)
+        return;
+      std::cerr << name << ": "
+                << (once ||
+                        Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) == 1 ?
+                       std::string() :
+                       "[rank " + std::to_string(rank) + "] ")
+                << message << std::endl;
+    };
     try
       {
         ParameterHandler prm;
@@ -199,68 +206,77 @@ namespace mbshell
         // Nothing is written before the whole file has been checked.
         const std::string &directory = program.output().directory;
         // Rank 0 prepares the directory; every rank learns whether it could.
-        std::string error, busy;
+        std::string refusal, failure;
         if (root)
           try
             {
               std::filesystem::create_directories(directory);
-              busy = lock_directory(directory, name);
-              if (!busy.empty())
-                throw std::runtime_error(busy);
-              if (!program.output().resume)
+              refusal = lock_directory(directory, name);
+              if (refusal.empty() && !program.output().resume)
+                refusal =
+                  unrecorded_refusal(directory, program.owned_outputs());
+              if (refusal.empty() && !program.output().resume)
                 {
                   const unsigned int n =
-                    clear_outputs(directory, program.owned_outputs());
+                    output_manifest::remove_recorded(directory);
                   if (n > 0)
                     std::cout << name << ": removed " << n
-                              << " outputs of an earlier run from " << directory
+                              << " outputs an earlier run recorded in "
+                              << directory << "/" << output_manifest::file_name
                               << std::endl;
                 }
-              const std::string file = directory + "/parameters.prm";
-              std::ofstream     used(file);
-              try
+              if (refusal.empty())
                 {
-                  prm.print_parameters(used, ParameterHandler::PRM);
+                  const std::string file = directory + "/parameters.prm";
+                  std::ofstream     used(output_manifest::recorded(file));
+                  try
+                    {
+                      prm.print_parameters(used, ParameterHandler::PRM);
+                    }
+                  catch (const ExceptionBase &)
+                    {
+                      used.setstate(std::ios::badbit); // deal.II's ExcIO
+                    }
+                  check_written(used, file);
+                  kill_point("parameters-written");
                 }
-              catch (const ExceptionBase &)
-                {
-                  used.setstate(std::ios::badbit); // deal.II's ExcIO
-                }
-              check_written(used, file);
             }
           catch (const std::exception &e)
             {
-              error = e.what();
+              failure = e.what();
             }
-        busy  = Utilities::MPI::broadcast(MPI_COMM_WORLD, busy, 0);
-        error = Utilities::MPI::broadcast(MPI_COMM_WORLD, error, 0);
-        if (!busy.empty())
-          throw std::runtime_error(busy);
-        if (!error.empty())
-          throw WriteFailure(error);
+        refusal = Utilities::MPI::broadcast(MPI_COMM_WORLD, refusal, 0);
+        failure = Utilities::MPI::broadcast(MPI_COMM_WORLD, failure, 0);
+        if (!refusal.empty())
+          throw std::runtime_error(refusal);
+        if (!failure.empty())
+          throw WriteFailure(failure);
         MPI_Barrier(MPI_COMM_WORLD);
+        running = true;
         return program.run();
       }
     catch (const checkpoint::Interrupted &e)
       {
-        std::cerr << name << ": " << e.what() << std::endl;
+        report(e.what(), true);
         return 128 + e.signal;
       }
     catch (const WriteFailure &e)
       {
-        std::cerr << name << ": write error: " << e.what()
-                  << "\nThe output written before is kept." << std::endl;
+        report("write error: " + std::string(e.what()) +
+                 "\nThe output written before is kept.",
+               true);
         return 4;
       }
     catch (const SolverFailure &e)
       {
-        std::cerr << name << ": solver failure: " << e.what()
-                  << "\nThe output written so far is kept." << std::endl;
+        report("solver failure: " + std::string(e.what()) +
+                 "\nThe output written so far is kept.",
+               true);
         return 3;
       }
     catch (const std::exception &e)
       {
-        std::cerr << name << ": error: " << brief(e.what()) << std::endl;
+        report("error: " + brief(e.what()), false);
         return 1;
       }
   }

@@ -143,7 +143,6 @@ namespace mbshell
               "flow.pvd",
               "extremes.csv",
               "extreme-shapes.*",
-              "flow-*.png",
               "resonance.csv",
               "spectrum.csv",
               "checkpoint.bin*"};

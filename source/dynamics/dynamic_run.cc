@@ -2,6 +2,7 @@
 #include <deal.II/base/timer.h>
 
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/parameters.h>
 #include <mbshell/core/timing.h>
 #include <mbshell/dynamics/dynamic_run.h>
 #include <mbshell/dynamics/postprocessors.h>
@@ -452,9 +453,13 @@ namespace mbshell
 
     namespace
     {
-      // Format 3 holds the parameters' numbers exactly, format 2 (read
-      // too) to 6 digits; the rest of the two is the same.
-      const std::string checkpoint_format = "mbshell-dynamics checkpoint 3";
+      // Format 4 holds the parameters' numbers exactly and, as the last
+      // checkpoint time of its counters, its own time. Formats 3 (the
+      // time of the checkpoint before) and 2 (numbers to 6 digits) are read
+      // too; the rest of the three is the same.
+      const std::string checkpoint_format = "mbshell-dynamics checkpoint 4";
+      const std::string checkpoint_format_own_time_unknown =
+        "mbshell-dynamics checkpoint 3";
       const std::string checkpoint_format_6_digits =
         "mbshell-dynamics checkpoint 2";
 
@@ -578,8 +583,9 @@ namespace mbshell
     namespace
     {
       /// Reads a checkpoint's format, identity and rank count, and throws
-      /// unless a run of this identity on comm may continue it.
-      void
+      /// unless a run of this identity on comm may continue it; returns
+      /// the format.
+      std::string
       check_header(checkpoint::In    &archive,
                    const std::string &file,
                    const std::string &identity,
@@ -588,9 +594,11 @@ namespace mbshell
         std::string  format, written_with;
         unsigned int ranks;
         archive >> format;
-        AssertThrow(
-          format == checkpoint_format || format == checkpoint_format_6_digits,
-          ExcMessage(file + " is not a checkpoint of " + checkpoint_format));
+        AssertThrow(format == checkpoint_format ||
+                      format == checkpoint_format_own_time_unknown ||
+                      format == checkpoint_format_6_digits,
+                    ExcMessage(file + " is not a checkpoint of " +
+                               checkpoint_format));
         archive >> written_with >> ranks;
         const std::string difference =
           first_difference(written_with,
@@ -608,16 +616,32 @@ namespace mbshell
             "the checkpoint " + file + " was written by " +
             std::to_string(ranks) + " MPI ranks; resume it on as many (now " +
             std::to_string(Utilities::MPI::n_mpi_processes(comm)) + ")");
+        return format;
       }
     } // namespace
 
-    void
+    bool
     check_resumable(const DynamicParameters &p, MPI_Comm comm)
     {
-      const std::string file = p.output.directory + "/checkpoint.bin";
+      const std::string    file = p.output.directory + "/checkpoint.bin";
+      std::string          written_format;
+      DynamicRun::Counters counters;
       checkpoint::read(file, [&](checkpoint::In &archive) {
-        check_header(archive, file, identity_of(p), comm);
+        written_format = check_header(archive, file, identity_of(p), comm);
+        archive >> counters;
       });
+      if (written_format != checkpoint_format)
+        return false; // its time is not known without the model
+      const double period  = 2. * numbers::PI;
+      const double reached = counters.last_checkpoint / period;
+      if (reached > p.forcing.periods * (1. + 1e-9))
+        throw BadParameter("Forcing/Duration in periods",
+                           exact_text(p.forcing.periods),
+                           "at least the " + format(reached) +
+                             " periods the checkpoint " + file +
+                             " has reached: a resume continues a run, it "
+                             "cannot shorten it");
+      return reached >= p.forcing.periods * (1. - 1e-9);
     }
 
     void
@@ -690,8 +714,9 @@ namespace mbshell
       auto checkpoint_now = [&]() {
         if (checkpoint_interval <= 0.)
           return;
-        write_checkpoint();
+        // The checkpoint records its own time (format 4).
         counters.last_checkpoint = model->time();
+        write_checkpoint();
         while (counters.next_checkpoint <=
                model->time() + 1e-9 * checkpoint_interval)
           counters.next_checkpoint += checkpoint_interval;

@@ -1,6 +1,8 @@
 #include <deal.II/base/utilities.h>
 
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/kill_point.h>
+#include <mbshell/core/output_manifest.h>
 #include <mbshell/dynamics/dynamic_run.h>
 #include <mbshell/dynamics/postprocessors.h>
 #include <mbshell/postprocess/flow_output.h>
@@ -124,6 +126,7 @@ namespace mbshell
                              const unsigned int              index)
     {
       records.emplace_back(s.t * run.scales().time * 1e6, write(index));
+      kill_point("collection-written"); // before its PVD record
       if (run.is_root())
         postprocess::write_pvd(in_output_directory(run, pvd_name), records);
     }
@@ -364,7 +367,8 @@ namespace mbshell
         record, dt_us, prm.resonance.padding, 1.5 / record_us);
       const auto fit =
         postprocess::fit_damped_oscillation(record, spectrum.peak);
-      std::ofstream out(in_output_directory(run, "resonance.csv"));
+      std::ofstream out(
+        output_manifest::recorded(in_output_directory(run, "resonance.csv")));
       out.precision(10);
       out << "case,start_eps,step_eps,f_fft_MHz,f_fit_MHz,damping_per_us,"
              "record_us,bin_MHz,f_fit_std_MHz,damping_std_per_us,"
@@ -379,7 +383,8 @@ namespace mbshell
           << fit.phase << ',' << fit.offset << ',' << record.t.front() << ','
           << fit.rms_residual << ',' << fit.converged << '\n';
       check_written(out, in_output_directory(run, "resonance.csv"));
-      std::ofstream sp(in_output_directory(run, "spectrum.csv"));
+      std::ofstream sp(
+        output_manifest::recorded(in_output_directory(run, "spectrum.csv")));
       sp.precision(10);
       sp << "f_MHz,amplitude\n";
       for (unsigned int k = 0; k < spectrum.frequency.size() &&

@@ -2,6 +2,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/output_manifest.h>
 #include <mbshell/core/parameters.h>
 #include <mbshell/dynamics/sweep.h>
 
@@ -190,17 +191,53 @@ namespace mbshell
         V_max >> max_abs_a;
     }
 
+    namespace
+    {
+      /// A CSV field in double quotes (RFC 4180): the diagnosis holds
+      /// commas; a line break becomes a space, so that a row is a line.
+      std::string
+      quoted_field(const std::string &text)
+      {
+        std::string q = "\"";
+        for (const char c : text)
+          q += c == '"' ? std::string("\"\"") :
+                          std::string(1, c == '\n' ? ' ' : c);
+        return q + '"';
+      }
+
+      /// The fields of a CSV line, quoted ones unquoted.
+      std::vector<std::string>
+      csv_fields(const std::string &line)
+      {
+        std::vector<std::string> fields(1);
+        bool                     quoted = false;
+        for (std::size_t i = 0; i < line.size(); ++i)
+          {
+            const char c = line[i];
+            if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+              fields.back() += line[++i];
+            else if (c == '"')
+              quoted = !quoted;
+            else if (c == ',' && !quoted)
+              fields.emplace_back();
+            else
+              fields.back() += c;
+          }
+        return fields;
+      }
+    } // namespace
+
     void
     write_sweep_table(const std::string           &filename,
                       const std::string           &case_label,
                       const std::vector<SweepRow> &rows)
     {
-      std::ofstream out(filename);
+      std::ofstream out(output_manifest::recorded(filename));
       out << std::setprecision(10)
           << "case,f_MHz,eps,periods_run,u_mean_m_per_s,u_std_m_per_s,"
              "u_last_m_per_s,z_total_um,V_min,V_max,max_abs_a2,max_abs_a3,"
              "max_abs_a4,max_abs_a5,max_abs_a6,dominant_mode,buckled,status,"
-             "wall_s\n";
+             "stopped_at_periods,wall_s,diagnosis\n";
       for (const SweepRow &r : rows)
         {
           // f and eps exactly: a resumed sweep compares them with its own.
@@ -211,7 +248,8 @@ namespace mbshell
           for (const double a : r.max_abs_a)
             out << ',' << a;
           out << ',' << r.dominant_mode << ',' << r.buckled << ',' << r.status
-              << ',' << r.wall_s << '\n';
+              << ',' << r.stopped_at_periods << ',' << r.wall_s << ','
+              << quoted_field(r.diagnosis) << '\n';
         }
       check_written(out, filename);
     }
@@ -226,14 +264,11 @@ namespace mbshell
       std::vector<SweepRow> rows;
       for (unsigned int number = 2; std::getline(in, line); ++number)
         {
-          std::vector<std::string> f;
-          std::stringstream        fields(line);
-          for (std::string x; std::getline(fields, x, ',');)
-            f.push_back(x);
-          if (f.size() != 19)
+          const std::vector<std::string> f = csv_fields(line);
+          if (f.size() != 21 && f.size() != 19)
             throw std::runtime_error(
               filename + ", line " + std::to_string(number) + ": " +
-              std::to_string(f.size()) + " columns instead of 19");
+              std::to_string(f.size()) + " columns instead of 21");
           SweepRow r;
           try
             {
@@ -251,7 +286,14 @@ namespace mbshell
               r.dominant_mode = std::stoul(f[15]);
               r.buckled       = std::stoi(f[16]) != 0;
               r.status        = f[17];
-              r.wall_s        = std::stod(f[18]);
+              if (f.size() == 21)
+                {
+                  r.stopped_at_periods = std::stod(f[18]);
+                  r.wall_s             = std::stod(f[19]);
+                  r.diagnosis          = f[20];
+                }
+              else
+                r.wall_s = std::stod(f[18]);
             }
           catch (const std::logic_error &)
             {

@@ -4,6 +4,7 @@
 #include <deal.II/numerics/data_out.h>
 
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/output_manifest.h>
 #include <mbshell/postprocess/flow_output.h>
 
 #include <fstream>
@@ -93,6 +94,15 @@ namespace mbshell
       out.build_patches(mesh.mapping(), 2, DataOut<2>::curved_inner_cells);
       const MPI_Comm comm =
         ns.dof_handler().get_triangulation().get_communicator();
+      const std::string counter_text = Utilities::int_to_string(counter, 5);
+      const std::string piece =
+        directory + "/flow_" + counter_text + "." +
+        Utilities::int_to_string(Utilities::MPI::this_mpi_process(comm)) +
+        ".vtu";
+      output_manifest::recorded(piece);
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        output_manifest::recorded(directory + "/flow_" + counter_text +
+                                  ".pvtu");
       std::string record;
       bool        complete = true;
       try
@@ -106,10 +116,6 @@ namespace mbshell
         }
       // deal.II does not always check its streams: a full disk can leave a
       // truncated file. Each rank checks its own piece, rank 0 the record.
-      const std::string piece =
-        directory + "/flow_" + Utilities::int_to_string(counter, 5) + "." +
-        Utilities::int_to_string(Utilities::MPI::this_mpi_process(comm)) +
-        ".vtu";
       complete = complete && ends_with_vtk_file_tag(piece);
       if (complete && Utilities::MPI::this_mpi_process(comm) == 0)
         complete = ends_with_vtk_file_tag(directory + "/" + record);

@@ -1,6 +1,7 @@
 #include <deal.II/base/data_out_base.h>
 
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/output_manifest.h>
 #include <mbshell/postprocess/shape_output.h>
 
 #include <fstream>
@@ -23,7 +24,7 @@ namespace mbshell
       const unsigned int                 n     = 8 * curve.n_elements();
       std::vector<Point<2>>              points(n + 1);
       std::vector<std::array<double, 4>> data(n + 1);
-      std::ofstream                      csv(basename + ".csv");
+      std::ofstream csv(output_manifest::recorded(basename + ".csv"));
       csv << "xi,x_um,z_um,lambda_s,lambda_phi,K_s,K_phi\n"
           << std::setprecision(10);
       for (unsigned int i = 0; i <= n; ++i)
@@ -57,7 +58,7 @@ namespace mbshell
                                               "lambda_phi",
                                               "K_s",
                                               "K_phi"};
-      std::ofstream                  vtu(basename + ".vtu");
+      std::ofstream vtu(output_manifest::recorded(basename + ".vtu"));
       DataOutBase::write_vtu(
         patches,
         names,
@@ -76,7 +77,7 @@ namespace mbshell
     write_pvd(const std::string                                 &filename,
               const std::vector<std::pair<double, std::string>> &records)
     {
-      std::ofstream out(filename);
+      std::ofstream out(output_manifest::recorded(filename));
       try
         {
           DataOutBase::write_pvd_record(out, records);

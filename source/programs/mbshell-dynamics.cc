@@ -30,7 +30,8 @@ namespace
       ProgramWith::check_parameters();
       // A refused resume writes nothing (not even parameters.prm).
       if (parameters.output.resume)
-        dynamics::check_resumable(parameters, MPI_COMM_WORLD);
+        nothing_to_run =
+          dynamics::check_resumable(parameters, run_communicator());
     }
     std::vector<std::string>
     owned_outputs() const override
@@ -41,6 +42,17 @@ namespace
     run() override
     {
       const auto &p = parameters;
+      // A run killed after its last checkpoint may lack its final outputs:
+      // they are made again from the checkpoint's state.
+      if (nothing_to_run &&
+          dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+        std::cout << "mbshell-dynamics: the checkpoint in "
+                  << p.output.directory
+                  << " is at the end of Forcing/Duration in periods = "
+                  << p.forcing.periods
+                  << ": nothing left to run; the final outputs are written "
+                     "again from it"
+                  << std::endl;
       if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
         std::cout << "mbshell-dynamics: "
                   << selection_name(p.model,
@@ -50,20 +62,27 @@ namespace
                   << " forcing eps = " << p.forcing.amplitude << " at "
                   << p.physical.frequency_MHz << " MHz, " << p.forcing.periods
                   << " periods" << std::endl;
-      // The reduced model is serial: under mpirun rank 0 runs it alone
-      // and writes every file once.
-      MPI_Comm comm = MPI_COMM_WORLD;
-      if (p.resolved_model() == dynamics::Model::reduced)
-        {
-          if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
-            return 0;
-          comm = MPI_COMM_SELF;
-        }
-      dynamics::DynamicRun run(p, comm);
+      if (run_communicator() == MPI_COMM_SELF &&
+          dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
+        return 0;
+      dynamics::DynamicRun run(p, run_communicator());
       run.add_standard_postprocessors();
       run.run();
       return 0;
     }
+
+  private:
+    /// The reduced model is serial: under mpirun rank 0 runs it alone (and
+    /// writes every file once).
+    MPI_Comm
+    run_communicator() const
+    {
+      return parameters.resolved_model() == dynamics::Model::reduced ?
+               MPI_COMM_SELF :
+               MPI_COMM_WORLD;
+    }
+    /// --resume of a run whose checkpoint is at the end of its Duration.
+    bool nothing_to_run = false;
   };
 } // namespace
 

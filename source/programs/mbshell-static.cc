@@ -6,6 +6,7 @@
 #include <deal.II/base/timer.h>
 
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/output_manifest.h>
 #include <mbshell/core/parameters.h>
 #include <mbshell/core/physical_parameters.h>
 #include <mbshell/core/program.h>
@@ -160,7 +161,8 @@ namespace
                const StudyParameters       &p)
   {
     const auto   &model = scene.model;
-    std::ofstream csv(p.output.directory + "/branch-" + name + ".csv");
+    std::ofstream csv(output_manifest::recorded(p.output.directory +
+                                                "/branch-" + name + ".csv"));
     csv << "arclength,eps,V_over_V0,stable,n_negative,min_eigenvalue,P_G_Pa,"
            "P_inf_Pa,z_north_um,z_south_um,R_eq_um,A_over_A0,a2,a3,a4,a5,a6,"
            "newton_its\n"
@@ -234,10 +236,12 @@ namespace
       const Scales              scales(p.physical);
       const shell::BSplineCurve curve(p.shell.n_elements);
       Timer                     timer;
-      std::ofstream critical(p.output.directory + "/critical-points.csv");
+      std::ofstream             critical(
+        output_manifest::recorded(p.output.directory + "/critical-points.csv"));
       critical << "branch,type,eps,V_over_V0,mode\n" << std::setprecision(10);
       // Why each branch ended (quoted: the reasons hold commas).
-      std::ofstream branches(p.output.directory + "/branches.csv");
+      std::ofstream branches(
+        output_manifest::recorded(p.output.directory + "/branches.csv"));
       branches << "branch,points,critical_points,solver_failure,termination\n";
       bool failed = false;
       // A line at most every 10 s while a branch is followed, so that a

@@ -11,6 +11,7 @@
 
 #include <mbshell/core/checkpoint.h>
 #include <mbshell/core/exceptions.h>
+#include <mbshell/core/output_manifest.h>
 #include <mbshell/core/program.h>
 #include <mbshell/dynamics/dynamic_run.h>
 #include <mbshell/dynamics/sweep.h>
@@ -61,9 +62,15 @@ namespace
       resume && std::filesystem::exists(folder + "/checkpoint.bin");
     const auto         start = std::chrono::steady_clock::now();
     dynamics::SweepRow row;
+    double             stopped_at = 0.; // the model's time
     try
       {
+        output_manifest::recorded(folder + "/");
         std::filesystem::create_directories(folder);
+        // A run that starts afresh in the folder of an earlier one (killed
+        // before its first checkpoint) removes what that one recorded.
+        if (!r.parameters.output.resume)
+          output_manifest::remove_recorded(folder);
         dynamics::DynamicRun run(r.parameters, MPI_COMM_SELF);
         auto                 summary =
           std::make_unique<dynamics::SweepSummary>(run.scales(),
@@ -71,20 +78,28 @@ namespace
         const dynamics::SweepSummary &s = *summary;
         run.add_postprocessor(std::move(summary));
         run.add_standard_postprocessors();
-        std::string status = "ok";
+        std::string status = "ok", diagnosis;
         try
           {
             run.run();
           }
         catch (const SolverFailure &e)
           {
-            status = "solver failure";
+            status    = "solver failure";
+            diagnosis = e.what();
             std::cerr << r.name << ": solver failure: " << e.what()
                       << std::endl;
           }
+        catch (...)
+          {
+            stopped_at = run.time();
+            throw;
+          }
         // A failed run keeps what it computed before the failure.
-        row        = s.row();
-        row.status = status;
+        row           = s.row();
+        row.status    = status;
+        row.diagnosis = diagnosis;
+        stopped_at    = run.time();
       }
     catch (const checkpoint::Interrupted &)
       {
@@ -96,11 +111,13 @@ namespace
       }
     catch (const std::exception &e)
       {
-        row.status = "error";
+        row.status    = "error";
+        row.diagnosis = e.what();
         std::cerr << r.name << ": error: " << e.what() << std::endl;
       }
-    row.f_MHz = r.f_MHz;
-    row.eps   = r.eps;
+    row.f_MHz              = r.f_MHz;
+    row.eps                = r.eps;
+    row.stopped_at_periods = stopped_at / (2. * numbers::PI);
     row.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
         .count();
@@ -174,6 +191,12 @@ namespace
     {
       return true;
     }
+    /// Each rank runs its own runs, and stops in its own.
+    bool
+    failures_agreed() const override
+    {
+      return false;
+    }
     void
     check_parameters() override
     {
@@ -202,12 +225,7 @@ namespace
     std::vector<std::string>
     owned_outputs() const override
     {
-      return {"f*MHz-eps*",
-              "sweep.csv",
-              "speed_vs_frequency.png",
-              "speed_vs_amplitude.png",
-              "dominant_mode.png",
-              "period_speeds.png"};
+      return {"f*MHz-eps*", "sweep.csv"};
     }
     int
     run() override

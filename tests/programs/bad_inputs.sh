@@ -75,4 +75,18 @@ as_user=()
 grep -q "unreadable.prm cannot be read: Permission denied" log || { cat log; fail "unreadable file: $(cat log)"; }
 chmod 644 unreadable.prm
 echo "a byte order mark accepted; an unreadable file named with the reason"
+# An output directory the user may not write (nobody again, the directory
+# root's): the message names the lock file and the permissions; a folder
+# that cannot be made inside it names the folder.
+mkdir -p readonly; chmod 555 readonly
+sed "s#Directory *= .*#Directory = readonly#" "$here/prm/static-case-I.prm" > readonly.prm
+sed "s#Directory *= .*#Directory = readonly/new#" "$here/prm/static-case-I.prm" > readonly-new.prm
+"${as_user[@]}" "$static" readonly.prm > log 2>&1; status=$?
+[ $status -eq 4 ] || { cat log; fail "a read-only directory: exit status $status, not 4"; }
+grep -q "cannot create the lock file readonly/.mbshell-lock: Permission denied (the output directory must be writable)" log || { cat log; fail "read-only directory: $(cat log)"; }
+"${as_user[@]}" "$static" readonly-new.prm > log 2>&1; status=$?
+[ $status -eq 4 ] || { cat log; fail "a folder in a read-only directory: exit status $status, not 4"; }
+grep -q "Permission denied.*readonly/new" log || { cat log; fail "folder in a read-only directory: $(cat log)"; }
+[ -z "$(ls -A readonly)" ] || fail "the read-only directory gained files"
+echo "a read-only output directory: the lock file or folder named, with the permissions"
 echo "ALL OK: $n table cases"

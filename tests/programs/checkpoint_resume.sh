@@ -17,7 +17,9 @@
 #    of their own and are skipped when resumed; a second run in the
 #    directory of a run under way is refused; a resumed sweep refuses runs
 #    made with other parameters and continues finished runs it now needs
-#    longer;
+#    longer; a Duration below the checkpoint is refused, one at it runs
+#    nothing and makes the final outputs again; a new sweep removes only
+#    what the earlier one recorded; on two ranks a refusal is printed once;
 # 4. mbshell-sweep killed in its second run and started again with --resume
 #    skips the first run and continues the second: sweep.csv equals the
 #    uninterrupted sweep's (wall times aside);
@@ -191,6 +193,53 @@ grep -q "chi (N/m) *= *2 *$" longer/parameters.prm || fail "a refused sweep resu
 "$sweep" straight.prm > straight.log 2>&1 || { cat straight.log; fail "the two-period sweep"; }
 [ "$(cut -d, -f1-18 longer/sweep.csv)" = "$(cut -d, -f1-18 straight/sweep.csv)" ] || { cat longer/sweep.csv straight/sweep.csv; fail "the lengthened sweep differs from the two-period one"; }
 echo "a resumed sweep: another chi refused, a longer Duration continues the finished runs (same rows)"
+
+# 3f. A resume's Duration against the checkpoint (the sphere demo's step
+# response, three periods): below it refused, naming the entry,
+# parameters.prm kept; at it "nothing left to run", and the final outputs
+# (resonance.csv, spectrum.csv, written at the end) made again: a run
+# killed between its last checkpoint and its end is completed.
+sphere_run() { # directory periods
+  sed -e "s/Duration in periods = 3/Duration in periods = $2/" \
+      -e "s/Directory *= .*/Directory = $1/" -e "s/\(set Type *=\).*/\1 step/" \
+      "$(dirname "$prm")/dynamics-sphere-demo.prm"
+  printf 'subsection Resonance\n  set Analyse step response = true\nend\n'
+}
+sphere_run sphere 3 > sphere-3.prm
+sphere_run sphere 2 > sphere-2.prm
+"$dyn" sphere-3.prm > sphere-3.log 2>&1 || { cat sphere-3.log; fail "the sphere demo"; }
+cp -r sphere sphere-before
+"$dyn" --resume sphere-2.prm > sphere-2.log 2>&1 && fail "a resume with a shorter Duration"
+grep -q "'Forcing/Duration in periods' = '2' is not allowed: at least the 3 periods the checkpoint sphere/checkpoint.bin has reached" sphere-2.log || { cat sphere-2.log; fail "the shorter Duration is not named"; }
+grep -q "Duration in periods *= 3$" sphere/parameters.prm || fail "a refused resume rewrote parameters.prm"
+rm sphere/resonance.csv sphere/spectrum.csv
+"$dyn" --resume sphere-3.prm > sphere-again.log 2>&1 || { cat sphere-again.log; fail "a resume at the end"; }
+grep -q "nothing left to run" sphere-again.log || { cat sphere-again.log; fail "no note that nothing was left to run"; }
+for f in $(cd sphere-before && ls); do
+  [ "$(grep -av generated sphere-before/$f | md5sum)" = "$(grep -av generated sphere/$f | md5sum)" ] || fail "sphere/$f changed by a resume at the end"
+done
+echo "a resume's Duration: below the checkpoint refused, at it nothing run and the final outputs made again"
+
+# 3g. A new sweep in the directory of an earlier one removes only what that
+# one recorded: a renamed run folder stays, and so does a run folder with a
+# file of the user's in it (with that file alone).
+sphere_sweep again 1 2 "0.5, 1.5" > again.prm
+"$sweep" again.prm > again-1.log 2>&1 || { cat again-1.log; fail "the first sweep"; }
+mv again/f0.5MHz-eps0.1 again/f0.5MHz-eps0.1-keep
+echo mine > again/f1.5MHz-eps0.1/notes.txt
+sed -i 's/Frequencies (MHz) = 0.5, 1.5/Frequencies (MHz) = 1/' again.prm
+"$sweep" again.prm > again-2.log 2>&1 || { cat again-2.log; fail "the second sweep"; }
+[ -f again/f0.5MHz-eps0.1-keep/timeseries.csv ] || fail "a renamed run folder was deleted"
+[ "$(ls again/f1.5MHz-eps0.1)" = notes.txt ] || fail "the run folder with the user's file: $(ls again/f1.5MHz-eps0.1 | tr '\n' ' ')"
+[ "$(ls -d again/f*MHz* | tr '\n' ' ')" = "again/f0.5MHz-eps0.1-keep again/f1.5MHz-eps0.1 again/f1MHz-eps0.1 " ] || fail "the sweep's folders: $(ls again | tr '\n' ' ')"
+echo "a new sweep over an old one: a renamed folder and a user's file kept, the old runs' outputs removed"
+
+# 3h. On two ranks a message every rank has is printed once (the reduced
+# model runs on rank 0 alone: its checkpoint of one rank resumes on two).
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+mpirun -np 2 "$dyn" --resume sphere-2.prm > twice.log 2>&1 && fail "two ranks: a resume with a shorter Duration"
+[ "$(grep -c "is not allowed: at least the 3 periods" twice.log)" -eq 1 ] || { cat twice.log; fail "two ranks: the refusal printed $(grep -c "is not allowed" twice.log) times"; }
+echo "two ranks: a refusal printed once"
 
 # 4. A sweep killed in its second run.
 sweep_prm() { # directory

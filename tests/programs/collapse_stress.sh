@@ -5,10 +5,12 @@
 # and a diagnosis (a folding cell, the mesh extension failing, self-contact
 # or a Newton failure), and keep the output so far: parameters.prm, whole
 # rows of timeseries.csv up to the last accepted step, the shell PVD, and
-# the stop noted once.
+# the stop noted once. The same run in a sweep gets a row that says when
+# it stopped and why: status "solver failure", stopped_at_periods at the
+# last step written (or one step later), the diagnosis the run printed.
 set -u
 . "$(dirname "$0")/coarse_coupled.sh"
-exe=$1; prm=$2; dir=$3
+exe=$1; sweep=$2; prm=$3; dir=$4
 rm -rf "$dir"; mkdir -p "$dir"; cd "$dir"
 fail() { echo "FAILED: $*"; exit 1; }
 for motion in laplace winslow; do
@@ -34,3 +36,30 @@ for motion in laplace winslow; do
   grep -q "shell-00000.vtu" $motion/shell.pvd || fail "$motion: shell.pvd lost"
   echo "$motion: $(grep 'solver failure' $motion.log | cut -c1-120) ... ($rows rows kept)"
 done
+
+# The laplace run as a sweep of one run.
+{ cat laplace.prm | sed 's/Directory = laplace/Directory = sweep/'
+  printf 'subsection Sweep\n  set Frequencies (MHz) = 0.2\nend\n'
+} > sweep.prm
+"$sweep" sweep.prm > sweep.log 2>&1
+status=$?
+[ $status -eq 3 ] || { cat sweep.log; fail "sweep: exit status $status, not 3"; }
+/usr/bin/python3 - <<'PY' || { cat sweep/sweep.csv; fail "sweep: the failed run's row"; }
+import csv, sys
+(row,) = list(csv.DictReader(open("sweep/sweep.csv")))
+series = list(csv.DictReader(open("sweep/f0.2MHz-eps3/timeseries.csv")))
+# The last step kept, in periods (t is in units of 1/omega); a step that
+# fails its self-contact check is taken but not written: one step of T/40.
+import math
+t_last = float(series[-1]["t"]) / (2 * math.pi)
+log = open("sweep.log").read()
+checks = {
+    "status": row["status"] == "solver failure",
+    "stopped_at_periods": -1e-9 < float(row["stopped_at_periods"]) - t_last < 0.026,
+    "diagnosis in the log": len(row["diagnosis"]) > 20 and row["diagnosis"] in log.replace("\n", " "),
+}
+for name, good in checks.items():
+    if not good:
+        sys.exit("%s: %s (last step at %.6f periods)" % (name, row, t_last))
+print("sweep row: stopped at %s periods: %s" % (row["stopped_at_periods"], row["diagnosis"][:80]))
+PY

@@ -64,10 +64,20 @@ namespace mbshell
     virtual void
     request_resume() = 0;
     /// The names (with * wildcards) of what the program writes into its
-    /// output directory: a new run removes them first, so that no result
-    /// of an earlier run stays beside the new parameters.prm.
+    /// output directory. A new run removes what an earlier one recorded
+    /// (output_manifest); outputs of these names in a directory without a
+    /// record make it refuse to start, so that no result of an unknown run
+    /// stays beside the new parameters.prm.
     virtual std::vector<std::string>
     owned_outputs() const = 0;
+    /// Whether the run's stops (a signal, a write or solver failure) are
+    /// decided on all ranks alike, so that rank 0 alone reports them
+    /// (false for runs that differ from rank to rank, like a sweep's).
+    virtual bool
+    failures_agreed() const
+    {
+      return true;
+    }
     /// The run itself; returns the exit code.
     virtual int
     run() = 0;

@@ -121,6 +121,8 @@ namespace mbshell
       is_root() const;
 
     private:
+      friend bool
+      check_resumable(const DynamicParameters &p, MPI_Comm comm);
       /// The run's position, kept in its checkpoints.
       struct Counters
       {
@@ -166,11 +168,14 @@ namespace mbshell
     /**
      * Throws, with the reason, if a run of @p p cannot resume from the
      * checkpoint in its output directory: none there, another format,
-     * other parameters, another number of ranks (doc/checkpoints.md). A
-     * program calls it before it writes anything, so that a refused resume
-     * leaves the directory as it was.
+     * other parameters, another number of ranks, a Duration that ends
+     * before the checkpoint (doc/checkpoints.md). A program calls it
+     * before it writes anything, so that a refused resume leaves the
+     * directory as it was. Returns whether the checkpoint is at the end of
+     * the Duration (nothing left to run; false when its format does not
+     * record its time).
      */
-    void
+    bool
     check_resumable(const DynamicParameters &p, MPI_Comm comm);
   } // namespace dynamics
 } // namespace mbshell

@@ -63,7 +63,11 @@ namespace mbshell
       unsigned int          dominant_mode = 0;
       bool                  buckled       = false;
       std::string           status;
-      double                wall_s = 0.;
+      /// Where the run ended (the Duration, unless it failed), and why it
+      /// failed ("" for ok).
+      double      stopped_at_periods = 0.;
+      double      wall_s             = 0.;
+      std::string diagnosis;
 
       /// For the gather of the rows to rank 0.
       template <class Archive>
@@ -71,7 +75,8 @@ namespace mbshell
       serialize(Archive &ar, const unsigned int)
       {
         ar &f_MHz &eps &periods_run &u_mean &u_std &u_last &z_total_um &V_min
-          &V_max &max_abs_a &dominant_mode &buckled &status &wall_s;
+          &V_max &max_abs_a &dominant_mode &buckled &status &stopped_at_periods
+            &wall_s &diagnosis;
       }
     };
 
@@ -112,7 +117,8 @@ namespace mbshell
                       const std::string           &case_label,
                       const std::vector<SweepRow> &rows);
     /// The rows of a table write_sweep_table wrote (throws naming the file
-    /// and the line if it is not one).
+    /// and the line if it is not one); a table of 19 columns (no
+    /// stopped_at_periods and diagnosis) is read too.
     std::vector<SweepRow>
     read_sweep_table(const std::string &filename);
   } // namespace dynamics
