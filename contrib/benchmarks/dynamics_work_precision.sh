@@ -1,6 +1,6 @@
 #!/bin/bash
 # Work-precision study of the dimpled Case I bubble at 0.5 MHz, eps = 0.8
-# (prm/dynamics-case-I-0.5MHz.prm, issue 12): error against wall time for
+# (prm/dynamics-case-I-0.5MHz.prm, doc/benchmarks.md): error against wall time for
 # the time integrator, the step, the solver settings and the mesh. Not a
 # test. Every run is pinned to one core (taskset -c $CORE, default 0) with
 # one BLAS thread; run folders go to $WORK (default /tmp/mbshell-wp) and a
@@ -29,11 +29,11 @@ mkdir -p "$work"
 cd "$work"
 base=$here/prm/dynamics-case-I-0.5MHz.prm
 
-# The settings before issue 12 (BDF2, KLU, tight GMRES and Newton).
+# The first working settings (BDF2, KLU, tight GMRES and Newton).
 old=("Time stepping/BDF order=2" "Time stepping/Startup halvings=0"
      "Flow/Direct solver=Amesos_Klu" "Flow/GMRES tolerance=1e-10"
      "Flow/Newton tolerance=1e-9" "Mesh/Growth ratio=1.2" "Mesh/Outer radius=15")
-# The solver settings of issue 12.
+# The fast solver settings.
 fast=("Flow/Direct solver=Amesos_Mumps" "Flow/GMRES tolerance=1e-3"
       "Flow/Newton tolerance=1e-4")
 medium=("Mesh/Growth ratio=1.2" "Mesh/Outer radius=15")

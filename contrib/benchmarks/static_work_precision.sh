@@ -1,6 +1,6 @@
 #!/bin/bash
 # Work-precision study of the static Case I study (prm/static-case-I.prm,
-# issue 12): the error of every located critical eps against wall time, for
+# doc/benchmarks.md): the error of every located critical eps against wall time, for
 # the number of shell elements, the largest continuation step and the
 # location tolerance. Not a test. Each run is pinned to one core
 # (taskset -c $CORE, default 1) with one BLAS thread and timed as the best of

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Refinement study of the deep buckled state (issue 13): V/V0 at eps = 1.2 on
+# Refinement study of the deep buckled state (doc/readings.md): V/V0 at eps = 1.2 on
 # the north-dimple branch of Case I and Case II against the number of shell
 # elements, with and without pole grading. Not a test. Prints a Markdown
 # table and writes $RESULTS/deep-buckled-refinement.csv (default

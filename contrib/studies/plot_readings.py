@@ -14,7 +14,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-# The reference study's Case I one-dimple branch (V/V0, eps), issue 13.
+# The reference study's Case I one-dimple branch (V/V0, eps), doc/readings.md.
 REFERENCE = [(0.99, 0.01), (0.95, 0.41), (0.89, 0.80), (0.81, 0.91), (0.68, 1.20)]
 
 

@@ -1,6 +1,6 @@
 #!/bin/bash
-# Readings of the model that the reference study leaves open (issue 13,
-# part 2), measured on the static branches: for each reading and case, the
+# Readings of the model that the reference study leaves open
+# (doc/readings.md), measured on the static branches: for each reading and case, the
 # perfect sphere's first two bifurcations (P4, P5), the folds of the
 # north-dimple branch and V/V0 there at the forcing amplitude (Case I: 0.8,
 # Case II: 0.6), against the reference study's Case I points. Not a test.

@@ -24,7 +24,7 @@ namespace mbshell
        * flow's own numbering is component-wise (velocity block first), and
        * DataOut's conversion of a vector on it to a distributed vector
        * deadlocked in deal.II 9.4's index-owner consensus under mpirun -np 2
-       * (issue 15); a vector on the default numbering converts fine.
+       * (doc/failure-modes.md, "MPI"); a vector on the default numbering converts fine.
        */
       dealii::Vector<double>
       on_default_numbering(const DoFHandler<2>                 &dofs,

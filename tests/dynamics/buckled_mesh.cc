@@ -1,4 +1,4 @@
-// The liquid mesh through buckling (issue 11): the static shapes of the
+// The liquid mesh through buckling: the static shapes of the
 // north-dimple branch of Case I and Case II, from the stress-free state past
 // the snap (dimple inverted) down to V/V0 = 0.5, imposed on the mesh of the
 // dimpled studies (64 faces graded like the shell, first cell 0.03 R0,

@@ -1,4 +1,4 @@
-// Interface faces graded toward the poles like the shell (issue 11, item 2):
+// Interface faces graded toward the poles like the shell :
 // with Mesh/Pole grading equal to Imperfection/Pole grading (0.6) and twice
 // as many faces as shell elements, every shell element has exactly two
 // fluid faces; the uniform faces give the pole element 0.8 faces (less than
