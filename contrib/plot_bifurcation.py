@@ -2,20 +2,14 @@
 """Bifurcation diagram (eps against V/V0) from the branch-*.csv files of an
 mbshell-static output directory: stable parts solid, unstable dashed,
 critical points marked. Usage: plot_bifurcation.py OUTPUT_DIR"""
-import csv
 import glob
 import os
 import sys
 
-import matplotlib
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mbshell_results as results
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-
-
-def read(path):
-    with open(path) as f:
-        return list(csv.DictReader(f))
+plt = results.pyplot()
 
 
 def main(directory):
@@ -23,7 +17,7 @@ def main(directory):
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for i, path in enumerate(sorted(glob.glob(os.path.join(directory, "branch-*.csv")))):
         name = os.path.basename(path)[len("branch-"):-len(".csv")]
-        rows = read(path)
+        rows = results.rows(path)
         c = colours[i % len(colours)]
         # split into runs of equal stability
         start = 0
@@ -37,7 +31,7 @@ def main(directory):
                 start = j
     crit = os.path.join(directory, "critical-points.csv")
     if os.path.exists(crit):
-        for r in read(crit):
+        for r in results.rows(crit):
             marker = "o" if r["type"] == "bifurcation" else "s"
             ax.plot(float(r["V_over_V0"]), float(r["eps"]), marker, color="k",
                     mfc="none")
@@ -48,10 +42,8 @@ def main(directory):
     ax.set_title("solid: stable, dashed: unstable; o bifurcation, s limit point")
     ax.invert_xaxis()
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    out = os.path.join(directory, "bifurcation-diagram.png")
-    fig.savefig(out, dpi=130)
-    print("wrote", out)
+    results.finish(fig, os.path.join(directory, "bifurcation-diagram.png"),
+                   dpi=130)
 
 
 if __name__ == "__main__":

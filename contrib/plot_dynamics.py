@@ -1,15 +1,15 @@
 #!/usr/bin/python3
 """Plots of an mbshell-dynamics run: volume, centroid, shape modes and forces
 against time, from DIR/timeseries.csv into DIR/timeseries.png."""
+import os
 import sys
 
-import matplotlib
-matplotlib.use('Agg')
-import matplotlib.pyplot as plt
-import numpy as np
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mbshell_results as results
 
+plt = results.pyplot()
 directory = sys.argv[1]
-s = np.genfromtxt(directory + '/timeseries.csv', delimiter=',', names=True)
+s = results.timeseries(directory)
 fig, ax = plt.subplots(4, 1, figsize=(7, 10), sharex=True)
 t = s['t_us']
 ax[0].plot(t, s['V_over_V0'])
@@ -27,6 +27,4 @@ ax[3].legend()
 ax[3].set_xlabel('t (us)')
 for a in ax:
     a.grid(alpha=0.3)
-fig.tight_layout()
-fig.savefig(directory + '/timeseries.png', dpi=120)
-print(directory + '/timeseries.png')
+results.finish(fig, directory + '/timeseries.png')

@@ -8,28 +8,22 @@ Left: R_eq(t) with the fitted damped oscillation; right: the amplitude
 spectrum (Hann window, zero padded) with the FFT peak and the fitted
 frequency marked.
 """
-import csv
 import math
 import os
 import sys
 
-import matplotlib
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mbshell_results as results
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-
-
-def table(path):
-    with open(path) as f:
-        return list(csv.DictReader(f))
+plt = results.pyplot()
 
 
 def main():
     run = sys.argv[1]
     png = sys.argv[2] if len(sys.argv) > 2 else os.path.join(run, "resonance.png")
-    series = table(os.path.join(run, "timeseries.csv"))
-    res = table(os.path.join(run, "resonance.csv"))[0]
-    spectrum = table(os.path.join(run, "spectrum.csv"))
+    series = results.rows(os.path.join(run, "timeseries.csv"))
+    res = results.rows(os.path.join(run, "resonance.csv"))[0]
+    spectrum = results.rows(os.path.join(run, "spectrum.csv"))
     t = [float(r["t_us"]) for r in series]
     R = [float(r["R_eq_um"]) for r in series]
     # R0 from R_eq = R0 (V/V0)^(1/3): the fit is in units of R0.
@@ -64,8 +58,7 @@ def main():
                   f"{float(res['bin_MHz']):.4f} MHz, Hann")
     ax2.legend(fontsize=8)
     ax2.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(png, dpi=110)
+    results.finish(fig, png, dpi=110)
 
 
 if __name__ == "__main__":

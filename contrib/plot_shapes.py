@@ -9,22 +9,23 @@ z_cm - z_mid, the centroid's offset from that origin.
     contrib/plot_shapes.py DIR [PERIOD ...]   (default: first, middle, last)
 """
 import collections
-import csv
+import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mbshell_results as results
+
+plt = results.pyplot()
 
 directory = sys.argv[1]
 curves = collections.defaultdict(list)
-for r in csv.DictReader(open(directory + "/extreme-shapes.csv")):
+for r in results.rows(directory + "/extreme-shapes.csv"):
     curves[(int(r["period"]), r["kind"], r["source"])].append(
         (float(r["x_um"]), float(r["z_um"])))
 shapes = {(int(r["period"]), r["kind"], r["source"]): r
-          for r in csv.DictReader(open(directory + "/extremes.csv"))}
+          for r in results.rows(directory + "/extremes.csv")}
 periods = sorted({p for p, _, s in shapes if s == "dynamic"})
 if not periods:
     sys.exit("no completed period in " + directory)
@@ -56,6 +57,4 @@ for ax, p in zip(axes[0], chosen):
     ax.set_ylabel("z - z_mid (um)")
     ax.set_title("period %d\n%s" % (p, "\n".join(notes)), fontsize=8)
     ax.legend(fontsize=6, loc="lower center")
-fig.tight_layout()
-fig.savefig(directory + "/extreme-shapes.png", dpi=120)
-print("wrote", directory + "/extreme-shapes.png")
+results.finish(fig, directory + "/extreme-shapes.png")

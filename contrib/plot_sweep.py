@@ -6,19 +6,18 @@ per-period speeds of every run, and the dominant mode against frequency.
 Usage: plot_sweep.py sweep-dir   (writes the PNGs into sweep-dir)
 """
 import collections
-import csv
 import os
 import sys
 
-import matplotlib
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mbshell_results as results
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
+plt = results.pyplot()
 
 
 def main():
     d = sys.argv[1]
-    rows = list(csv.DictReader(open(os.path.join(d, "sweep.csv"))))
+    rows = results.sweep(d)
     fs = sorted({float(r["f_MHz"]) for r in rows})
     es = sorted({float(r["eps"]) for r in rows})
 
@@ -52,8 +51,7 @@ def main():
         ax.set_title(f"Case {rows[0]['case']}: swimming speed")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(os.path.join(d, png), dpi=110)
+        results.finish(fig, os.path.join(d, png), dpi=110)
 
     if len(es) > 1:
         speed_plot("eps", "f_MHz", "forcing amplitude eps", "speed_vs_amplitude.png")
@@ -69,15 +67,14 @@ def main():
         ax.set_xlabel("forcing frequency (MHz)")
         ax.set_ylabel("eps")
         ax.set_title("dominant mode (square: buckled)")
-        fig.tight_layout()
-        fig.savefig(os.path.join(d, "dominant_mode.png"), dpi=110)
+        results.finish(fig, os.path.join(d, "dominant_mode.png"), dpi=110)
     # Per-period speeds of every run.
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for k, r in enumerate(rows):
         run = os.path.join(d, f"f{r['f_MHz']}MHz-eps{r['eps']}", "periods.csv")
         if not os.path.exists(run):
             continue
-        p = list(csv.DictReader(open(run)))
+        p = results.rows(run)
         ax.plot([int(x["period"]) for x in p], [1e3 * float(x["u_mean_m_per_s"]) for x in p],
                 marker="o", ms=3, color=f"C{k}",
                 label=f"f = {float(r['f_MHz']):g} MHz, eps = {float(r['eps']):g}")
@@ -86,8 +83,7 @@ def main():
     ax.set_ylabel("period mean speed (mm/s)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(d, "period_speeds.png"), dpi=110)
+    results.finish(fig, os.path.join(d, "period_speeds.png"), dpi=110)
 
 
 if __name__ == "__main__":

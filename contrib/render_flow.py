@@ -10,10 +10,12 @@
 # extremes.csv (a step response) is drawn at the outputs of least and
 # largest volume in timeseries.csv. Writes RUN-DIR/flow-compression.png
 # and RUN-DIR/flow-expansion.png.
-import csv
 import os
 import re
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mbshell_results as results
 
 from paraview.simple import (Calculator, ColorBy, GetActiveViewOrCreate,
                              GetColorTransferFunction, GetScalarBar, Glyph,
@@ -28,7 +30,7 @@ def instants():
     """(label, t_us) of the maximum compression and expansion."""
     extremes = os.path.join(run, "extremes.csv")
     if os.path.exists(extremes):
-        rows = [r for r in csv.DictReader(open(extremes))
+        rows = [r for r in results.rows(extremes)
                 if r["source"] == "dynamic"]
         if rows:
             period = wanted_period or max(int(r["period"]) for r in rows)
@@ -38,7 +40,7 @@ def instants():
                 return [("compression", chosen["compression"]),
                         ("expansion", chosen["expansion"])], period
             sys.exit("extremes.csv has no period %d" % period)
-    series = list(csv.DictReader(open(os.path.join(run, "timeseries.csv"))))
+    series = results.rows(os.path.join(run, "timeseries.csv"))
     least = min(series, key=lambda r: float(r["V_over_V0"]))
     largest = max(series, key=lambda r: float(r["V_over_V0"]))
     return [("compression", float(least["t_us"])),
@@ -52,7 +54,7 @@ def centroid(t_us):
         prm = [os.path.join(d, "parameters.prm") for d in (run, os.path.join(run, ".."))]
         text = open(next(f for f in prm if os.path.exists(f))).read()
         R0 = float(re.search(r"set Equivalent radius R0 \(um\)\s*=\s*([0-9.eE+-]+)", text).group(1))
-        rows = list(csv.DictReader(open(os.path.join(run, "timeseries.csv"))))
+        rows = results.rows(os.path.join(run, "timeseries.csv"))
         row = min(rows, key=lambda r: abs(float(r["t_us"]) - t_us))
         return float(row["z_cm_um"]) / R0
     except (OSError, AttributeError, ValueError, StopIteration):

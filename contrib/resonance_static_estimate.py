@@ -14,16 +14,19 @@ stretch of the branch that starts at the lowest eps (the pre-buckled part).
 It ignores the shell's viscosity and the non-spherical flow: a cross-check
 for a nearly spherical state, not a replacement for the step response.
 """
-import csv
 import math
+import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mbshell_results as results
 
 
 def main():
     path, e0, e1 = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
     R0 = float(sys.argv[4]) * 1e-6 if len(sys.argv) > 4 else 3.996e-6
     rho = float(sys.argv[5]) if len(sys.argv) > 5 else 1000.
-    rows = list(csv.DictReader(open(path)))
+    rows = results.rows(path)
     eps = [float(r["eps"]) for r in rows]
     v = [float(r["V_over_V0"]) for r in rows]
     P_st = float(rows[0]["P_inf_Pa"]) / (1. + eps[0])

@@ -8,17 +8,16 @@ per-period table (mean speed, displacement, volume range) from periods.csv.
 With a second directory (the same case on another mesh or step) the
 per-period speeds of both are listed with their relative difference.
 """
+import os
 import sys
 
-import numpy as np
 
-
-def load(path):
-    return np.genfromtxt(path, delimiter=",", names=True)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mbshell_results as results
 
 
 def ranges(directory):
-    ts = load(directory + "/timeseries.csv")
+    ts = results.timeseries(directory)
     out = ["| quantity | min | max |", "|---|---|---|"]
     for name in ["V_over_V0", "a2", "a3", "a4", "a5", "a6"]:
         out.append(f"| {name} | {ts[name].min():.4f} | {ts[name].max():.4f} |")
@@ -32,8 +31,7 @@ def ranges(directory):
 
 
 def periods(directory):
-    p = load(directory + "/periods.csv")
-    p = np.atleast_1d(p)
+    p = results.periods(directory)
     out = [
         "| period | u_mean (mm/s) | dz_cm (um) | V_min | V_max | a4_min |",
         "|---|---|---|---|---|---|",
@@ -48,7 +46,7 @@ def periods(directory):
 
 
 def compare(a, b):
-    pa, pb = np.atleast_1d(load(a + "/periods.csv")), np.atleast_1d(load(b + "/periods.csv"))
+    pa, pb = results.periods(a), results.periods(b)
     n = min(len(pa), len(pb))
     out = [
         f"| period | u_mean {a} (mm/s) | u_mean {b} (mm/s) | relative difference |",

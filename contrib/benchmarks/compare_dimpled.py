@@ -3,12 +3,17 @@
 the run of the differences in V/V0, z_cm (um) and a2..a4 (the reference
 interpolated linearly at each run's times), the final z_cm, steps and wall
 time. Usage: compare_dimpled.py reference run... (folders out-NAME)."""
+import os
 import sys
+
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import mbshell_results as results
 
 
 def load(name):
-    data = np.genfromtxt(f"out-{name}/timeseries.csv", delimiter=",", names=True)
+    data = results.timeseries(f"out-{name}")
     with open(f"out-{name}/wall_time") as f:
         return data, float(f.read())
 

@@ -9,22 +9,21 @@ peak period speed (u_err_rel), max |V/V0 - ref| (V_err) and, where the
 table has it, the error of the late mean speed (u_late_err); dotted lines
 mark 2 % and 1e-3 (and 3 % for the late mean), and S seconds if given.
 """
-import csv
 import math
+import os
 import sys
 
-import matplotlib
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import mbshell_results as results
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-import matplotlib.ticker
+plt = results.pyplot()
+import matplotlib.ticker  # noqa: E402 (after the backend is chosen)
 
 
 def rows(path):
     try:
-        with open(path) as f:
-            return [r for r in csv.DictReader(f)
-                    if math.isfinite(float(r["wall_s"]))]
+        return [r for r in results.rows(path)
+                if math.isfinite(float(r["wall_s"]))]
     except OSError:
         return []
 
@@ -70,4 +69,4 @@ for ax, (path, title) in zip(axes[0], panels):
     ax.set_title(title)
     ax.grid(True, which="both", alpha=0.3)
 fig.subplots_adjust(bottom=0.33, wspace=0.25, left=0.07, right=0.98)
-fig.savefig(out, dpi=120)
+results.finish(fig, out, tight=False)

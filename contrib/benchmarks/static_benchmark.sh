@@ -23,13 +23,14 @@ for n in 16 24 32 48 64 96; do
   end=$(date +%s.%N)
   echo "$n $(echo "$end - $start" | bc)" >> "$work/times"
 done
-/usr/bin/python3 - "$work" <<'PY'
-import csv, sys
+PYTHONPATH="$here/contrib" /usr/bin/python3 - "$work" <<'PY'
+import sys
+import mbshell_results as results
 work = sys.argv[1]
 rows = {}
 for line in open(work + "/times"):
     n, t = line.split()
-    crit = list(csv.DictReader(open(f"{work}/out-{n}/critical-points.csv")))
+    crit = results.rows(f"{work}/out-{n}/critical-points.csv")
     def first(branch, typ, mode=None):
         for c in crit:
             if c["branch"] == branch and c["type"] == typ and (mode is None or c["mode"] == mode):

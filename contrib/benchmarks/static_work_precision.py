@@ -11,12 +11,13 @@ import argparse
 import collections
 import csv
 import os
+import sys
 
-import matplotlib
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import mbshell_results as results
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-import matplotlib.ticker
+plt = results.pyplot()
+import matplotlib.ticker  # noqa: E402 (after the backend is chosen)
 
 NAMED = [("P4 bif.", "spherical", "bifurcation", 0),
          ("P5 bif.", "spherical", "bifurcation", 1),
@@ -27,9 +28,8 @@ NAMED = [("P4 bif.", "spherical", "bifurcation", 0),
 
 def critical(folder):
     groups = collections.defaultdict(list)
-    with open(os.path.join(folder, "critical-points.csv")) as f:
-        for r in csv.DictReader(f):
-            groups[(r["branch"], r["type"])].append(float(r["eps"]))
+    for r in results.rows(os.path.join(folder, "critical-points.csv")):
+        groups[(r["branch"], r["type"])].append(float(r["eps"]))
     return groups
 
 
@@ -90,8 +90,7 @@ def main():
                  "(e: shell elements, s: largest step, t: location tolerance)")
     ax.legend()
     ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(a.png, dpi=120)
+    results.finish(fig, a.png)
 
 
 if __name__ == "__main__":

@@ -25,29 +25,30 @@ With --first N, u_err_rel and u_err_worst_period are taken over periods
   * u_late_spread: the largest deviation of a two-period mean over A..B
     from u_late, relative to u_late (how settled the run is).
 """
-import csv
+import os
 import sys
+
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import mbshell_results as results
 
 
 def load(folder):
     """timeseries.csv (None if the folder keeps only periods.csv, as the
     committed results do), periods.csv and the wall time."""
     try:
-        ts = np.genfromtxt(f"{folder}/timeseries.csv", delimiter=",",
-                           names=True)
+        ts = results.timeseries(folder)
     except OSError:
         ts = None
-    periods = np.genfromtxt(f"{folder}/periods.csv", delimiter=",", names=True)
-    periods = np.atleast_1d(periods)
+    periods = results.periods(folder)
     try:
         with open(f"{folder}/wall_time") as f:
             wall = float(f.read())
     except OSError:
         try:  # a sweep's run folder keeps it in sweep.csv
-            with open(f"{folder}/sweep.csv") as f:  # quoted diagnosis
-                wall = float(next(csv.DictReader(f))["wall_s"])
-        except (OSError, ValueError, StopIteration, KeyError):
+            wall = float(results.sweep(folder)[0]["wall_s"])
+        except (OSError, ValueError, IndexError, KeyError):
             wall = float("nan")
     return ts, periods, wall
 

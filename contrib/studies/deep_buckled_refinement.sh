@@ -23,9 +23,10 @@ for c in I II; do
         "Output/Directory=out-$name" > /dev/null
       [ -f "out-$name/branch-dimple-north.csv" ] || \
         "$build/mbshell-static" "$name.prm" > "$name.log" 2>&1
-      v=$(/usr/bin/python3 - "out-$name/branch-dimple-north.csv" <<'PY'
-import csv, sys
-rows = list(csv.DictReader(open(sys.argv[1])))
+      v=$(PYTHONPATH="$here/contrib" /usr/bin/python3 - "out-$name/branch-dimple-north.csv" <<'PY'
+import sys
+import mbshell_results as results
+rows = results.rows(sys.argv[1])
 e = [float(r["eps"]) for r in rows]; v = [float(r["V_over_V0"]) for r in rows]
 # the last crossing of eps = 1.2: the buckled branch after both folds
 x = float("nan")
@@ -40,9 +41,10 @@ PY
   done
 done
 cp deep.csv "$results/deep-buckled-refinement.csv"
-/usr/bin/python3 - deep.csv <<'PY'
-import csv, sys
-rows = list(csv.DictReader(open(sys.argv[1])))
+PYTHONPATH="$here/contrib" /usr/bin/python3 - deep.csv <<'PY'
+import sys
+import mbshell_results as results
+rows = results.rows(sys.argv[1])
 print("| case | elements | V/V0 at 1.2, grading 0.6 | V/V0 at 1.2, uniform (grading 0) |")
 print("|---|---|---|---|")
 for c in ("I", "II"):

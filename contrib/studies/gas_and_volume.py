@@ -4,10 +4,17 @@ drift of the per-period mean volume of a dynamic run.
 
     gas_and_volume.py RUN-DIR GAMMA
 """
-import csv, sys, math
+import math
+import os
+import sys
+
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import mbshell_results as results
+
 d = sys.argv[1]; gamma = float(sys.argv[2])
-r = list(csv.DictReader(open(d + "/timeseries.csv")))
+r = results.rows(d + "/timeseries.csv")
 t = np.array([float(x["t"]) for x in r]); V = np.array([float(x["V_over_V0"]) for x in r])
 P = np.array([float(x["P_G_Pa"]) for x in r])
 inv = P * V**gamma

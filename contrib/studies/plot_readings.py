@@ -4,28 +4,27 @@ points, and the folds against the imperfection amplitude w0.
 
 Usage: plot_readings.py work-dir readings.csv out.png
 """
-import csv
 import math
 import os
 import sys
 
-import matplotlib
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import mbshell_results as results
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
+plt = results.pyplot()
 
 # The reference study's Case I one-dimple branch (V/V0, eps), doc/readings.md.
 REFERENCE = [(0.99, 0.01), (0.95, 0.41), (0.89, 0.80), (0.81, 0.91), (0.68, 1.20)]
 
 
 def branch(path):
-    rows = list(csv.DictReader(open(path)))
+    rows = results.rows(path)
     return [float(r["eps"]) for r in rows], [float(r["V_over_V0"]) for r in rows]
 
 
 def main():
     work, table, png = sys.argv[1:4]
-    readings = list(csv.DictReader(open(table)))
+    readings = results.rows(table)
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(13, 5.5))
     for k, r in enumerate(x for x in readings if x["case"] == "I"):
         name = r["reading"]
@@ -75,8 +74,7 @@ def main():
     ax2.set_title("folds of the north-dimple branch against w0")
     ax2.legend(fontsize=7)
     ax2.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(png, dpi=110)
+    results.finish(fig, png, dpi=110)
 
 
 if __name__ == "__main__":

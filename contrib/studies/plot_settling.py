@@ -16,15 +16,14 @@ and 9-10 of every ten-period run and their relative change.
 
     plot_settling.py DIR [sweep.csv ...]
 """
-import csv
 import os
 import statistics
 import sys
 
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import mbshell_results as results
 
+plt = results.pyplot()
 
 
 def frequency_of(run):
@@ -35,8 +34,7 @@ def frequency_of(run):
 def finish(fig, ax, path):
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    results.finish(fig, path, dpi=110)
 
 
 d = sys.argv[1]
@@ -46,7 +44,7 @@ with open(os.path.join(d, "settling.csv"), "w") as out:
     out.write("run,periods,u_mean_6_10,u_std_6_10,u_mean_11_end,u_std_11_end,"
               "u_mean_11_14,u_mean_17_20,u_std_pairs_11_end,u_mean_21_30\n")
     for k, run in enumerate(runs):
-        rows = list(csv.DictReader(open(os.path.join(d, run, "periods.csv"))))
+        rows = results.rows(os.path.join(d, run, "periods.csv"))
         u = [float(r["u_mean_m_per_s"]) for r in rows]
         first, later = u[5:10], u[10:]
         stats = [statistics.mean(first), statistics.stdev(first)] if len(first) == 5 else [float("nan")] * 2
@@ -88,9 +86,9 @@ if len(sys.argv) > 2:
     with open(os.path.join(d, "settling-ten-period-runs.csv"), "w") as out:
         out.write("case,f_MHz,periods,u_mean_6_10,u_pair_7_8,u_pair_9_10,relative_change\n")
         for f in sys.argv[2:]:
-            for r in csv.DictReader(open(f)):
+            for r in results.rows(f):
                 folder = os.path.join(os.path.dirname(f), "f%gMHz-eps%g" % (float(r["f_MHz"]), float(r["eps"])))
-                rows = list(csv.DictReader(open(os.path.join(folder, "periods.csv"))))
+                rows = results.rows(os.path.join(folder, "periods.csv"))
                 u = [float(x["u_mean_m_per_s"]) for x in rows]
                 if len(u) < 10:
                     out.write("%s,%s,%d,nan,nan,nan,nan\n" % (r["case"], r["f_MHz"], len(u)))
@@ -98,8 +96,8 @@ if len(sys.argv) > 2:
                 a, b = statistics.mean(u[6:8]), statistics.mean(u[8:10])
                 out.write("%s,%s,%d,%.4g,%.4g,%.4g,%.3f\n" % (r["case"], r["f_MHz"], len(u),
                           statistics.mean(u[5:10]), a, b, (b - a) / max(abs(b), 1e-300)))
-    settled = list(csv.DictReader(open(os.path.join(d, "settling.csv"))))
-    sweeps = [list(csv.DictReader(open(f))) for f in sys.argv[2:]]
+    settled = results.rows(os.path.join(d, "settling.csv"))
+    sweeps = [results.rows(f) for f in sys.argv[2:]]
     fig, axes = plt.subplots(1, len(sweeps), figsize=(6 * len(sweeps), 4.3), squeeze=False)
     for ax, sweep in zip(axes[0], sweeps):
         case = sweep[0]["case"]

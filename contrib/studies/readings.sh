@@ -63,13 +63,14 @@ for entry in "${readings[@]}"; do
     }
     f_sf=$(estimate 0 0.1)
     f_c=$(estimate "$eps_f" "$eps_step")
-    /usr/bin/python3 - "out-$run" "$name" "$c" "$eps_f" "$f_sf" "$f_c" >> readings.csv <<'PY'
-import csv, os, sys
+    PYTHONPATH="$here/contrib" /usr/bin/python3 - "out-$run" "$name" "$c" "$eps_f" "$f_sf" "$f_c" >> readings.csv <<'PY'
+import os, sys
+import mbshell_results as results
 out, name, case, eps_f = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
 f_sf, f_c = sys.argv[5], sys.argv[6]
 def rows(f):
     p = os.path.join(out, f)
-    return list(csv.DictReader(open(p))) if os.path.exists(p) else []
+    return results.rows(p) if os.path.exists(p) else []
 crit = rows("critical-points.csv")
 bif = [c for c in crit if c["branch"] == "spherical" and c["type"] == "bifurcation"]
 sph = {c["mode"]: float(c["eps"]) for c in bif}
@@ -96,10 +97,11 @@ done
 cp readings.csv "$results/readings.csv"
 /usr/bin/python3 "$here/contrib/studies/plot_readings.py" "$work" "$results/readings.csv" \
   "$results/readings-case-I.png"
-/usr/bin/python3 - readings.csv <<'PY'
-import csv, sys
+PYTHONPATH="$here/contrib" /usr/bin/python3 - readings.csv <<'PY'
+import sys
+import mbshell_results as results
 print("| reading | case | first two sphere bifurcations ε | north-dimple folds ε | V/V0 at ε = 0.8 (I) / 0.6 (II) | V/V0 at ε = 0.41 / 0.80 / 0.91 / 1.20 (reference: 0.95 / 0.89 / 0.81 / 0.68) | f_sf / f_c, static estimate (MHz) |")
 print("|---|---|---|---|---|---|---|")
-for r in csv.DictReader(open(sys.argv[1])):
+for r in results.rows(sys.argv[1]):
     print(f"| {r['reading']} | {r['case']} | {r['first_bifurcations']} | {r['north_limits']} | {r['V_over_V0_at_forcing']} | {r['V_over_V0_at_reference_eps']} | {r['f_sf_static_MHz']} / {r['f_c_static_MHz']} |")
 PY

@@ -1,0 +1,85 @@
+"""Reading mbshell's outputs and finishing figures: the one place where the
+contrib scripts read a run's tables (doc/dynamics-outputs.md, doc/sweeps.md)
+and set up matplotlib.
+
+    sys.path.insert(0, CONTRIB)   # the folder of this file
+    import mbshell_results as results
+    ts = results.timeseries(run)        # ts["t_us"], len(ts), ts.dtype.names
+    for r in results.sweep(directory):  # dicts of strings, as csv gives them
+    plt = results.pyplot()
+    ...
+    results.finish(fig, path)
+"""
+import csv
+import os
+
+
+def rows(path):
+    """The rows of a CSV table as dicts of strings (quoted fields, such as
+    sweep.csv's diagnosis, read whole)."""
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def columns(path):
+    """A CSV table as a numpy structured array with one field per column
+    (float where every value is a number, else str), at least 1-d, so that
+    t["name"], len(t) and t.dtype.names work as with numpy.genfromtxt."""
+    import numpy as np  # here: ParaView's pvbatch reads rows() without it
+    table = rows(path)
+    with open(path, newline="") as f:
+        names = next(csv.reader(f))
+
+    def as_float(values):
+        try:
+            return [float(v) if v != "" else float("nan") for v in values]
+        except ValueError:
+            return None
+
+    arrays, dtype = [], []
+    for name in names:
+        values = [r[name] for r in table]
+        numbers = as_float(values)
+        if numbers is None:
+            arrays.append(np.array(values, dtype=object))
+            dtype.append((name, object))
+        else:
+            arrays.append(np.array(numbers, dtype=float))
+            dtype.append((name, float))
+    out = np.empty(len(table), dtype=dtype)
+    for name, a in zip(names, arrays):
+        out[name] = a
+    return out
+
+
+def timeseries(run):
+    """RUN/timeseries.csv (one row per accepted step)."""
+    return columns(os.path.join(run, "timeseries.csv"))
+
+
+def periods(run):
+    """RUN/periods.csv (one row per completed forcing period)."""
+    return columns(os.path.join(run, "periods.csv"))
+
+
+def sweep(directory):
+    """DIRECTORY/sweep.csv as rows (dicts of strings)."""
+    return rows(os.path.join(directory, "sweep.csv"))
+
+
+def pyplot():
+    """matplotlib.pyplot without a display (the Agg backend)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def finish(fig, path, dpi=120, tight=True):
+    """Lays the figure out (unless the caller placed its axes: tight=False),
+    writes it to path, closes it and prints path."""
+    if tight:
+        fig.tight_layout()
+    fig.savefig(path, dpi=dpi)
+    pyplot().close(fig)
+    print(path)
