@@ -35,9 +35,15 @@ mbshell_program_test(collapse_stress ${_dynamics} ${_sweep} ${_dimpled_prm})
 mbshell_program_test(output_directory ${_static} ${_quick_static_prm})
 mbshell_program_test(write_failure ${_dynamics} ${_dimpled_prm})
 mbshell_program_test(fault_injection ${_dynamics} ${_dimpled_prm})
+# The documentation's marked tables equal what contrib/make_tables.py makes
+# from the committed results.
+file(GLOB _doc_pages ${MBSHELL_SOURCE_DIR}/doc/*.md ${MBSHELL_SOURCE_DIR}/README.md)
+add_test(NAME programs/doc_tables
+  COMMAND /usr/bin/python3 ${MBSHELL_SOURCE_DIR}/contrib/make_tables.py --check
+          ${_doc_pages})
 
 set_tests_properties(programs/dynamics_coupled_contract PROPERTIES LABELS quick)
-set_tests_properties(programs/validate_prm programs/bad_inputs
+set_tests_properties(programs/validate_prm programs/doc_tables programs/bad_inputs
   programs/dynamics_contract programs/resonance_contract
   programs/sweep_contract programs/checkpoint_resume PROPERTIES LABELS quick)
 set_tests_properties(programs/static_study_contract PROPERTIES LABELS convergence)

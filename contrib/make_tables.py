@@ -1,0 +1,155 @@
+#!/usr/bin/python3
+"""The tables of the documentation, made from the committed results.
+
+A table in a Markdown page is written between two markers:
+
+    <!-- table: KIND ARGUMENTS -->
+    | ... the table ... |
+    <!-- end of table -->
+
+and KIND names one of the generators below, which reads the committed CSV
+files named in ARGUMENTS (paths from the repository's root). The script
+writes the tables into the pages; with --check it changes nothing and
+exits 1 naming every table that differs from what it would write (the
+test programs/doc_tables).
+
+    contrib/make_tables.py [--check] PAGE.md...
+
+Generators:
+  sweep CSV              a sweep.csv: one row per run (frequency, amplitude,
+                         periods, speeds in mm/s, volume range, largest
+                         |a_n| and its n, buckled, status, wall time)
+  settling CSV FIRST LAST
+                         the runs of a sweep.csv over periods FIRST..LAST of
+                         their periods.csv (in the run folders, or beside it
+                         as periods-RUN.csv): the mean speed and the spread
+                         of its two-period means
+"""
+import os
+import re
+import statistics
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mbshell_results as results
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BEGIN = re.compile(r"^<!-- table: (.*) -->$")
+END = "<!-- end of table -->"
+
+
+def significant(x, digits=3):
+    """x to the given significant digits, as plain a decimal as it reads."""
+    if x == 0 or x != x:
+        return "0" if x == 0 else "–"
+    v = float("%.*g" % (digits, x))
+    return "%d" % v if v == int(v) and abs(v) < 1e15 else "%s" % v
+
+
+def fixed(x, decimals):
+    return "%.*f" % (decimals, x)
+
+
+def run_status(r):
+    if r["status"] == "ok":
+        return "ok"
+    at = r.get("stopped_at_periods", "")
+    return r["status"] + (" at period %s" % significant(float(at)) if at else "")
+
+
+def sweep_table(csv_path):
+    rows = results.rows(os.path.join(ROOT, csv_path))
+    head = ("| f (MHz) | ε | periods | u_mean (mm/s) | u_std (mm/s) | "
+            "u_last (mm/s) | V_min | V_max | max \\|a_n\\| (n) | buckled | "
+            "status | wall (s) |")
+    lines = [head, "|" + "---|" * 12]
+    for r in rows:
+        a = [float(r["max_abs_a%d" % n]) for n in range(2, 7)]
+        n = max(range(5), key=lambda k: a[k])
+        lines.append("| " + " | ".join([
+            r["f_MHz"], r["eps"], r["periods_run"],
+            significant(1e3 * float(r["u_mean_m_per_s"])),
+            significant(1e3 * float(r["u_std_m_per_s"]), 2),
+            significant(1e3 * float(r["u_last_m_per_s"])),
+            fixed(float(r["V_min"]), 3), fixed(float(r["V_max"]), 3),
+            "%s (%d)" % (fixed(a[n], 3), n + 2),
+            "yes" if r["buckled"] == "1" else "no",
+            run_status(r),
+            "%.0f" % float(r["wall_s"])]) + " |")
+    return lines
+
+
+def settling_table(csv_path, first, last):
+    first, last = int(first), int(last)
+    folder = os.path.dirname(os.path.join(ROOT, csv_path))
+    lines = ["| f (MHz) | ε | periods run | u over periods %d–%d (mm/s) | "
+             "spread of its two-period means (mm/s) |" % (first, last),
+             "|---|---|---|---|---|"]
+    for r in results.rows(os.path.join(ROOT, csv_path)):
+        run = "f%sMHz-eps%s" % (r["f_MHz"], r["eps"])
+        # A sweep's output keeps periods.csv in the run's folder; a results
+        # folder may keep it beside sweep.csv as periods-RUN.csv.
+        paths = [os.path.join(folder, run, "periods.csv"),
+                 os.path.join(folder, "periods-%s.csv" % run)]
+        found = [path for path in paths if os.path.exists(path)]
+        u = [float(p["u_mean_m_per_s"]) for p in results.rows(found[0])] \
+            if found else []
+        if len(u) < last:
+            mean, spread = "–", "–"
+        else:
+            window = u[first - 1:last]
+            pairs = [(window[k] + window[k + 1]) / 2
+                     for k in range(0, len(window) - 1, 2)]
+            mean = significant(1e3 * statistics.mean(window))
+            spread = significant(1e3 * (max(pairs) - min(pairs)), 2)
+        lines.append("| %s | %s | %d | %s | %s |" % (r["f_MHz"], r["eps"],
+                                                     len(u), mean, spread))
+    return lines
+
+
+GENERATORS = {"sweep": sweep_table, "settling": settling_table}
+
+
+def rewrite(page):
+    """The page with every marked table made again."""
+    out, lines, k = [], open(page).read().split("\n"), 0
+    while k < len(lines):
+        out.append(lines[k])
+        m = BEGIN.match(lines[k])
+        k += 1
+        if not m:
+            continue
+        kind, *arguments = m.group(1).split()
+        if kind not in GENERATORS:
+            sys.exit("%s: no generator %r (known: %s)"
+                     % (page, kind, ", ".join(GENERATORS)))
+        out.extend(GENERATORS[kind](*arguments))
+        while k < len(lines) and lines[k] != END:
+            k += 1
+        if k == len(lines):
+            sys.exit("%s: the table %r has no end marker" % (page, m.group(1)))
+    return "\n".join(out)
+
+
+def main():
+    args = sys.argv[1:]
+    check = bool(args) and args[0] == "--check"
+    pages = args[1:] if check else args
+    if not pages:
+        sys.exit(__doc__)
+    stale = []
+    for page in pages:
+        text, new = open(page).read(), rewrite(page)
+        if text != new:
+            stale.append(page)
+            if not check:
+                open(page, "w").write(new)
+    if check and stale:
+        sys.exit("tables that differ from their results (run "
+                 "contrib/make_tables.py on them): " + ", ".join(stale))
+    print("%d pages, %d %s" % (len(pages), len(stale),
+                               "stale" if check else "rewritten"))
+
+
+if __name__ == "__main__":
+    main()
