@@ -24,6 +24,8 @@ Generators:
                          their periods.csv (in the run folders, or beside it
                          as periods-RUN.csv): the mean speed and the spread
                          of its two-period means
+  critical CSV           a static study's critical-points.csv: branch, type,
+                         eps, V/V0 and mode of every critical point
 """
 import os
 import re
@@ -107,7 +109,17 @@ def settling_table(csv_path, first, last):
     return lines
 
 
-GENERATORS = {"sweep": sweep_table, "settling": settling_table}
+def critical_table(csv_path):
+    lines = ["| branch | type | ε | V/V0 | mode |", "|---|---|---|---|---|"]
+    for r in results.rows(os.path.join(ROOT, csv_path)):
+        lines.append("| %s | %s | %s | %s | P%s |" % (
+            r["branch"], r["type"], fixed(float(r["eps"]), 4),
+            fixed(float(r["V_over_V0"]), 4), r["mode"]))
+    return lines
+
+
+GENERATORS = {"sweep": sweep_table, "settling": settling_table,
+              "critical": critical_table}
 
 
 def rewrite(page):

@@ -37,7 +37,8 @@ mbshell_program_test(write_failure ${_dynamics} ${_dimpled_prm})
 mbshell_program_test(fault_injection ${_dynamics} ${_dimpled_prm})
 # The documentation's marked tables equal what contrib/make_tables.py makes
 # from the committed results.
-file(GLOB _doc_pages ${MBSHELL_SOURCE_DIR}/doc/*.md ${MBSHELL_SOURCE_DIR}/README.md)
+file(GLOB _doc_pages ${MBSHELL_SOURCE_DIR}/doc/*.md ${MBSHELL_SOURCE_DIR}/README.md
+  ${MBSHELL_SOURCE_DIR}/studies/*/README.md)
 add_test(NAME programs/doc_tables
   COMMAND /usr/bin/python3 ${MBSHELL_SOURCE_DIR}/contrib/make_tables.py --check
           ${_doc_pages})
