@@ -148,5 +148,14 @@ namespace mbshell
         }
       return found;
     }
+
+    void
+    adopt_unrecorded(const std::string              &directory,
+                     const std::vector<std::string> &patterns)
+    {
+      for (const std::string &name : unrecorded_outputs(directory, patterns))
+        recorded(directory + "/" + name +
+                 (fs::is_directory(directory + "/" + name) ? "/" : ""));
+    }
   } // namespace output_manifest
 } // namespace mbshell

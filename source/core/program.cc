@@ -215,6 +215,11 @@ namespace mbshell
               if (refusal.empty() && !program.output().resume)
                 refusal =
                   unrecorded_refusal(directory, program.owned_outputs());
+              // A resume continues the outputs it finds, recorded or not
+              // (a run of a build that kept no record): they become its own.
+              if (refusal.empty() && program.output().resume)
+                output_manifest::adopt_unrecorded(directory,
+                                                  program.owned_outputs());
               if (refusal.empty() && !program.output().resume)
                 {
                   const unsigned int n =

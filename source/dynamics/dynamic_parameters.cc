@@ -62,6 +62,14 @@ namespace mbshell
         "periods), at the end, and when SIGINT or SIGTERM stops the run; "
         "--resume FILE.prm continues from it (doc/checkpoints.md). 0: none.",
         Patterns::Double(0.));
+      add_parameter(prm,
+                    "Flow fields",
+                    flow_fields,
+                    "Write the liquid's velocity, pressure disturbance and "
+                    "mesh displacement (flow_*.vtu, flow.pvd) at every "
+                    "output of a coupled run; false leaves them out of long "
+                    "runs and sweeps, whose tables and shells are written "
+                    "all the same.");
       prm.leave_subsection();
       prm.enter_subsection("Resonance");
       add_parameter(prm,

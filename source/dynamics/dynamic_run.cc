@@ -408,7 +408,7 @@ namespace mbshell
       add_postprocessor(std::make_unique<ShellCurveOutput>(*this));
       if (prm.forcing.type == Forcing::Type::acoustic)
         add_postprocessor(std::make_unique<ExtremeShapesOutput>(*this));
-      if (is_coupled())
+      if (is_coupled() && prm.flow_fields)
         add_postprocessor(std::make_unique<FlowFieldOutput>(*this));
       add_postprocessor(std::make_unique<ProgressOutput>(*this));
       if (prm.resonance.analyse)

@@ -128,13 +128,14 @@ namespace mbshell
     PeriodTableWriter::PeriodTableWriter(const std::string &filename,
                                          const Scales      &scales,
                                          const bool         append)
-      : out(filename,
-            "period,t_start_us,t_end_us,u_mean_m_per_s,dz_cm_um,F_P_mean,"
-            "F_V_mean,V_min,V_max,a2_min,a2_max,a3_min,a3_max,a4_min,a4_max,"
-            "a5_min,a5_max,a6_min,a6_max,t_max_compression_us,"
-            "max_volume_mismatch",
-            append)
-      , scales(scales)
+      : ScaledTableWriter(
+          filename,
+          "period,t_start_us,t_end_us,u_mean_m_per_s,dz_cm_um,F_P_mean,"
+          "F_V_mean,V_min,V_max,a2_min,a2_max,a3_min,a3_max,a4_min,a4_max,"
+          "a5_min,a5_max,a6_min,a6_max,t_max_compression_us,"
+          "max_volume_mismatch",
+          scales,
+          append)
     {
     }
 

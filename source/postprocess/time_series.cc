@@ -27,11 +27,12 @@ namespace mbshell
     TimeSeriesWriter::TimeSeriesWriter(const std::string &filename,
                                        const Scales      &scales,
                                        const bool         append)
-      : out(filename,
-            "t,t_us,V_over_V0,P_G_Pa,R_eq_um,z_cm_um,a0,a1,a2,a3,a4,a5,a6,"
-            "F_P,F_V,dt,newton_its,linear_its,min_det",
-            append)
-      , scales(scales)
+      : ScaledTableWriter(
+          filename,
+          "t,t_us,V_over_V0,P_G_Pa,R_eq_um,z_cm_um,a0,a1,a2,a3,a4,a5,a6,"
+          "F_P,F_V,dt,newton_its,linear_its,min_det",
+          scales,
+          append)
     {
     }
 

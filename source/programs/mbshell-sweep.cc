@@ -71,6 +71,9 @@ namespace
         // before its first checkpoint) removes what that one recorded.
         if (!r.parameters.output.resume)
           output_manifest::remove_recorded(folder);
+        else
+          output_manifest::adopt_unrecorded(
+            folder, dynamics::DynamicParameters::outputs());
         dynamics::DynamicRun run(r.parameters, MPI_COMM_SELF);
         auto                 summary =
           std::make_unique<dynamics::SweepSummary>(run.scales(),

@@ -11,8 +11,6 @@
 #include <deal.II/base/mpi.h>
 
 #include <mbshell/flow/analytic_solutions.h>
-#include <mbshell/flow/interface_postprocessing.h>
-#include <mbshell/time/prescribed_flow.h>
 
 #include <cmath>
 #include <fstream>
@@ -25,16 +23,6 @@ using namespace dealii;
 
 namespace
 {
-  class AtRest : public flow::PrescribedMotion
-  {
-  public:
-    Tensor<1, 2>
-    displacement(const Point<2> &, const double) const override
-    {
-      return Tensor<1, 2>();
-    }
-  };
-
   class UniformStream : public Function<2>
   {
   public:
@@ -59,24 +47,11 @@ main(int argc, char **argv)
   std::ofstream        out  = golden_output(1e-5, 1e-12);
   const auto           mesh = polar_mesh(100., 0.05, 1.15, 16, 0);
   flow::FlowParameters fp;
-  fp.Re                     = 0.5;
-  const double         Re_d = 2. * fp.Re;
-  const AtRest         fixed;
-  UniformStream        stream;
-  time::PrescribedFlow solver_run(
-    mesh,
-    fp,
-    fixed_steps(1e3),
-    fixed,
-    [](double) { return 0.; },
-    MPI_COMM_WORLD);
-  time::FlowIntegrator &solver = *solver_run.solver;
-  solver.set_far_field_velocity(&stream, true);
-  solver.set_initial_velocity(flow::StokesFlowPastSphere(1., fp.Re));
-  solver.run(1e4, [](const time::StepReport &) {});
-  const auto   F       = flow::interface_integrals(solver.navier_stokes(),
-                                           solver.last_step_data(),
-                                           solver.solution());
+  fp.Re              = 0.5;
+  const double  Re_d = 2. * fp.Re;
+  UniformStream stream;
+  const auto    F = forces_on_fixed_sphere(
+    mesh, fp, 1e3, stream, true, flow::StokesFlowPastSphere(1., fp.Re), 1e4);
   const double stokes  = 6. * M_PI / fp.Re;
   const double ratio   = (F.F_P + F.F_V) / stokes;
   const double oseen   = 1. + 3. * Re_d / 16.;

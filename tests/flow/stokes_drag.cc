@@ -7,8 +7,6 @@
 #include <deal.II/base/mpi.h>
 
 #include <mbshell/flow/analytic_solutions.h>
-#include <mbshell/flow/interface_postprocessing.h>
-#include <mbshell/time/prescribed_flow.h>
 
 #include <cmath>
 #include <fstream>
@@ -19,19 +17,6 @@
 using namespace mbshell;
 using namespace dealii;
 
-namespace
-{
-  class AtRest : public flow::PrescribedMotion
-  {
-  public:
-    Tensor<1, 2>
-    displacement(const Point<2> &, const double) const override
-    {
-      return Tensor<1, 2>();
-    }
-  };
-} // namespace
-
 int
 main(int argc, char **argv)
 {
@@ -40,20 +25,10 @@ main(int argc, char **argv)
   std::ofstream        out  = golden_output(1e-6, 1e-12);
   const auto           mesh = polar_mesh(10., 0.05, 1.2, 16, 0);
   flow::FlowParameters fp;
-  fp.Re                         = 1e-3;
-  const time::StepControl    sc = fixed_steps(1.);
-  const double               U  = 1.;
+  fp.Re                        = 1e-3;
+  const double               U = 1.;
   flow::StokesFlowPastSphere exact(U, fp.Re);
-  const AtRest               fixed;
-  time::PrescribedFlow       solver_run(
-    mesh, fp, sc, fixed, [](double) { return 0.; }, MPI_COMM_WORLD);
-  time::FlowIntegrator &solver = *solver_run.solver;
-  solver.set_far_field_velocity(&exact);
-  solver.set_initial_velocity(exact);
-  solver.run(3., [](const time::StepReport &) {});
-  const auto   F  = flow::interface_integrals(solver.navier_stokes(),
-                                           solver.last_step_data(),
-                                           solver.solution());
+  const auto F = forces_on_fixed_sphere(mesh, fp, 1., exact, false, exact, 3.);
   const double mu = 1. / fp.Re;
   const double eV = F.F_V / (4. * M_PI * mu * U) - 1.;
   const double eP = F.F_P / (2. * M_PI * mu * U) - 1.;

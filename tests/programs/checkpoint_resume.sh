@@ -219,6 +219,20 @@ for f in $(cd sphere-before && ls); do
   [ "$(grep -av generated sphere-before/$f | md5sum)" = "$(grep -av generated sphere/$f | md5sum)" ] || fail "sphere/$f changed by a resume at the end"
 done
 echo "a resume's Duration: below the checkpoint refused, at it nothing run and the final outputs made again"
+# A resume in a directory whose outputs have no record (a build that kept
+# none): it adopts them, so a later new run removes them all, the ones
+# before the resume included.
+sphere_run adopt 2 > adopt-2.prm
+sphere_run adopt 3 > adopt-3.prm
+sphere_run adopt 1 > adopt-1.prm
+"$dyn" adopt-2.prm > adopt-2.log 2>&1 || { cat adopt-2.log; fail "the two-period sphere"; }
+rm adopt/.mbshell-outputs
+"$dyn" --resume adopt-3.prm > adopt-3.log 2>&1 || { cat adopt-3.log; fail "the resume without a record"; }
+grep -qx "shell-00000.vtu" adopt/.mbshell-outputs || fail "the outputs before the resume were not adopted"
+last=$(ls adopt/shell-*.vtu | tail -1)
+"$dyn" adopt-1.prm > adopt-1.log 2>&1 || { cat adopt-1.log; fail "the new one-period run"; }
+[ -e "$last" ] && fail "an adopted output ($last) outlived a new run"
+echo "a resume without a record adopts the outputs it continues"
 
 # 3g. A new sweep in the directory of an earlier one removes only what that
 # one recorded: a renamed run folder stays, and so does a run folder with a

@@ -11,7 +11,8 @@
 # shell and flow PVD records with their files; progress lines without wall
 # times in test mode. Then the same run on two MPI ranks: it must finish (it
 # used to hang at the first flow output), write one flow piece per rank and
-# the same time series as one rank.
+# the same time series as one rank. Without the flow fields (Output/Flow
+# fields = false) it writes no flow file and the same tables and shells.
 set -u
 exe=$1; prm=$2; dir=$3
 rm -rf "$dir"; mkdir -p "$dir"; cd "$dir"
@@ -100,4 +101,12 @@ numdiff -q -s ' \t\n,' -r 1e-7 -a 1e-12 one.csv two.csv > /dev/null ||
   { numdiff -s ' \t\n,' -r 1e-7 -a 1e-12 one.csv two.csv | head; fail "two ranks differ from one"; }
 numdiff -q -s ' \t\n,' -r 1e-7 -a 1e-12 out/periods.csv out-mpi/periods.csv > /dev/null || fail "periods.csv differs on two ranks"
 [ "$(grep -c ' %  t = ' mpi.log)" -eq 5 ] || { cat mpi.log; fail "progress lines on two ranks (printed once)"; }
+# Output/Flow fields = false: no flow files, the same tables and shells.
+sed 's/Directory           = out/Directory = out-no-flow/' short.prm > no-flow.prm
+printf 'subsection Output\n  set Flow fields = false\nend\n' >> no-flow.prm
+"$exe" no-flow.prm > no-flow.log 2>&1 || { cat no-flow.log; fail "the run without flow fields"; }
+ls out-no-flow | grep -q "^flow" && fail "flow files written with Flow fields = false"
+for f in timeseries.csv periods.csv shell-00004.vtu; do
+  [ "$(grep -v generated out/$f)" = "$(grep -v generated out-no-flow/$f)" ] || fail "$f differs without the flow fields"
+done
 echo ALL OK

@@ -45,6 +45,14 @@ namespace mbshell
     std::vector<std::string>
     unrecorded_outputs(const std::string              &directory,
                        const std::vector<std::string> &patterns);
+
+    /**
+     * Records the unrecorded_outputs() of @p directory (a folder as NAME/):
+     * a resume continues them, so they become the run's own.
+     */
+    void
+    adopt_unrecorded(const std::string              &directory,
+                     const std::vector<std::string> &patterns);
   } // namespace output_manifest
 } // namespace mbshell
 

@@ -56,7 +56,9 @@ namespace mbshell
       /// Shapes, fields and progress lines, in forcing periods.
       double output_interval = 0.1;
       /// Checkpoints, in forcing periods (0: none).
-      double              checkpoint_interval = 1.;
+      double checkpoint_interval = 1.;
+      /// The liquid's fields (flow_*.vtu) at every output of a coupled run.
+      bool                flow_fields = true;
       ResonanceParameters resonance;
 
       /// Every entry of mbshell-dynamics' file, bound to the members.

@@ -86,7 +86,7 @@ namespace mbshell
      * periods.csv: one row per completed forcing period, SI columns named
      * with their units, each row flushed when written.
      */
-    class PeriodTableWriter
+    class PeriodTableWriter : public ScaledTableWriter
     {
     public:
       /// append: continue the file of a resumed run (no header).
@@ -95,15 +95,6 @@ namespace mbshell
                         const bool         append = false);
       void
       write(const PeriodSummary &p);
-      CsvTable &
-      table()
-      {
-        return out;
-      }
-
-    private:
-      CsvTable     out;
-      const Scales scales;
     };
   } // namespace postprocess
 } // namespace mbshell

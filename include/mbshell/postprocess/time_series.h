@@ -53,10 +53,38 @@ namespace mbshell
                 const double                  z_cm0);
 
     /**
+     * An output table in SI units: the CSV file and the scales its rows
+     * are converted with (the base of timeseries.csv and periods.csv).
+     */
+    class ScaledTableWriter
+    {
+    public:
+      /// append: continue the file of a resumed run (no header).
+      ScaledTableWriter(const std::string &filename,
+                        const std::string &header,
+                        const Scales      &scales,
+                        const bool         append)
+        : out(filename, header, append)
+        , scales(scales)
+      {
+      }
+      /// The table's rows so far, and the cut back to them on resuming.
+      CsvTable &
+      table()
+      {
+        return out;
+      }
+
+    protected:
+      CsvTable     out;
+      const Scales scales;
+    };
+
+    /**
      * timeseries.csv: the column contract of mbshell-dynamics, header row
      * first, SI columns named with their units.
      */
-    class TimeSeriesWriter
+    class TimeSeriesWriter : public ScaledTableWriter
     {
     public:
       /// append: continue the file of a resumed run (no header).
@@ -66,16 +94,6 @@ namespace mbshell
 
       void
       write(const BubbleState &s);
-      /// The table's rows so far, and the cut back to them on resuming.
-      CsvTable &
-      table()
-      {
-        return out;
-      }
-
-    private:
-      CsvTable     out;
-      const Scales scales;
     };
   } // namespace postprocess
 } // namespace mbshell
