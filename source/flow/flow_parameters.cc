@@ -58,11 +58,12 @@ namespace mbshell
                     direct_solver,
                     "Trilinos Amesos package for the factorisation.",
                     Patterns::Selection("Amesos_Klu|Amesos_Mumps"));
-      add_parameter(prm,
-                    "Newton tolerance",
-                    newton_tolerance,
-                    "Max-norm of the Newton update, relative.",
-                    Patterns::Double(1e-15, 1e-3));
+      add_parameter(
+        prm,
+        "Newton tolerance",
+        newton_tolerance,
+        "Bound on the error left by Newton, relative: max-norm of the update over max(1, max-norm of the iterate) in each block (velocity, pressure, shell) apart.",
+        Patterns::Double(1e-15, 1e-3));
       add_parameter(prm,
                     "Maximum Newton iterations",
                     max_newton,

@@ -77,6 +77,13 @@ namespace mbshell
       velocity_dofs = DoFTools::extract_dofs(
         dofs, fe.component_mask(FEValuesExtractors::Vector(0)));
       velocity_dofs = velocity_dofs & dofs.locally_owned_dofs();
+      // The block of each owned entry, in the vector's local order, for the
+      // Newton test in the blocks' own scales.
+      owned_block.reserve(owned.n_elements());
+      for (const auto i : owned)
+        owned_block.push_back(i >= n_fluid                ? shell_block :
+                              velocity_dofs.is_element(i) ? velocity_block :
+                                                            pressure_block);
       FlowStepData none;
       make_constraints(none);
       DynamicSparsityPattern               dsp(relevant);
@@ -207,6 +214,25 @@ namespace mbshell
       matrices.viscosity = 2. / prm.Re;
     }
 
+    double
+    AxisymmetricNavierStokes::relative_update(const Vector &du,
+                                              const Vector &u) const
+    {
+      // Max-norms per block: owned entries in local order, then over ranks.
+      std::vector<double> norms(2 * n_blocks, 0.);
+      auto                d = du.begin();
+      auto                x = u.begin();
+      for (const unsigned char b : owned_block)
+        {
+          norms[b]            = std::max(norms[b], std::abs(*d++));
+          norms[n_blocks + b] = std::max(norms[n_blocks + b], std::abs(*x++));
+        }
+      Utilities::MPI::max(norms, comm, norms);
+      return flow::relative_update(
+        std::vector<double>(norms.begin(), norms.begin() + n_blocks),
+        std::vector<double>(norms.begin() + n_blocks, norms.end()));
+    }
+
     NewtonReport
     AxisymmetricNavierStokes::solve(
       const FlowStepData                        &data,
@@ -246,7 +272,7 @@ namespace mbshell
           u += du;
           solution          = u;
           report.iterations = it + 1;
-          if (stop.converged(du.linfty_norm(), u.linfty_norm()))
+          if (stop.converged(relative_update(du, u)))
             {
               report.converged = true;
               return report;

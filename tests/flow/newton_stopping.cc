@@ -1,13 +1,16 @@
-// The Newton stopping test (flow::NewtonStop) on iterations whose contraction
-// is known: x_{k+1} - x* = rho (x_k - x*) in every component, for rho from
-// 0.01 to 0.6, of either sign, from starting errors of 1e-2 to 10 and
-// solutions of size 1e-3 to 1e3. When the test reports convergence, the
-// error left must be below tolerance max(1, |x|_inf); for rho < 1/2 the
-// stop must not come later than the plain update test's (|delta| below the
-// same bound), which is no bound for rho > 1/2; and for rho <= 0.3 it must
-// save an iteration in some of the cases. An
-// iteration that does not contract (rho = 1.2) must never stop. A bound
-// without the 1 / (1 - rho) factor, or a ratio of the wrong updates, leaves
+// The Newton stopping test (flow::NewtonStop with flow::relative_update) on
+// iterations whose contraction is known: x_{k+1} - x* = rho (x_k - x*) in
+// every component, for rho from 0.01 to 0.6, of either sign, from starting
+// errors of 1e-2 to 10. The iterate has two blocks with scales of their own,
+// as the flow's pressure and shell: the first of size 1e-3 to 1e3, the
+// second of size 0.5. When the test reports convergence, the error left in
+// each block must be below tolerance max(1, |x_b|_inf); for rho < 1/2 the
+// stop must not come later than the plain update test's (every block's
+// update below the same bound), which is no bound for rho > 1/2; and for
+// rho <= 0.3 it must save an iteration in some of the cases. An iteration
+// that does not contract (rho = 1.2) must never stop. A bound without the
+// 1 / (1 - rho) factor, a ratio of the wrong updates, or one norm over both
+// blocks (the second block's error then reaches tolerance * 1e3) leaves
 // errors above the tolerance here.
 
 #include <mbshell/flow/newton_stop.h>
@@ -20,6 +23,7 @@
 #include "../tests.h"
 
 using mbshell::flow::NewtonStop;
+using mbshell::flow::relative_update;
 
 namespace
 {
@@ -36,31 +40,37 @@ namespace
           const double size,
           const double tolerance)
   {
-    std::vector<double> x_star{size, -0.5 * size, 0.1 * size};
-    std::vector<double> x(x_star.size());
+    // Blocks: {0, 1} of the given size, {2} of size 0.5.
+    const std::vector<unsigned int> block{0, 0, 1};
+    std::vector<double>             x_star{size, -0.5 * size, 0.5};
+    std::vector<double>             x(x_star.size());
     for (unsigned int i = 0; i < x.size(); ++i)
       x[i] = x_star[i] + start_error * (i == 1 ? -1. : 1.) * (1. + 0.3 * i);
     NewtonStop stop(tolerance);
     Outcome    o;
     for (unsigned int k = 0; k < 200; ++k)
       {
-        double update = 0., norm = 0., error = 0.;
+        std::vector<double> update(2, 0.), norm(2, 0.), error(2, 0.);
         for (unsigned int i = 0; i < x.size(); ++i)
           {
-            const double next = x_star[i] + rho * (x[i] - x_star[i]);
-            update            = std::max(update, std::abs(next - x[i]));
-            x[i]              = next;
-            norm              = std::max(norm, std::abs(x[i]));
-            error             = std::max(error, std::abs(x[i] - x_star[i]));
+            const unsigned int b    = block[i];
+            const double       next = x_star[i] + rho * (x[i] - x_star[i]);
+            update[b] = std::max(update[b], std::abs(next - x[i]));
+            x[i]      = next;
+            norm[b]   = std::max(norm[b], std::abs(x[i]));
+            error[b]  = std::max(error[b], std::abs(x[i] - x_star[i]));
           }
-        const double scale = tolerance * std::max(1., norm);
-        if (o.plain_iterations == 0 && update < scale)
+        const double relative = relative_update(update, norm);
+        if (o.plain_iterations == 0 && relative < tolerance)
           o.plain_iterations = k + 1;
-        if (!o.converged && stop.converged(update, norm))
+        if (!o.converged && stop.converged(relative))
           {
-            o.converged   = true;
-            o.iterations  = k + 1;
-            o.error_ratio = error / scale;
+            o.converged  = true;
+            o.iterations = k + 1;
+            for (unsigned int b = 0; b < 2; ++b)
+              o.error_ratio =
+                std::max(o.error_ratio,
+                         error[b] / (tolerance * std::max(1., norm[b])));
           }
         if (o.converged && o.plain_iterations > 0)
           break;

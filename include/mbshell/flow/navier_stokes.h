@@ -209,6 +209,11 @@ namespace mbshell
       }
 
     private:
+      /// flow::relative_update of an update du to the owned iterate u over
+      /// the velocity, the pressure and the coupling's unknowns.
+      double
+      relative_update(const dealii::TrilinosWrappers::MPI::Vector &du,
+                      const dealii::TrilinosWrappers::MPI::Vector &u) const;
       /// The sparsity and index sets of the block preconditioner's
       /// matrices.
       void
@@ -266,6 +271,15 @@ namespace mbshell
       dealii::FESystem<2>                                    fe;
       dealii::DoFHandler<2>                                  dofs;
       dealii::IndexSet owned, relevant, velocity_dofs;
+      /// The block of every owned entry in local order.
+      enum : unsigned char
+      {
+        velocity_block,
+        pressure_block,
+        shell_block,
+        n_blocks
+      };
+      std::vector<unsigned char> owned_block;
       /// With a coupling: its weights at each locally relevant interface
       /// velocity dof, and whether this rank owns the extra rows.
       std::map<dealii::types::global_dof_index,

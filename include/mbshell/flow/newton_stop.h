@@ -2,6 +2,7 @@
 #define mbshell_flow_newton_stop_h
 
 #include <algorithm>
+#include <vector>
 
 namespace mbshell
 {
@@ -14,10 +15,11 @@ namespace mbshell
      * delta, an error of at most |delta| rho / (1 - rho) (Hairer & Wanner,
      * Solving ODEs II, IV.8). rho is estimated from the last two updates; the
      * first update, and an update that does not contract, are their own
-     * bound. The iteration has converged when the bound is below tolerance
-     * max(1, |x|): an iteration contracting by less than 1/2 stops without
-     * one more update to confirm it, one contracting more slowly goes on
-     * until the error left, not only the update, is small.
+     * bound. The iteration has converged when the bound is below the
+     * tolerance, the update being measured relative to the iterate
+     * (relative_update below): an iteration contracting by less than 1/2
+     * stops without one more update to confirm it, one contracting more
+     * slowly goes on until the error left, not only the update, is small.
      */
     class NewtonStop
     {
@@ -27,21 +29,38 @@ namespace mbshell
       {
       }
 
-      /// After an update of max-norm @p update to an iterate of max-norm
-      /// @p size.
+      /// After an update whose relative_update() is @p update.
       bool
-      converged(const double update, const double size)
+      converged(const double update)
       {
         const double rho   = previous > 0. ? update / previous : 1.;
         const double bound = rho < 1. ? update * rho / (1. - rho) : update;
         previous           = update;
-        return bound < tolerance * std::max(1., size);
+        return bound < tolerance;
       }
 
     private:
       const double tolerance;
       double       previous = 0.; // the update before, 0 before the first
     };
+
+    /**
+     * The size of an update of an iterate made of blocks with scales of
+     * their own (velocity, pressure, shell positions): the largest over the
+     * blocks of |delta_b|_inf / max(1, |x_b|_inf). One norm over all blocks
+     * would measure every block against the largest one: at low frequency
+     * the dimensionless pressure is about the static pressure (16 000 at
+     * 0.1 MHz), and the shell's error would be allowed to be as large.
+     */
+    inline double
+    relative_update(const std::vector<double> &update_norms,
+                    const std::vector<double> &iterate_norms)
+    {
+      double r = 0.;
+      for (unsigned int b = 0; b < update_norms.size(); ++b)
+        r = std::max(r, update_norms[b] / std::max(1., iterate_norms[b]));
+      return r;
+    }
   } // namespace flow
 } // namespace mbshell
 
