@@ -42,11 +42,6 @@ namespace mbshell
                   "Used by the viscous membrane law (dynamics only).",
                   Patterns::Double(0.));
     add_parameter(prm,
-                  "Mooney-Rivlin softness b",
-                  softness_b,
-                  "b = 0 is neo-Hookean.",
-                  Patterns::Double(0., 1.));
-    add_parameter(prm,
                   "Bending Poisson ratio nu",
                   poisson_nu,
                   "Poisson ratio of the bending law.",
@@ -58,24 +53,6 @@ namespace mbshell
                   "lambda_p k_p - k_p0 (model.md); false: k - k0, the "
                   "change of curvature alone (a reading studied in "
                   "doc/resonance.md).");
-    static const SelectionNames<MembraneLaw> membrane_law_names = {
-      {MembraneLaw::mooney_rivlin, "Mooney-Rivlin"},
-      {MembraneLaw::hookean, "Hookean"}};
-    add_selection(prm,
-                  "Membrane law",
-                  membrane_law,
-                  membrane_law_names,
-                  "Mooney-Rivlin: W = (chi/6)[(1-b)(I1-3) + b(I2-3)] "
-                  "(model.md); Hookean: W = chi/(1+nu_m) (E_s^2 + 2 nu_m "
-                  "E_s E_p + E_p^2) in the Green strains E = (lambda^2-1)/2, "
-                  "with the same area modulus chi and the shear modulus "
-                  "chi (1-nu_m)/(1+nu_m) (a reading, doc/readings.md).");
-    add_parameter(prm,
-                  "Membrane Poisson ratio nu_m",
-                  membrane_nu,
-                  "Poisson ratio of the Hookean membrane law (unused by "
-                  "Mooney-Rivlin, whose small-strain value is 0.5).",
-                  Patterns::Double(-0.99, 0.99));
     add_parameter(prm,
                   "Bending energy per current area",
                   bending_per_current_area,
@@ -114,21 +91,6 @@ namespace mbshell
     prm.leave_subsection();
   }
 
-  void
-  PhysicalParameters::check() const
-  {
-    const bool hookean = (membrane_law == MembraneLaw::hookean);
-    if (!hookean && membrane_nu != 0.5)
-      throw BadParameter("Case/Membrane Poisson ratio nu_m",
-                         format(membrane_nu),
-                         "0.5 (it is used only when Case/Membrane law = "
-                         "Hookean)");
-    if (hookean && softness_b != 0.)
-      throw BadParameter("Case/Mooney-Rivlin softness b",
-                         format(softness_b),
-                         "0 when Case/Membrane law = Hookean");
-  }
-
   Scales::Scales(const PhysicalParameters &p)
   {
     const double omega = 2. * numbers::PI * p.frequency_MHz * 1e6;
@@ -143,14 +105,10 @@ namespace mbshell
     Re_s = (p.mu_s > 0 ? p.rho * omega * std::pow(length, 3) / p.mu_s : 1e300);
     Re_sh =
       (p.mu_sh > 0 ? p.rho * omega * std::pow(length, 3) / p.mu_sh : 1e300);
-    P_st                = p.p_st / pressure;
-    gamma               = p.gamma;
-    softness_b          = p.softness_b;
-    poisson_nu          = p.poisson_nu;
-    stretched_curvature = p.stretched_curvature;
-    hookean_membrane =
-      (p.membrane_law == PhysicalParameters::MembraneLaw::hookean);
-    membrane_nu              = p.membrane_nu;
+    P_st                     = p.p_st / pressure;
+    gamma                    = p.gamma;
+    poisson_nu               = p.poisson_nu;
+    stretched_curvature      = p.stretched_curvature;
     bending_per_current_area = p.bending_per_current_area;
   }
 } // namespace mbshell

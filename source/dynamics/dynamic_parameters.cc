@@ -22,6 +22,7 @@ namespace mbshell
     DynamicParameters::add_parameters(ParameterHandler &prm)
     {
       physical.add_parameters(prm);
+      membrane.add_parameters(prm);
       shape.add_parameters(prm, true);
       shell.add_parameters(prm);
       forcing.add_parameters(prm);
@@ -100,7 +101,7 @@ namespace mbshell
     void
     DynamicParameters::check()
     {
-      physical.check();
+      membrane.check();
       forcing.check();
       mesh.check();
       steps.check();

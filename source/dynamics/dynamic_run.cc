@@ -277,7 +277,7 @@ namespace mbshell
         throw std::runtime_error("no checkpoint " + checkpoint_file() +
                                  " to resume from");
       static_scene = std::make_unique<statics::StaticScene>(
-        curve, sc, prm.shape, prm.shell.n_quadrature);
+        curve, sc, prm.membrane.law(), prm.shape, prm.shell.n_quadrature);
       const double   eps0 = prm.forcing.initial_overpressure();
       const Model    m    = prm.resolved_model();
       Vector<double> q0;
@@ -310,7 +310,7 @@ namespace mbshell
                                                       prm.forcing,
                                                       prm.mesh,
                                                       prm.flow,
-                                                      prm.steps,
+                                                      limited_steps(),
                                                       q0,
                                                       comm);
       coupled->integrator().set_timer(timer.get());
@@ -356,6 +356,36 @@ namespace mbshell
                                       sc.Re,
                                       sc.gamma,
                                       initial_gas_pressure());
+    }
+
+    time::StepControl
+    DynamicRun::limited_steps() const
+    {
+      time::StepControl steps = prm.steps;
+      if (!steps.breathing_mode_limit)
+        return steps;
+      const std::complex<double> lambda =
+        reduced_model().breathing_mode(sc.P_st);
+      const double limit =
+        time::damping_step_limit(steps.order, lambda, steps.maximum);
+      if (limit < steps.maximum)
+        {
+          if (is_root())
+            std::cout << "time stepping: the steps are cut from "
+                      << steps.maximum << " to " << limit << " (T/"
+                      << std::lround(2. * numbers::PI / limit)
+                      << "): with longer ones BDF" << steps.order
+                      << " damps the breathing mode (f0 = "
+                      << std::abs(lambda) * prm.physical.frequency_MHz
+                      << " MHz, damping ratio "
+                      << -lambda.real() / std::abs(lambda)
+                      << ") at less than half its rate (Time stepping/"
+                         "Breathing mode limit)"
+                      << std::endl;
+          steps.maximum = limit;
+          steps.initial = std::min(steps.initial, limit);
+        }
+      return steps;
     }
 
     double

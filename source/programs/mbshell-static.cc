@@ -12,6 +12,7 @@
 #include <mbshell/core/program.h>
 #include <mbshell/postprocess/shape_output.h>
 #include <mbshell/shell/discretisation.h>
+#include <mbshell/shell/membrane_law.h>
 #include <mbshell/shell/reference_shape.h>
 #include <mbshell/shell/shape_modes.h>
 #include <mbshell/statics/continuation.h>
@@ -33,6 +34,7 @@ namespace
   struct StudyParameters
   {
     PhysicalParameters              physical;
+    shell::MembraneLawParameters    membrane;
     shell::ReferenceShapeParameters shape;
     statics::ContinuationSettings   settings;
     shell::ShellDiscretisation      shell;
@@ -48,6 +50,7 @@ namespace
     add_parameters(ParameterHandler &prm)
     {
       physical.add_parameters(prm);
+      membrane.add_parameters(prm);
       shape.add_parameters(prm);
       settings.add_parameters(prm);
       shell.add_parameters(prm);
@@ -110,7 +113,7 @@ namespace
     void
     check() const
     {
-      physical.check();
+      membrane.check();
       settings.check();
       output.check();
       if (n_post > 0 && !spherical)
@@ -290,10 +293,8 @@ namespace
         {
           shell::ReferenceShapeParameters sphere_prm = p.shape;
           sphere_prm.location                        = Location::none;
-          const statics::StaticScene  scene(curve,
-                                           scales,
-                                           sphere_prm,
-                                           p.shell.n_quadrature);
+          const statics::StaticScene scene(
+            curve, scales, p.membrane.law(), sphere_prm, p.shell.n_quadrature);
           const statics::Continuation cont(scene.problem, p.settings);
           const PointAtEps            on_branch = along(cont);
           // The perfect sphere's own branch by the reduced radial model,
@@ -331,10 +332,8 @@ namespace
         {
           shell::ReferenceShapeParameters dimple_prm = p.shape;
           dimple_prm.location                        = where;
-          const statics::StaticScene  scene(curve,
-                                           scales,
-                                           dimple_prm,
-                                           p.shell.n_quadrature);
+          const statics::StaticScene scene(
+            curve, scales, p.membrane.law(), dimple_prm, p.shell.n_quadrature);
           const statics::Continuation cont(scene.problem, p.settings);
           const PointAtEps            on_branch = along(cont);
           const std::string           name =

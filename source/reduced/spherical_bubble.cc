@@ -29,7 +29,7 @@ namespace mbshell
     SphericalBubble::membrane_tension(const double R, const double Rdot) const
     {
       double tau_s, tau_p, tv_s, tv_p;
-      shell::membrane_tensions(mat, R, R, tau_s, tau_p);
+      shell::membrane_tensions(mat.membrane, mat.G, R, R, tau_s, tau_p);
       const double rate = Rdot / R;
       shell::viscous_tensions(mat, rate, rate, tv_s, tv_p);
       return tau_s + tv_s;
@@ -69,6 +69,19 @@ namespace mbshell
           (wall_pressure(mid, 0.) > P_inf ? lo : hi) = mid;
         }
       return 0.5 * (lo + hi);
+    }
+
+    std::complex<double>
+    SphericalBubble::breathing_mode(const double P_inf) const
+    {
+      // Central differences of R'' = a(R, R') about (R_eq, 0).
+      const double R = equilibrium_radius(P_inf), h = 1e-6;
+      const double k =
+        -(acceleration(R + h, 0., P_inf) - acceleration(R - h, 0., P_inf)) /
+        (2. * h);
+      const double c =
+        -(acceleration(R, h, P_inf) - acceleration(R, -h, P_inf)) / (2. * h);
+      return -0.5 * c + std::sqrt(std::complex<double>(0.25 * c * c - k));
     }
 
     RadialIntegrator::RadialIntegrator(const SphericalBubble &bubble,

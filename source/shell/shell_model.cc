@@ -214,7 +214,7 @@ namespace mbshell
       const Number area_ratio = k.lambda_s * k.lambda_p;
       const Number W_bending  = bending_energy(mat, k.K_s, k.K_p);
       const Number W =
-        membrane_energy(mat, k.lambda_s, k.lambda_p) +
+        membrane_energy(mat.membrane, mat.G, k.lambda_s, k.lambda_p) +
         (mat.bending_per_current_area ? W_bending * area_ratio : W_bending) +
         mat.inv_We * area_ratio;
       return W * (2. * numbers::PI * r.x0 * r.s0 * r.weight);

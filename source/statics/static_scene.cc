@@ -7,9 +7,10 @@ namespace mbshell
     StaticScene::StaticScene(
       const shell::BSplineCurve             &curve,
       const Scales                          &scales,
+      const shell::MembraneLaw              &membrane,
       const shell::ReferenceShapeParameters &shape_parameters,
       const unsigned int                     n_quadrature_points)
-      : material(shell::material_from_scales(scales))
+      : material(shell::material_from_scales(scales, membrane))
       , shape(shell::make_reference_shape(curve, shape_parameters))
       , model(curve, material, shape.q, n_quadrature_points)
       , problem(model,

@@ -13,6 +13,70 @@ namespace mbshell
   {
     using namespace dealii;
 
+    double
+    bdf_amplification(const unsigned int order, const std::complex<double> z)
+    {
+      // Fixed steps: sum_i a_i y_{n+1-i} = z y_{n+1}, a the BDF weights of
+      // equal steps. The roots of (a_0 - z) r^k + a_1 r^(k-1) + ... + a_k,
+      // made monic, by the Durand-Kerner iteration.
+      std::vector<double> times(order + 1);
+      for (unsigned int i = 0; i <= order; ++i)
+        times[i] = -double(i);
+      const std::vector<double>         a = lagrange_weights(times, 0., 1);
+      std::vector<std::complex<double>> c(order + 1);
+      for (unsigned int i = 0; i <= order; ++i)
+        c[i] = (i == 0 ? a[0] - z : std::complex<double>(a[i])) / (a[0] - z);
+      const auto p = [&](const std::complex<double> r) {
+        std::complex<double> v = 0.;
+        for (const auto &ci : c)
+          v = v * r + ci;
+        return v;
+      };
+      std::vector<std::complex<double>> roots(order);
+      for (unsigned int i = 0; i < order; ++i)
+        roots[i] = std::pow(std::complex<double>(0.4, 0.9), double(i));
+      for (unsigned int it = 0; it < 500; ++it)
+        {
+          double change = 0.;
+          for (unsigned int i = 0; i < order; ++i)
+            {
+              std::complex<double> d = 1.;
+              for (unsigned int j = 0; j < order; ++j)
+                if (j != i)
+                  d *= roots[i] - roots[j];
+              const std::complex<double> step = p(roots[i]) / d;
+              roots[i] -= step;
+              change = std::max(change, std::abs(step));
+            }
+          if (change < 1e-15)
+            break;
+        }
+      double largest = 0.;
+      for (const auto &r : roots)
+        largest = std::max(largest, std::abs(r));
+      return largest;
+    }
+
+    double
+    damping_step_limit(const unsigned int         order,
+                       const std::complex<double> lambda,
+                       const double               dt_max)
+    {
+      AssertThrow(lambda.real() < 0.,
+                  ExcMessage("damping_step_limit: the mode must decay"));
+      // From a step that resolves the mode by far, up in 0.5 % increments.
+      double dt = std::min(dt_max, 1e-3 / std::abs(lambda));
+      while (dt < dt_max)
+        {
+          const double next = std::min(dt_max, 1.005 * dt);
+          if (bdf_amplification(order, lambda * next) >
+              std::exp(0.5 * lambda.real() * next))
+            return dt;
+          dt = next;
+        }
+      return dt_max;
+    }
+
     std::vector<double>
     lagrange_weights(const std::vector<double> &times,
                      const double               t,
@@ -124,6 +188,16 @@ namespace mbshell
                     "A(86 deg)-stable and much more "
                     "accurate per step (doc/benchmarks.md).",
                     Patterns::Integer(1, 3));
+      add_parameter(prm,
+                    "Breathing mode limit",
+                    breathing_mode_limit,
+                    "true: the steps (Maximum step, and Initial step with "
+                    "fixed steps) are cut to the largest with which the BDF "
+                    "method damps the bubble's breathing mode at least at "
+                    "half its rate (time::damping_step_limit, the mode of "
+                    "the reduced spherical model); without it BDF3 at long "
+                    "steps makes the mode grow, as at low drive frequencies "
+                    "(doc/sweeps.md). The run says when it cuts.");
       add_parameter(prm,
                     "Startup halvings",
                     startup_halvings,

@@ -112,6 +112,9 @@ namespace dynamics_tests
     sc.adaptive = false;
     sc.initial = sc.maximum = dt;
     sc.minimum              = 1e-3 * dt;
+    // The tests take exactly their steps (orders of convergence, coarse
+    // plumbing runs).
+    sc.breathing_mode_limit = false;
     return sc;
   }
 

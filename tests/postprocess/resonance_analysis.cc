@@ -63,10 +63,10 @@ main()
 
   // 2. The spherical Case I bubble's step response against linear theory.
   {
-    const PhysicalParameters       phys;
-    const Scales                   sc(phys);
-    const auto                     mat  = shell::material_from_scales(sc);
-    const double                   P_G0 = sc.P_st + 2. / sc.We;
+    const PhysicalParameters phys;
+    const Scales             sc(phys);
+    const auto   mat  = shell::material_from_scales(sc, shell::MooneyRivlin());
+    const double P_G0 = sc.P_st + 2. / sc.We;
     const reduced::SphericalBubble bubble(mat, sc.Re, sc.gamma, P_G0);
     Forcing                        forcing;
     forcing.type      = Forcing::Type::step;

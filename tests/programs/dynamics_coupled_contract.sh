@@ -35,6 +35,7 @@ subsection Time stepping
   set Adaptive     = false
   set Initial step = 0.15707963267948966
   set Maximum step = 0.15707963267948966
+  set Breathing mode limit = false
 end
 subsection Output
   set Directory           = out
@@ -109,4 +110,15 @@ ls out-no-flow | grep -q "^flow" && fail "flow files written with Flow fields = 
 for f in timeseries.csv periods.csv shell-00004.vtu; do
   [ "$(grep -v generated out/$f)" = "$(grep -v generated out-no-flow/$f)" ] || fail "$f differs without the flow fields"
 done
+# Time stepping/Breathing mode limit: T/40 at 0.5 MHz is beyond what BDF3
+# damps the breathing mode with (f0 dt <= 0.055, f0 = 1.94 MHz: T/71); the
+# run cuts its steps to that and says so.
+sed -e 's/Directory           = out/Directory = out-limited/' \
+    -e 's/Breathing mode limit = false/Breathing mode limit = true/' \
+    -e 's/Duration in periods = 1/Duration in periods = 0.25/' short.prm > limited.prm
+"$exe" limited.prm > limited.log 2>&1 || { cat limited.log; fail "the run with the breathing-mode limit"; }
+grep -q "time stepping: the steps are cut from 0.15708 to .* (T/7[01]).*BDF3" limited.log ||
+  { cat limited.log; fail "no step cut announced"; }
+awk -F, 'NR > 2 && $16 > 0.0886 { print "step " $16 " at row " NR; exit 1 }' out-limited/timeseries.csv ||
+  fail "a step beyond the limit"
 echo ALL OK

@@ -12,6 +12,7 @@
 #include <mbshell/reduced/spherical_bubble.h>
 
 #include <cmath>
+#include <complex>
 #include <fstream>
 #include <iomanip>
 #include <vector>
@@ -67,13 +68,14 @@ main()
                        Case{"uncoated", 0., 0., 0.}})
     {
       PhysicalParameters phys;
-      phys.chi        = c.chi;
-      phys.mu_s       = c.mu_s;
-      phys.mu_sh      = c.mu_s;
-      phys.softness_b = c.b;
-      phys.k_b        = 0.;
-      const Scales sc(phys);
-      auto         mat = shell::material_from_scales(sc);
+      phys.chi   = c.chi;
+      phys.mu_s  = c.mu_s;
+      phys.mu_sh = c.mu_s;
+      phys.k_b   = 0.;
+      const Scales        sc(phys);
+      shell::MooneyRivlin law;
+      law.softness_b = c.b;
+      auto mat       = shell::material_from_scales(sc, law);
       if (c.mu_s == 0.)
         mat.inv_Re_s = mat.inv_Re_sh = 0.;
       const double                   P_G0 = sc.P_st + 2. / sc.We;
@@ -98,6 +100,17 @@ main()
                 << omega0_formula << " (" << e_omega << "), beta " << fit.beta
                 << " formula " << beta_formula << " (" << e_beta << ")"
                 << std::endl;
+      // The breathing mode of the linearisation against the formula.
+      const std::complex<double> lambda_formula(
+        -beta_formula,
+        std::sqrt(omega0_formula * omega0_formula -
+                  beta_formula * beta_formula));
+      const double e_mode =
+        std::abs(bubble.breathing_mode(sc.P_st) - lambda_formula) /
+        std::abs(lambda_formula);
+      out << c.name << ": breathing_mode() as the formula within 1e-6: "
+          << (e_mode < 1e-6) << std::endl;
+      MBSHELL_CHECK(e_mode < 1e-6, "breathing mode off by " << e_mode);
       MBSHELL_CHECK(e_omega < 1e-4, "omega0 off by " << e_omega);
       MBSHELL_CHECK(e_beta < 1e-3, "beta off by " << e_beta);
     }

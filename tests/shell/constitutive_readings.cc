@@ -23,6 +23,12 @@ using namespace dealii;
 
 namespace
 {
+  double
+  W(const shell::ShellMaterial &m, const double ls, const double lp)
+  {
+    return shell::membrane_energy(m.membrane, m.G, ls, lp);
+  }
+
   // Tension error of a law against central differences of its energy.
   double
   tension_fd_error(const shell::ShellMaterial &m)
@@ -33,16 +39,12 @@ namespace
         {
           double       tau_s, tau_p;
           const double h = 1e-6;
-          shell::membrane_tensions(m, ls, lp, tau_s, tau_p);
-          const double dWs = (shell::membrane_energy(m, ls + h, lp) -
-                              shell::membrane_energy(m, ls - h, lp)) /
-                             (2. * h);
-          const double dWp = (shell::membrane_energy(m, ls, lp + h) -
-                              shell::membrane_energy(m, ls, lp - h)) /
-                             (2. * h);
-          err = std::max({err,
-                          std::abs(tau_s - dWs / lp) / m.G,
-                          std::abs(tau_p - dWp / ls) / m.G});
+          shell::membrane_tensions(m.membrane, m.G, ls, lp, tau_s, tau_p);
+          const double dWs = (W(m, ls + h, lp) - W(m, ls - h, lp)) / (2. * h);
+          const double dWp = (W(m, ls, lp + h) - W(m, ls, lp - h)) / (2. * h);
+          err              = std::max({err,
+                                       std::abs(tau_s - dWs / lp) / m.G,
+                                       std::abs(tau_p - dWp / ls) / m.G});
         }
     return err;
   }
@@ -53,8 +55,8 @@ namespace
   small_strain_moduli(const shell::ShellMaterial &m, double &K, double &mu)
   {
     const double e = 1e-4;
-    K              = shell::membrane_energy(m, 1. + e, 1. + e) / (2. * e * e);
-    mu             = shell::membrane_energy(m, 1. + e, 1. - e) / (2. * e * e);
+    K              = W(m, 1. + e, 1. + e) / (2. * e * e);
+    mu             = W(m, 1. + e, 1. - e) / (2. * e * e);
   }
 } // namespace
 
@@ -67,11 +69,12 @@ main()
   mr.G  = 2.5;
   mr.nu = 0.8;
   shell::ShellMaterial hookean(mr);
-  hookean.hookean_membrane = true;
   for (const double nu_m : {0.5, 0.8})
     {
-      hookean.membrane_nu = nu_m;
-      const double err    = tension_fd_error(hookean);
+      shell::Hookean law;
+      law.nu_m         = nu_m;
+      hookean.membrane = law;
+      const double err = tension_fd_error(hookean);
       double       K, mu;
       small_strain_moduli(hookean, K, mu);
       out << "Hookean nu_m = " << nu_m << ": tension error " << (err < 1e-8)
@@ -90,6 +93,48 @@ main()
         << ", K/chi = " << K / mr.G << ", mu/chi = " << mu / mr.G << std::endl;
     MBSHELL_CHECK(std::abs(mu / mr.G - 1. / 3.) < 1e-3, "MR shear " << mu);
   }
+
+  // Skalak: the tensions against the energy, the small-strain moduli (area
+  // chi, shear chi/(1+2C)) and the equibiaxial tension in closed form,
+  // tau = G_s [lambda^2 - 1 + C lambda^2 (lambda^4 - 1)] with
+  // G_s = chi/(1+2C) (from dW/dlambda_s of W = (G_s/4)(I1^2 + 2 I1 - 2 I2
+  // + C I2^2) by hand), which grows as lambda^6 where Mooney-Rivlin's
+  // (G/3)(1 - lambda^-6) saturates.
+  for (const double C : {1., 10.})
+    {
+      shell::Skalak law;
+      law.C = C;
+      shell::ShellMaterial skalak(mr);
+      skalak.membrane  = law;
+      const double err = tension_fd_error(skalak);
+      double       K, mu;
+      small_strain_moduli(skalak, K, mu);
+      double tension_err = 0.;
+      for (const double lambda : {0.9, 1.05, 1.3, 1.6})
+        {
+          double       tau_s, tau_p;
+          const double Gs = skalak.G / (1. + 2. * C);
+          shell::membrane_tensions(
+            skalak.membrane, skalak.G, lambda, lambda, tau_s, tau_p);
+          const double closed =
+            Gs * (lambda * lambda - 1. +
+                  C * lambda * lambda * (std::pow(lambda, 4) - 1.));
+          tension_err = std::max({tension_err,
+                                  std::abs(tau_s - closed) / std::abs(closed),
+                                  std::abs(tau_p - closed) / std::abs(closed)});
+        }
+      out << "Skalak C = " << C << ": tension error " << (err < 1e-8)
+          << ", K/chi = " << K / skalak.G << ", mu/chi = " << mu / skalak.G
+          << " (closed form " << 1. / (1. + 2. * C)
+          << "), equibiaxial tension as closed form " << (tension_err < 1e-12)
+          << std::endl;
+      MBSHELL_CHECK(err < 1e-8, "Skalak tensions off by " << err);
+      MBSHELL_CHECK(std::abs(K / skalak.G - 1.) < 1e-3 &&
+                      std::abs(mu / skalak.G - 1. / (1. + 2. * C)) < 1e-3,
+                    "Skalak moduli " << K << " " << mu);
+      MBSHELL_CHECK(tension_err < 1e-12,
+                    "Skalak equibiaxial tension off by " << tension_err);
+    }
 
   // Bending alone: no membrane, no surface tension.
   shell::ShellMaterial bend;

@@ -98,10 +98,12 @@ main()
       return 0.8 * (1. - 0.15 * P4 + 0.05 * P3) * c;
     });
 
+  const shell::MooneyRivlin  mooney_rivlin;
   const statics::StaticScene sphere(curve,
                                     scales,
+                                    mooney_rivlin,
                                     shell::ReferenceShapeParameters());
-  const statics::StaticScene dimpled(curve, scales, dimple);
+  const statics::StaticScene dimpled(curve, scales, mooney_rivlin, dimple);
   Vector<double>             compressed(sphere.shape.q);
   compressed *= 0.9;
 
@@ -141,6 +143,7 @@ main()
   curvature_only.stretched_curvature = false;
   const statics::StaticScene k_minus_k0(curve,
                                         Scales(curvature_only),
+                                        mooney_rivlin,
                                         shell::ReferenceShapeParameters());
   const double               e5 = fd_error(k_minus_k0.problem, deformed, 1.5);
   out << "bending strain k - k0, strongly deformed shape: relative FD error "
@@ -148,4 +151,27 @@ main()
       << (e5 < 1e-6) << std::endl;
   std::cout << "k - k0 " << e5 << std::endl;
   MBSHELL_CHECK(e5 < 1e-6, "Jacobian mismatch with k - k0");
+
+  // The other membrane laws, differentiated automatically like
+  // Mooney-Rivlin, on the strongly deformed shape.
+  shell::Hookean hookean;
+  hookean.nu_m = 0.8;
+  shell::Skalak skalak;
+  skalak.C = 10.;
+  for (const shell::MembraneLaw &law :
+       {shell::MembraneLaw(hookean), shell::MembraneLaw(skalak)})
+    {
+      const statics::StaticScene scene(curve,
+                                       scales,
+                                       law,
+                                       shell::ReferenceShapeParameters());
+      const double               e = fd_error(scene.problem, deformed, 1.5);
+      out << shell::membrane_law_name(law)
+          << " membrane, strongly deformed shape: relative FD error below "
+             "1e-6: "
+          << (e < 1e-6) << std::endl;
+      std::cout << shell::membrane_law_name(law) << " " << e << std::endl;
+      MBSHELL_CHECK(e < 1e-6,
+                    "Jacobian mismatch with " << shell::membrane_law_name(law));
+    }
 }

@@ -27,16 +27,17 @@
 using namespace mbshell;
 using namespace dealii;
 
+// S: the membrane's small-strain shear modulus.
 void
-analytic(const shell::ShellMaterial &m, const unsigned int n, double mu[2])
+analytic(const shell::ShellMaterial &m,
+         const double                S,
+         const unsigned int          n,
+         double                      mu[2])
 {
   const double L   = n * (n + 1.);
   const double B   = m.K_B * L * (L - 1. + m.nu);
   const double K11 = 4. * m.G + B + (L - 2.) * m.inv_We;
   const double K12 = -2. * m.G * L - B;
-  const double S   = m.hookean_membrane ?
-                       m.G * (1. - m.membrane_nu) / (1. + m.membrane_nu) :
-                       m.G / 3.;
   const double K22 = m.G * L * L + S * L * (L - 2.) + B;
   const double b   = K11 * L + K22;
   const double c   = K11 * K22 - K12 * K12;
@@ -46,10 +47,13 @@ analytic(const shell::ShellMaterial &m, const unsigned int n, double mu[2])
 }
 
 void
-check_material(const PhysicalParameters &phys, std::ofstream &out)
+check_material(const PhysicalParameters &phys,
+               const shell::MembraneLaw &law,
+               const double              shear_over_chi,
+               std::ofstream            &out)
 {
   const Scales        sc(phys);
-  const auto          mat = shell::material_from_scales(sc);
+  const auto          mat = shell::material_from_scales(sc, law);
   ConvergenceTable    table;
   std::vector<double> finest_error(2, 0.);
   for (const unsigned int N : {16u, 32u, 64u})
@@ -57,6 +61,7 @@ check_material(const PhysicalParameters &phys, std::ofstream &out)
       const shell::BSplineCurve  curve(N);
       const statics::StaticScene scene(curve,
                                        sc,
+                                       law,
                                        shell::ReferenceShapeParameters());
       const auto                &model   = scene.model;
       const auto                &problem = scene.problem;
@@ -72,7 +77,7 @@ check_material(const PhysicalParameters &phys, std::ofstream &out)
       for (unsigned int n = 2; n <= 6; ++n)
         {
           double mu[2];
-          analytic(mat, n, mu);
+          analytic(mat, shear_over_chi * mat.G, n, mu);
           // FE eigenvalues whose eigenvector's normal part is mode n, the
           // two lowest of them.
           std::vector<double> found;
@@ -117,9 +122,13 @@ main()
   std::ofstream      out = golden_output(1e-4, 1e-12);
   PhysicalParameters phys;
   out << "Mooney-Rivlin membrane" << std::endl;
-  check_material(phys, out);
-  phys.membrane_law = PhysicalParameters::MembraneLaw::hookean;
-  phys.membrane_nu  = 0.8;
+  check_material(phys, shell::MooneyRivlin(), 1. / 3., out);
+  shell::Hookean hookean;
+  hookean.nu_m = 0.8;
   out << "Hookean membrane, nu_m = 0.8" << std::endl;
-  check_material(phys, out);
+  check_material(phys, hookean, (1. - 0.8) / (1. + 0.8), out);
+  shell::Skalak skalak;
+  skalak.C = 2.;
+  out << "Skalak membrane, C = 2" << std::endl;
+  check_material(phys, skalak, 1. / (1. + 2. * 2.), out);
 }

@@ -28,14 +28,15 @@ main()
   std::ofstream            out = golden_output(1e-6, 1e-10);
   const PhysicalParameters phys;
   const Scales             sc(phys);
-  const auto               mat = shell::material_from_scales(sc);
-  ConvergenceTable         table;
-  double                   finest = 0.;
+  const auto       mat = shell::material_from_scales(sc, shell::MooneyRivlin());
+  ConvergenceTable table;
+  double           finest = 0.;
   for (const unsigned int N : {16u, 32u, 64u})
     {
       const shell::BSplineCurve  curve(N);
       const statics::StaticScene scene(curve,
                                        sc,
+                                       shell::MooneyRivlin(),
                                        shell::ReferenceShapeParameters());
       const auto                &model   = scene.model;
       const auto                &problem = scene.problem;
@@ -48,7 +49,7 @@ main()
           const double V = model.volume(q);
           const double R = std::cbrt(3. * V / (4. * M_PI));
           double       tau_s, tau_p;
-          shell::membrane_tensions(mat, R, R, tau_s, tau_p);
+          shell::membrane_tensions(mat.membrane, mat.G, R, R, tau_s, tau_p);
           const double lhs =
             problem.gas_pressure(V) - problem.far_field_pressure(eps);
           const double rhs = 2. * mat.inv_We / R + 2. * tau_s / R;

@@ -21,20 +21,9 @@ namespace mbshell
     double k_b        = 7.4e-14;  // bending modulus (N m)
     double mu_s       = 3.144e-9; // shell dilatational viscosity (kg/s)
     double mu_sh      = 3.144e-9; // shell shear viscosity (kg/s)
-    double softness_b = 0.0;      // Mooney-Rivlin softness b
     double poisson_nu = 0.8;      // bending Poisson ratio
     // Bending strains lambda k - k0 (true) or k - k0 (doc/resonance.md).
     bool stretched_curvature = true;
-    // Membrane law (doc/readings.md): Mooney-Rivlin (model.md) or Hookean,
-    // a 2D St Venant-Kirchhoff law with the same area modulus chi and the
-    // membrane Poisson ratio below.
-    enum class MembraneLaw
-    {
-      mooney_rivlin,
-      hookean
-    };
-    MembraneLaw membrane_law = MembraneLaw::mooney_rivlin;
-    double      membrane_nu  = 0.5; // Hookean only; 0.5 = shear chi/3 as MR
     // Bending energy per reference area (model.md) or per current area.
     bool   bending_per_current_area = false;
     double sigma                    = 0.051;    // surface tension (N/m)
@@ -44,13 +33,11 @@ namespace mbshell
     double gamma                    = 1.07;     // polytropic exponent
     double frequency_MHz = 1.0; // reference (forcing) frequency (MHz)
 
-    /// The Case subsection, bound to the members (read by parse_input).
+    /// The Case subsection, bound to the members (read by parse_input). The
+    /// membrane law and its constants are the shell's
+    /// (shell::MembraneLawParameters, declared in the same subsection).
     void
     add_parameters(dealii::ParameterHandler &prm);
-    /// Cross-checks after reading (throws BadParameter): the entries of one
-    /// membrane law are refused with the other, where they would be ignored.
-    void
-    check() const;
   };
 
   /**
@@ -75,11 +62,8 @@ namespace mbshell
     double Re_sh;
     double P_st;
     double gamma;
-    double softness_b;
     double poisson_nu;
     bool   stretched_curvature;
-    bool   hookean_membrane;
-    double membrane_nu;
     bool   bending_per_current_area;
   };
 } // namespace mbshell

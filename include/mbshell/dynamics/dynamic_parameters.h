@@ -8,6 +8,7 @@
 #include <mbshell/flow/exterior_mesh.h>
 #include <mbshell/flow/flow_parameters.h>
 #include <mbshell/shell/discretisation.h>
+#include <mbshell/shell/membrane_law.h>
 #include <mbshell/shell/reference_shape.h>
 #include <mbshell/time/bdf.h>
 
@@ -43,6 +44,7 @@ namespace mbshell
       static const SelectionNames<Model> model_names;
 
       PhysicalParameters              physical;
+      shell::MembraneLawParameters    membrane;
       shell::ReferenceShapeParameters shape;
       shell::ShellDiscretisation      shell;
       Forcing                         forcing;

@@ -121,6 +121,12 @@ namespace mbshell
       is_root() const;
 
     private:
+      /// The Time stepping parameters with the steps cut by
+      /// time::damping_step_limit for the breathing mode of the reduced
+      /// model, if Breathing mode limit is set (the root says so).
+      time::StepControl
+      limited_steps() const;
+
       friend bool
       check_resumable(const DynamicParameters &p, MPI_Comm comm);
       /// The run's position, kept in its checkpoints.

@@ -7,6 +7,8 @@
 #include <mbshell/core/forcing.h>
 #include <mbshell/shell/constitutive_laws.h>
 
+#include <complex>
+
 namespace mbshell
 {
   namespace reduced
@@ -49,6 +51,12 @@ namespace mbshell
       /// The static radius under the far-field pressure P_inf.
       double
       equilibrium_radius(const double P_inf) const;
+
+      /// The breathing mode about that radius: the eigenvalue lambda of the
+      /// linearised equation x'' = -k x - c x', lambda = -c/2 + i sqrt(k -
+      /// c^2/4) (the larger real root if overdamped).
+      std::complex<double>
+      breathing_mode(const double P_inf) const;
 
       const shell::ShellMaterial &
       material() const

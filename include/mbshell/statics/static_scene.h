@@ -12,13 +12,15 @@ namespace mbshell
   {
     /**
      * One static case: the reference shape, the shell on it with the
-     * material of the physical case, and the static problem with the initial
-     * gas pressure from mass balance with the reference sphere.
+     * material of the physical case and the membrane law, and the static
+     * problem with the initial gas pressure from mass balance with the
+     * reference sphere.
      */
     struct StaticScene
     {
       StaticScene(const shell::BSplineCurve             &curve,
                   const Scales                          &scales,
+                  const shell::MembraneLaw              &membrane,
                   const shell::ReferenceShapeParameters &shape_parameters,
                   const unsigned int n_quadrature_points = 5);
 

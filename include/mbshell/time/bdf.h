@@ -1,6 +1,7 @@
 #ifndef mbshell_time_bdf_h
 #define mbshell_time_bdf_h
 
+#include <complex>
 #include <vector>
 
 namespace dealii
@@ -75,6 +76,28 @@ namespace mbshell
     };
 
     /**
+     * The amplification of the mode y' = lambda y by one fixed step of
+     * BDF-order at z = lambda dt: the largest modulus of the roots of the
+     * method's characteristic polynomial. Above 1 the step makes the mode
+     * grow; BDF3 is not A-stable, and does so for lightly damped modes
+     * close to the imaginary axis.
+     */
+    double
+    bdf_amplification(const unsigned int order, const std::complex<double> z);
+
+    /**
+     * The largest step up to dt_max with which fixed-step BDF-order damps
+     * the decaying mode y' = lambda y at least at half its own rate,
+     * bdf_amplification(order, lambda dt') <= exp(Re(lambda) dt' / 2) for
+     * every dt' up to it (searched in increments of 0.5 %): a step beyond
+     * it lets the mode decay too slowly or grow.
+     */
+    double
+    damping_step_limit(const unsigned int         order,
+                       const std::complex<double> lambda,
+                       const double               dt_max);
+
+    /**
      * Step-size control for variable-step BDF of order k (1-3) from the
      * difference between the corrector and an extrapolation predictor
      * through k+1 levels (Milne's device: with the BDF-k error constant
@@ -96,6 +119,9 @@ namespace mbshell
       /// that the low-order start-up steps and the impulsive start of the
       /// forcing are resolved; 0: no ramp.
       unsigned int startup_halvings = 0;
+      /// Limit the steps so that BDF damps the bubble's breathing mode
+      /// (DynamicRun applies it with damping_step_limit).
+      bool breathing_mode_limit = true;
 
       /// The Time stepping subsection, bound to the members.
       void
