@@ -26,6 +26,16 @@ Generators:
                          of its two-period means
   critical CSV           a static study's critical-points.csv: branch, type,
                          eps, V/V0 and mode of every critical point
+  periods FIRST LAST RUN...
+                         run folders side by side: the steps per period and
+                         Newton tolerance of their parameters.prm, the speed
+                         of each period FIRST..LAST (mm/s) and the volume
+                         range over them
+  means FIRST LAST RUN...
+                         run folders side by side: the steps per period of
+                         their parameters.prm (Maximum step), the mean speed
+                         over periods FIRST..LAST, the spread of its
+                         two-period means, the volume range over them
 """
 import os
 import re
@@ -81,6 +91,18 @@ def sweep_table(csv_path):
     return lines
 
 
+def window_mean_spread(u, first, last):
+    """The mean speed over periods FIRST..LAST and the spread of its
+    two-period means (mm/s, as text; dashes if the run is shorter)."""
+    if len(u) < last:
+        return "–", "–"
+    window = u[first - 1:last]
+    pairs = [(window[k] + window[k + 1]) / 2
+             for k in range(0, len(window) - 1, 2)]
+    return (significant(1e3 * statistics.mean(window)),
+            significant(1e3 * (max(pairs) - min(pairs)), 2))
+
+
 def settling_table(csv_path, first, last):
     first, last = int(first), int(last)
     folder = os.path.dirname(os.path.join(ROOT, csv_path))
@@ -96,14 +118,7 @@ def settling_table(csv_path, first, last):
         found = [path for path in paths if os.path.exists(path)]
         u = [float(p["u_mean_m_per_s"]) for p in results.rows(found[0])] \
             if found else []
-        if len(u) < last:
-            mean, spread = "–", "–"
-        else:
-            window = u[first - 1:last]
-            pairs = [(window[k] + window[k + 1]) / 2
-                     for k in range(0, len(window) - 1, 2)]
-            mean = significant(1e3 * statistics.mean(window))
-            spread = significant(1e3 * (max(pairs) - min(pairs)), 2)
+        mean, spread = window_mean_spread(u, first, last)
         lines.append("| %s | %s | %d | %s | %s |" % (r["f_MHz"], r["eps"],
                                                      len(u), mean, spread))
     return lines
@@ -118,8 +133,62 @@ def critical_table(csv_path):
     return lines
 
 
+def prm_value(prm_path, entry):
+    """The value of `set ENTRY = value` in a printed parameter file."""
+    pattern = re.compile(r"^\s*set %s\s*=\s*([^#\s]+)" % re.escape(entry))
+    with open(prm_path) as f:
+        for line in f:
+            m = pattern.match(line)
+            if m:
+                return m.group(1)
+    raise SystemExit("%s: no entry '%s'" % (prm_path, entry))
+
+
+def periods_table(first, last, *runs):
+    first, last = int(first), int(last)
+    lines = ["| run | steps per period asked | Newton tolerance | " +
+             " | ".join("period %d (mm/s)" % k
+                        for k in range(first, last + 1)) +
+             " | V/V0 over them |",
+             "|---|---|---|" + "---|" * (last - first + 1) + "---|"]
+    for run in runs:
+        folder = os.path.join(ROOT, run)
+        prm = os.path.join(folder, "parameters.prm")
+        steps = 2 * 3.141592653589793 / float(prm_value(prm, "Maximum step"))
+        p = results.rows(os.path.join(folder, "periods.csv"))[first - 1:last]
+        speeds = " | ".join(significant(1e3 * float(r["u_mean_m_per_s"]))
+                            for r in p)
+        lines.append("| %s | %d | %s | %s | %s–%s |" % (
+            os.path.basename(run), round(steps),
+            prm_value(prm, "Newton tolerance"), speeds,
+            fixed(min(float(r["V_min"]) for r in p), 3),
+            fixed(max(float(r["V_max"]) for r in p), 3)))
+    return lines
+
+
+def means_table(first, last, *runs):
+    first, last = int(first), int(last)
+    lines = ["| run | steps per period asked | periods run | u over periods %d–%d "
+             "(mm/s) | spread of its two-period means (mm/s) | V/V0 over "
+             "them |" % (first, last), "|---|---|---|---|---|---|"]
+    for run in runs:
+        folder = os.path.join(ROOT, run)
+        prm = os.path.join(folder, "parameters.prm")
+        steps = 2 * 3.141592653589793 / float(prm_value(prm, "Maximum step"))
+        p = results.rows(os.path.join(folder, "periods.csv"))
+        mean, spread = window_mean_spread(
+            [float(r["u_mean_m_per_s"]) for r in p], first, last)
+        w = p[first - 1:last]
+        lines.append("| %s | %d | %d | %s | %s | %s–%s |" % (
+            os.path.basename(run), round(steps), len(p), mean, spread,
+            fixed(min(float(r["V_min"]) for r in w), 3),
+            fixed(max(float(r["V_max"]) for r in w), 3)))
+    return lines
+
+
 GENERATORS = {"sweep": sweep_table, "settling": settling_table,
-              "critical": critical_table}
+              "critical": critical_table, "periods": periods_table,
+              "means": means_table}
 
 
 def rewrite(page):
