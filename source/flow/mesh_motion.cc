@@ -12,7 +12,9 @@
 #include <mbshell/flow/exterior_mesh.h>
 #include <mbshell/flow/mesh_motion.h>
 #include <mbshell/flow/vector_helpers.h>
-#include <mbshell/flow/winslow.h>
+
+#include "reference_cells.h"
+#include "winslow_minimiser.h"
 
 #include <cmath>
 #include <limits>
@@ -88,56 +90,6 @@ namespace mbshell
       }
     } // namespace
 
-    /// The reference cells' geometry, computed once: the reference never
-    /// changes, so both motions assemble from these without a mapping.
-    struct MeshMotion::ReferenceCells
-    {
-      struct Cell
-      {
-        std::vector<types::global_dof_index> indices;
-        double                               weight; // |K|^-stiffening
-        std::vector<double>                  JxW;
-        std::vector<Tensor<2, 2>>            gradients; // [q * n_dofs + i]
-        /// At the 3x3 Gauss-Lobatto points (vertices included), where the
-        /// quality monitor looks: no trial mesh may fold there either.
-        std::vector<Tensor<2, 2>> check_gradients;
-      };
-      unsigned int      n_dofs = 0, n_q = 0;
-      std::vector<Cell> list;
-
-      const Tensor<2, 2> &
-      gradient(const Cell &c, const unsigned int q, const unsigned int i) const
-      {
-        return c.gradients[q * n_dofs + i];
-      }
-
-      /// F = I + grad d at every point of a cell, from the shape gradients
-      /// there (Cell::gradients or Cell::check_gradients).
-      void
-      deformation_gradients(const std::vector<Tensor<2, 2>> &gradients,
-                            const dealii::Vector<double>    &d_local,
-                            std::vector<Tensor<2, 2>>       &F) const
-      {
-        F.assign(gradients.size() / n_dofs, unit_symmetric_tensor<2>());
-        for (unsigned int q = 0; q < F.size(); ++q)
-          for (unsigned int i = 0; i < n_dofs; ++i)
-            F[q] += d_local[i] * gradients[q * n_dofs + i];
-      }
-
-      /// The Laplace cell matrix weight * int grad phi_i : grad phi_j.
-      void
-      laplace_matrix(const Cell &c, FullMatrix<double> &A) const
-      {
-        A = 0.;
-        for (unsigned int q = 0; q < n_q; ++q)
-          for (unsigned int i = 0; i < n_dofs; ++i)
-            for (unsigned int j = 0; j < n_dofs; ++j)
-              A(i, j) += c.weight *
-                         scalar_product(gradient(c, q, i), gradient(c, q, j)) *
-                         c.JxW[q];
-      }
-    };
-
     MeshMotion::MeshMotion(const parallel::distributed::Triangulation<2> &tria,
                            const MeshMotionType                           type,
                            const double       stiffening,
@@ -167,12 +119,6 @@ namespace mbshell
       DoFTools::make_sparsity_pattern(dofs, dsp, homogeneous, false);
       SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, relevant);
       matrix.reinit(owned, owned, dsp, comm);
-      if (type == MeshMotionType::winslow)
-        {
-          hessian.reinit(owned, owned, dsp, comm);
-          hessian_factors =
-            std::make_unique<DirectFactorisation>(direct_solver);
-        }
 
       const QGauss<2>        quadrature(3);
       const QGaussLobatto<2> check_points(3);
@@ -217,6 +163,15 @@ namespace mbshell
       matrix.compress(VectorOperation::add);
       laplace_factors = std::make_unique<DirectFactorisation>(direct_solver);
       laplace_factors->factorise(matrix);
+      if (type == MeshMotionType::winslow)
+        winslow = std::make_unique<WinslowMinimiser>(*cells,
+                                                     homogeneous,
+                                                     owned,
+                                                     relevant,
+                                                     dsp,
+                                                     comm,
+                                                     direct_solver,
+                                                     winslow_tolerance);
 
       displacement_ghosted.reinit(owned, relevant, comm);
       {
@@ -237,6 +192,18 @@ namespace mbshell
     }
 
     MeshMotion::~MeshMotion() = default;
+
+    unsigned int
+    MeshMotion::newton_iterations() const
+    {
+      return winslow ? winslow->newton_iterations() : 0;
+    }
+
+    unsigned int
+    MeshMotion::factorisations() const
+    {
+      return winslow ? winslow->factorisations() : 0;
+    }
 
     TrilinosWrappers::MPI::Vector
     MeshMotion::new_vector() const
@@ -378,7 +345,7 @@ namespace mbshell
           harmonic_extension(boundary_increment(c, d_start, s_next, ghosted),
                              guess);
           add_owned(1., current, guess);
-          if (winslow_newton(guess))
+          if (winslow->minimise(guess))
             {
               current = guess;
               s       = s_next;
@@ -404,151 +371,6 @@ namespace mbshell
             }
         }
       set_displacement(current);
-    }
-
-    bool
-    MeshMotion::winslow_newton(Vector &d_owned)
-    {
-      const double       tolerance      = winslow_tolerance;
-      const unsigned int max_iterations = 30;
-      Vector             d(owned, relevant, comm), trial(owned, relevant, comm);
-      d        = d_owned;
-      double E = winslow_energy(d);
-      if (!std::isfinite(E))
-        return false;
-      Vector residual(owned, comm), update(owned, comm),
-        trial_owned(owned, comm);
-      double previous_norm = std::numeric_limits<double>::infinity();
-      bool   fresh         = false;
-      for (unsigned int it = 0; it < max_iterations; ++it)
-        {
-          if (!hessian_current)
-            {
-              assemble_winslow(d, residual, true);
-              hessian_factors->factorise(hessian);
-              hessian_current = true;
-              fresh           = true;
-              ++total_factorisations;
-            }
-          else
-            assemble_winslow(d, residual, false);
-          ++total_newton_iterations;
-          residual *= -1.;
-          hessian_factors->solve(update, residual);
-          homogeneous.distribute(update);
-          const double norm  = update.linfty_norm();
-          const double slope = -(residual * update); // gradient . update
-          if (norm <= tolerance)
-            {
-              add_owned(1., update, d_owned);
-              return true;
-            }
-          // Backtracking (Armijo) on the energy, which is infinite for a
-          // folded quadrature point; the round-off allowance lets the full
-          // step through once the energy change is below it.
-          double alpha    = 1.;
-          bool   accepted = false;
-          for (unsigned int k = 0; slope < 0. && k < 30; ++k)
-            {
-              trial_owned = d_owned;
-              add_owned(alpha, update, trial_owned);
-              trial            = trial_owned;
-              const double E_t = winslow_energy(trial);
-              if (std::isfinite(E_t) &&
-                  E_t <= E + 1e-4 * alpha * slope + 1e-13 * std::abs(E))
-                {
-                  accepted = true;
-                  E        = E_t;
-                  break;
-                }
-              alpha *= 0.5;
-            }
-          if (!accepted)
-            {
-              if (fresh)
-                return false;
-              hessian_current = false; // retry with the exact Hessian
-              continue;
-            }
-          d_owned = trial_owned;
-          d       = d_owned;
-          // A lagged Hessian that contracts slowly is refreshed.
-          if (alpha < 1. || alpha * norm > 0.25 * previous_norm)
-            hessian_current = false;
-          previous_norm = alpha * norm;
-          fresh         = false;
-        }
-      return false;
-    }
-
-    void
-    MeshMotion::assemble_winslow(const Vector &d,
-                                 Vector       &residual,
-                                 const bool    with_matrix)
-    {
-      const unsigned int        n = cells->n_dofs;
-      FullMatrix<double>        A(n, n);
-      dealii::Vector<double>    r(n), d_local(n);
-      std::vector<Tensor<2, 2>> F, DG(n);
-      residual.reinit(owned, comm);
-      if (with_matrix)
-        hessian = 0.;
-      for (const auto &cell : cells->list)
-        {
-          for (unsigned int i = 0; i < n; ++i)
-            d_local[i] = d[cell.indices[i]];
-          cells->deformation_gradients(cell.gradients, d_local, F);
-          A = 0.;
-          r = 0.;
-          for (unsigned int q = 0; q < cells->n_q; ++q)
-            {
-              const double       w = cell.weight * cell.JxW[q];
-              const Tensor<2, 2> P = winslow::stress(F[q]);
-              for (unsigned int i = 0; i < n; ++i)
-                r[i] += w * scalar_product(P, cells->gradient(cell, q, i));
-              if (!with_matrix)
-                continue;
-              // The tangent is linear in the direction: apply it to the
-              // shape gradients once each.
-              for (unsigned int j = 0; j < n; ++j)
-                DG[j] =
-                  winslow::stress_derivative(F[q], cells->gradient(cell, q, j));
-              for (unsigned int i = 0; i < n; ++i)
-                for (unsigned int j = 0; j < n; ++j)
-                  A(i, j) +=
-                    w * scalar_product(cells->gradient(cell, q, i), DG[j]);
-            }
-          if (with_matrix)
-            homogeneous.distribute_local_to_global(
-              A, r, cell.indices, hessian, residual);
-          else
-            homogeneous.distribute_local_to_global(r, cell.indices, residual);
-        }
-      residual.compress(VectorOperation::add);
-      if (with_matrix)
-        hessian.compress(VectorOperation::add);
-    }
-
-    double
-    MeshMotion::winslow_energy(const Vector &d) const
-    {
-      const unsigned int        n = cells->n_dofs;
-      dealii::Vector<double>    d_local(n);
-      std::vector<Tensor<2, 2>> F;
-      double                    E = 0.;
-      for (const auto &cell : cells->list)
-        {
-          for (unsigned int i = 0; i < n; ++i)
-            d_local[i] = d[cell.indices[i]];
-          cells->deformation_gradients(cell.check_gradients, d_local, F);
-          for (const auto &F_check : F)
-            if (!(determinant(F_check) > 0.))
-              E = std::numeric_limits<double>::infinity();
-          cells->deformation_gradients(cell.gradients, d_local, F);
-          for (unsigned int q = 0; q < cells->n_q; ++q)
-            E += cell.weight * cell.JxW[q] * winslow::energy_density(F[q]);
-        }
-      return Utilities::MPI::sum(E, comm);
     }
 
     double

@@ -22,6 +22,8 @@ namespace mbshell
   namespace flow
   {
     class DirectFactorisation;
+    struct ReferenceCells;
+    class WinslowMinimiser;
 
     /// Shape measures of the deformed mesh.
     struct MeshQuality
@@ -139,15 +141,9 @@ namespace mbshell
       /// Newton iterations and Hessian factorisations of the Winslow
       /// motion so far (0 for laplace).
       unsigned int
-      newton_iterations() const
-      {
-        return total_newton_iterations;
-      }
+      newton_iterations() const;
       unsigned int
-      factorisations() const
-      {
-        return total_factorisations;
-      }
+      factorisations() const;
       /// Winslow solves (update()) and corrections (correct()) so far.
       unsigned int
       solves() const
@@ -161,7 +157,6 @@ namespace mbshell
       }
 
     private:
-      struct ReferenceCells;
       using Vector = dealii::TrilinosWrappers::MPI::Vector;
 
       /// d_owned = the Laplace extension of the boundary data of c.
@@ -181,18 +176,10 @@ namespace mbshell
                          const Vector                            &d_start,
                          const double                             s,
                          const Vector &current) const;
-      /// Minimise the Winslow functional for the boundary data of c.
+      /// Minimise the Winslow functional for the boundary data of c, in
+      /// load steps from the current displacement.
       void
       winslow_solve(const dealii::AffineConstraints<double> &c);
-      /// Newton from d_owned (valid, with the boundary data); false if
-      /// the line search or the iteration count fails.
-      bool
-      winslow_newton(Vector &d_owned);
-      /// Residual (and, if matrix, the Hessian) at d (ghosted).
-      void
-      assemble_winslow(const Vector &d, Vector &residual, const bool matrix);
-      double
-      winslow_energy(const Vector &d) const;
 
       const dealii::parallel::distributed::Triangulation<2> &tria;
       MPI_Comm                                               comm;
@@ -207,13 +194,12 @@ namespace mbshell
       dealii::IndexSet                       owned, relevant;
       std::unique_ptr<ReferenceCells>        cells;
       dealii::AffineConstraints<double>      homogeneous;
-      dealii::TrilinosWrappers::SparseMatrix matrix, hessian;
-      /// The Laplace matrix's (once) and the Winslow Hessian's (kept while
-      /// the iteration contracts; the analysis for good).
-      std::unique_ptr<DirectFactorisation> laplace_factors, hessian_factors;
-      bool                                 hessian_current = false;
-      unsigned int total_newton_iterations = 0, total_factorisations = 0;
-      unsigned int total_solves = 0, total_corrections = 0;
+      dealii::TrilinosWrappers::SparseMatrix matrix;
+      /// The Laplace matrix's factorisation (once).
+      std::unique_ptr<DirectFactorisation> laplace_factors;
+      /// With winslow: the minimiser for given boundary data.
+      std::unique_ptr<WinslowMinimiser> winslow;
+      unsigned int                      total_solves = 0, total_corrections = 0;
       dealii::TrilinosWrappers::MPI::Vector displacement_ghosted;
       /// MappingQEulerian adds its vector to the straight (Q1) cells: the
       /// mapping vector is d + (X_curved - X_Q1), X_curved the Q2
