@@ -4,6 +4,7 @@
 #include <mbshell/core/exceptions.h>
 #include <mbshell/core/parameters.h>
 #include <mbshell/dynamics/dynamic_parameters.h>
+#include <mbshell/dynamics/postprocessor.h>
 #include <mbshell/shell/bspline_curve.h>
 #include <mbshell/shell/reference_shape.h>
 
@@ -142,19 +143,10 @@ namespace mbshell
     std::vector<std::string>
     DynamicParameters::outputs()
     {
-      return {"timeseries.csv",
-              "periods.csv",
-              "shell-*.csv",
-              "shell-*.vtu",
-              "shell.pvd",
-              "flow_*.vtu",
-              "flow_*.pvtu",
-              "flow.pvd",
-              "extremes.csv",
-              "extreme-shapes.*",
-              "resonance.csv",
-              "spectrum.csv",
-              "checkpoint.bin*"};
+      std::vector<std::string> files{"checkpoint.bin*"};
+      for (const auto &entry : registered_postprocessors())
+        files.insert(files.end(), entry.files.begin(), entry.files.end());
+      return files;
     }
 
     Model

@@ -5,7 +5,6 @@
 #include <mbshell/core/parameters.h>
 #include <mbshell/core/timing.h>
 #include <mbshell/dynamics/dynamic_run.h>
-#include <mbshell/dynamics/postprocessors.h>
 #include <mbshell/flow/interface_postprocessing.h>
 #include <mbshell/shell/self_contact.h>
 #include <mbshell/time/coupled_bubble.h>
@@ -202,16 +201,9 @@ namespace mbshell
     void
     DynamicRun::add_standard_postprocessors()
     {
-      add_postprocessor(std::make_unique<TimeSeriesOutput>(*this));
-      add_postprocessor(std::make_unique<PeriodTableOutput>(*this));
-      add_postprocessor(std::make_unique<ShellCurveOutput>(*this));
-      if (prm.forcing.type == Forcing::Type::acoustic)
-        add_postprocessor(std::make_unique<ExtremeShapesOutput>(*this));
-      if (is_coupled() && prm.flow_fields)
-        add_postprocessor(std::make_unique<FlowFieldOutput>(*this));
-      add_postprocessor(std::make_unique<ProgressOutput>(*this));
-      if (prm.resonance.analyse)
-        add_postprocessor(std::make_unique<ResonanceOutput>(*this));
+      for (const auto &entry : registered_postprocessors())
+        if (entry.wanted(*this))
+          add_postprocessor(entry.create(*this));
     }
 
     std::string

@@ -36,6 +36,12 @@ namespace mbshell
       }
     } // namespace
 
+    MBSHELL_REGISTER_POSTPROCESSOR(TimeSeriesOutput,
+                                   "time series",
+                                   10,
+                                   ({"timeseries.csv"}),
+                                   [](const DynamicRun &) { return true; })
+
     TimeSeriesOutput::TimeSeriesOutput(const DynamicRun &run)
     {
       if (run.is_root())
@@ -67,6 +73,12 @@ namespace mbshell
       if (writer)
         writer->write(s);
     }
+
+    MBSHELL_REGISTER_POSTPROCESSOR(PeriodTableOutput,
+                                   "period table",
+                                   20,
+                                   ({"periods.csv"}),
+                                   [](const DynamicRun &) { return true; })
 
     PeriodTableOutput::PeriodTableOutput(const DynamicRun &run)
       : statistics(2. * numbers::PI)
@@ -131,6 +143,13 @@ namespace mbshell
         postprocess::write_pvd(in_output_directory(run, pvd_name), records);
     }
 
+    MBSHELL_REGISTER_POSTPROCESSOR(
+      ShellCurveOutput,
+      "shell curves",
+      30,
+      ({"shell-*.csv", "shell-*.vtu", "shell.pvd"}),
+      [](const DynamicRun &) { return true; })
+
     ShellCurveOutput::ShellCurveOutput(const DynamicRun &run)
       : CollectionOutput(run, "shell.pvd")
     {
@@ -148,6 +167,15 @@ namespace mbshell
       return base + ".vtu";
     }
 
+    MBSHELL_REGISTER_POSTPROCESSOR(FlowFieldOutput,
+                                   "flow fields",
+                                   50,
+                                   ({"flow_*.vtu", "flow_*.pvtu", "flow.pvd"}),
+                                   [](const DynamicRun &run) {
+                                     return run.is_coupled() &&
+                                            run.parameters().flow_fields;
+                                   })
+
     FlowFieldOutput::FlowFieldOutput(const DynamicRun &run)
       : CollectionOutput(run, "flow.pvd")
     {
@@ -163,6 +191,12 @@ namespace mbshell
                                             run.parameters().output.directory,
                                             index);
     }
+
+    MBSHELL_REGISTER_POSTPROCESSOR(ProgressOutput,
+                                   "progress",
+                                   60,
+                                   ({}),
+                                   [](const DynamicRun &) { return true; })
 
     ProgressOutput::ProgressOutput(const DynamicRun &run)
       : run(run)
@@ -189,6 +223,15 @@ namespace mbshell
       if (progress)
         progress->line(s.t);
     }
+
+    MBSHELL_REGISTER_POSTPROCESSOR(ExtremeShapesOutput,
+                                   "extreme shapes",
+                                   40,
+                                   ({"extremes.csv", "extreme-shapes.*"}),
+                                   [](const DynamicRun &run) {
+                                     return run.parameters().forcing.type ==
+                                            Forcing::Type::acoustic;
+                                   })
 
     ExtremeShapesOutput::ExtremeShapesOutput(const DynamicRun &run)
       : run(run)
@@ -313,6 +356,14 @@ namespace mbshell
           curves->truncate(points);
         }
     }
+
+    MBSHELL_REGISTER_POSTPROCESSOR(ResonanceOutput,
+                                   "resonance",
+                                   70,
+                                   ({"resonance.csv", "spectrum.csv"}),
+                                   [](const DynamicRun &run) {
+                                     return run.parameters().resonance.analyse;
+                                   })
 
     ResonanceOutput::ResonanceOutput(const DynamicRun &run)
       : run(run)

@@ -4,6 +4,11 @@
 #include <mbshell/core/checkpoint.h>
 #include <mbshell/postprocess/time_series.h>
 
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
 namespace mbshell
 {
   namespace dynamics
@@ -47,7 +52,59 @@ namespace mbshell
       {
       }
     };
+
+    class DynamicRun;
+
+    /**
+     * A postprocessor of the standard outputs, as registered: its name, its
+     * place among the others (the order in which a run calls them and
+     * saves them in its checkpoints), the files it writes (names or
+     * patterns with *, which a new run in the directory removes and a
+     * directory without an output record is refused for), whether a run
+     * wants it, and how it is made.
+     */
+    struct PostprocessorEntry
+    {
+      std::string                                                 name;
+      unsigned int                                                order = 0;
+      std::vector<std::string>                                    files;
+      std::function<bool(const DynamicRun &)>                     wanted;
+      std::function<std::unique_ptr<Postprocessor>(DynamicRun &)> create;
+    };
+
+    /// The registered postprocessors by order.
+    std::vector<PostprocessorEntry>
+    registered_postprocessors();
+
+    /// Registers an entry when the library (or program) is loaded.
+    struct PostprocessorRegistration
+    {
+      explicit PostprocessorRegistration(PostprocessorEntry entry);
+    };
   } // namespace dynamics
 } // namespace mbshell
+
+/**
+ * Registers the postprocessor CLASS (constructed from a DynamicRun) under
+ * NAME with its ORDER, its FILES (a braced list) and the condition WANTED
+ * (a callable on the const DynamicRun): one line beside the class, in the
+ * manner of ASPECT_REGISTER_POSTPROCESSOR. DynamicRun::
+ * add_standard_postprocessors() adds every registered one the run wants,
+ * and DynamicParameters::outputs() names their files.
+ */
+#define MBSHELL_REGISTER_POSTPROCESSOR(CLASS, NAME, ORDER, FILES, WANTED) \
+  namespace                                                               \
+  {                                                                       \
+    const ::mbshell::dynamics::PostprocessorRegistration                  \
+      registration_of_##CLASS(::mbshell::dynamics::PostprocessorEntry{    \
+        NAME,                                                             \
+        ORDER,                                                            \
+        std::vector<std::string> FILES,                                   \
+        WANTED,                                                           \
+        [](::mbshell::dynamics::DynamicRun &run)                          \
+          -> std::unique_ptr<::mbshell::dynamics::Postprocessor> {        \
+          return std::make_unique<CLASS>(run);                            \
+        }});                                                              \
+  }
 
 #endif
