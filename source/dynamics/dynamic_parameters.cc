@@ -19,6 +19,9 @@ namespace mbshell
       {Model::reduced, "reduced"},
       {Model::coupled, "coupled"}};
 
+    const SelectionNames<FlowFormat> DynamicParameters::flow_format_names =
+      {{FlowFormat::vtu, "vtu"}, {FlowFormat::hdf5, "hdf5"}};
+
     void
     DynamicParameters::add_parameters(ParameterHandler &prm)
     {
@@ -72,6 +75,14 @@ namespace mbshell
                     "output of a coupled run; false leaves them out of long "
                     "runs and sweeps, whose tables and shells are written "
                     "all the same.");
+      add_selection(prm,
+                    "Flow format",
+                    flow_format,
+                    flow_format_names,
+                    "vtu: flow_NNNNN.pvtu with one .vtu per rank and "
+                    "flow.pvd; hdf5: one flow_NNNNN.h5 of all ranks per "
+                    "output and flow.xdmf, the run's time series (ParaView "
+                    "opens it), fewer files for long runs.");
       prm.leave_subsection();
       prm.enter_subsection("Resonance");
       add_parameter(prm,

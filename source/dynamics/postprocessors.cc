@@ -173,7 +173,9 @@ namespace mbshell
                                    ({"flow_*.vtu", "flow_*.pvtu", "flow.pvd"}),
                                    [](const DynamicRun &run) {
                                      return run.is_coupled() &&
-                                            run.parameters().flow_fields;
+                                            run.parameters().flow_fields &&
+                                            run.parameters().flow_format ==
+                                              FlowFormat::vtu;
                                    })
 
     FlowFieldOutput::FlowFieldOutput(const DynamicRun &run)
@@ -190,6 +192,48 @@ namespace mbshell
                                             solver.solution(),
                                             run.parameters().output.directory,
                                             index);
+    }
+
+    MBSHELL_REGISTER_POSTPROCESSOR(FlowFieldHdf5Output,
+                                   "flow fields (HDF5)",
+                                   55,
+                                   ({"flow_*.h5", "flow.xdmf"}),
+                                   [](const DynamicRun &run) {
+                                     return run.is_coupled() &&
+                                            run.parameters().flow_fields &&
+                                            run.parameters().flow_format ==
+                                              FlowFormat::hdf5;
+                                   })
+
+    FlowFieldHdf5Output::FlowFieldHdf5Output(const DynamicRun &run)
+      : run(run)
+    {
+    }
+
+    void
+    FlowFieldHdf5Output::output(const postprocess::BubbleState &s,
+                                const unsigned int              index)
+    {
+      const auto &solver = run.coupled_bubble().integrator();
+      postprocess::write_flow_fields_hdf5(solver.navier_stokes(),
+                                          solver.mesh_motion(),
+                                          solver.solution(),
+                                          run.parameters().output.directory,
+                                          index,
+                                          s.t * run.scales().time * 1e6,
+                                          entries);
+    }
+
+    void
+    FlowFieldHdf5Output::save(checkpoint::Out &archive) const
+    {
+      archive << entries;
+    }
+
+    void
+    FlowFieldHdf5Output::load(checkpoint::In &archive)
+    {
+      archive >> entries;
     }
 
     MBSHELL_REGISTER_POSTPROCESSOR(ProgressOutput,

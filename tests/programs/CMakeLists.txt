@@ -31,6 +31,8 @@ mbshell_program_test(checkpoint_resume ${_dynamics} ${_sweep} ${_static}
   ${_dimpled_prm})
 mbshell_program_test(render_flow ${_dynamics} ${_dimpled_prm}
   ${MBSHELL_SOURCE_DIR}/contrib/render_flow.py)
+mbshell_program_test(flow_hdf5 ${_dynamics} ${_dimpled_prm}
+  ${MBSHELL_SOURCE_DIR}/contrib/flow_ranges.py)
 mbshell_program_test(collapse_stress ${_dynamics} ${_sweep} ${_dimpled_prm})
 mbshell_program_test(output_directory ${_static} ${_quick_static_prm})
 mbshell_program_test(write_failure ${_dynamics} ${_dimpled_prm})

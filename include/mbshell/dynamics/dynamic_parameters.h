@@ -29,6 +29,13 @@ namespace mbshell
       coupled    // the axisymmetric flow coupled to the B-spline shell
     };
 
+    /// The file format of the flow fields.
+    enum class FlowFormat
+    {
+      vtu, // flow_NNNNN.pvtu with a .vtu per rank, flow.pvd
+      hdf5 // flow_NNNNN.h5 (all ranks), flow.xdmf
+    };
+
     /// The step-response resonance analysis (doc/resonance.md).
     struct ResonanceParameters
     {
@@ -41,7 +48,8 @@ namespace mbshell
     /// Everything a dynamic run is built from (mbshell-dynamics' file).
     struct DynamicParameters
     {
-      static const SelectionNames<Model> model_names;
+      static const SelectionNames<Model>      model_names;
+      static const SelectionNames<FlowFormat> flow_format_names;
 
       PhysicalParameters              physical;
       shell::MembraneLawParameters    membrane;
@@ -61,6 +69,7 @@ namespace mbshell
       double checkpoint_interval = 1.;
       /// The liquid's fields (flow_*.vtu) at every output of a coupled run.
       bool                flow_fields = true;
+      FlowFormat          flow_format = FlowFormat::vtu;
       ResonanceParameters resonance;
 
       /// Every entry of mbshell-dynamics' file, bound to the members.

@@ -1,6 +1,8 @@
 #ifndef mbshell_dynamics_postprocessors_h
 #define mbshell_dynamics_postprocessors_h
 
+#include <deal.II/base/data_out_base.h>
+
 #include <mbshell/core/progress.h>
 #include <mbshell/dynamics/postprocessor.h>
 #include <mbshell/postprocess/period_table.h>
@@ -101,6 +103,25 @@ namespace mbshell
 
     /// One progress line per output (rank 0): percent, simulated time, wall
     /// time and ETA (the last two not in test mode).
+    /// The flow fields as HDF5 with an XDMF time series (Output/Flow
+    /// format = hdf5).
+    class FlowFieldHdf5Output : public Postprocessor
+    {
+    public:
+      explicit FlowFieldHdf5Output(const DynamicRun &run);
+      void
+      output(const postprocess::BubbleState &s,
+             const unsigned int              index) override;
+      void
+      save(checkpoint::Out &archive) const override;
+      void
+      load(checkpoint::In &archive) override;
+
+    private:
+      const DynamicRun              &run;
+      std::vector<dealii::XDMFEntry> entries;
+    };
+
     class ProgressOutput : public Postprocessor
     {
     public:
