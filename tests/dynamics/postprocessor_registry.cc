@@ -70,9 +70,11 @@ main(int argc, char **argv)
   for (const auto &e : dynamics::registered_postprocessors())
     names += (names.empty() ? "" : ", ") + e.name;
   out << "registered: " << names << std::endl;
-  MBSHELL_CHECK(names == "time series, period table, shell curves, extreme "
-                         "shapes, flow fields, progress, step counter, "
-                         "resonance",
+  MBSHELL_CHECK(names ==
+                  "time series, period table, shell curves, extreme "
+                  "shapes, flow fields, flow fields (HDF5), progress, step "
+                  "counter, "
+                  "resonance",
                 "registry " << names);
   const auto files = dynamics::DynamicParameters::outputs();
   const bool named =
