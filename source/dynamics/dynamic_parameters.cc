@@ -75,6 +75,19 @@ namespace mbshell
                     "output of a coupled run; false leaves them out of long "
                     "runs and sweeps, whose tables and shells are written "
                     "all the same.");
+      {
+        std::string names;
+        for (const auto &n : registered_postprocessor_names())
+          names += (names.empty() ? "" : "|") + n;
+        prm.add_parameter(
+          "Postprocessors",
+          postprocessors,
+          "The outputs a run writes, each where it applies (the flow "
+          "fields in coupled runs, the extreme shapes under acoustic "
+          "forcing, the resonance with Resonance/Analyse step response); "
+          "the default is every one (doc/dynamics-outputs.md).",
+          Patterns::List(Patterns::Selection(names), 0, 100, ","));
+      }
       add_selection(prm,
                     "Flow format",
                     flow_format,

@@ -6,7 +6,6 @@
 #include <mbshell/core/timing.h>
 #include <mbshell/dynamics/dynamic_run.h>
 #include <mbshell/flow/interface_postprocessing.h>
-#include <mbshell/shell/self_contact.h>
 #include <mbshell/time/coupled_bubble.h>
 
 #include "checkpoint_identity.h"
@@ -16,6 +15,7 @@
 #include <boost/archive/binary_oarchive.hpp>
 #include <boost/serialization/string.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -201,8 +201,11 @@ namespace mbshell
     void
     DynamicRun::add_standard_postprocessors()
     {
+      const auto &listed = prm.postprocessors;
       for (const auto &entry : registered_postprocessors())
-        if (entry.wanted(*this))
+        if (std::find(listed.begin(), listed.end(), entry.name) !=
+              listed.end() &&
+            entry.wanted(*this))
           add_postprocessor(entry.create(*this));
     }
 
@@ -286,16 +289,7 @@ namespace mbshell
         2. * numbers::PI * prm.checkpoint_interval;
       auto notify = [&](const time::StepReport *report) {
         const auto scope = timed_section(timer.get(), "output");
-        // The model has no contact law: a shell that touches itself is no
-        // result, and the run stops before its outputs see it.
-        if (coupled)
-          {
-            const std::string contact = shell::self_contact(curve, shape());
-            if (!contact.empty())
-              throw SolverFailure(
-                "shell self-contact at t = " + format(model->time()) + " (" +
-                format(model->time() * sc.time * 1e6) + " us): " + contact);
-          }
+        model->check_state();
         postprocess::BubbleState s = state();
         if (report)
           {

@@ -39,5 +39,14 @@ namespace mbshell
                 [](const auto &a, const auto &b) { return a.order < b.order; });
       return entries;
     }
+
+    std::vector<std::string>
+    registered_postprocessor_names()
+    {
+      std::vector<std::string> names;
+      for (const auto &e : registered_postprocessors())
+        names.push_back(e.name);
+      return names;
+    }
   } // namespace dynamics
 } // namespace mbshell

@@ -195,7 +195,7 @@ namespace mbshell
     }
 
     MBSHELL_REGISTER_POSTPROCESSOR(FlowFieldHdf5Output,
-                                   "flow fields (HDF5)",
+                                   "flow fields HDF5",
                                    55,
                                    ({"flow_*.h5", "flow.xdmf"}),
                                    [](const DynamicRun &run) {

@@ -8,6 +8,7 @@
 #include <deal.II/base/timer.h>
 
 #include <mbshell/core/checkpoint.h>
+#include <mbshell/core/exceptions.h>
 #include <mbshell/dynamics/dynamic_run.h>
 #include <mbshell/flow/interface_postprocessing.h>
 #include <mbshell/shell/self_contact.h>
@@ -38,6 +39,12 @@ namespace mbshell
       /// F_P, F_V of the last step (none before the first).
       virtual void
       add_forces(postprocess::BubbleState &) const
+      {
+      }
+      /// Throws SolverFailure if the state now is no result of the model
+      /// (before the postprocessors see it).
+      virtual void
+      check_state() const
       {
       }
       /// Steps to t_end; a step never passes next_stop() if the model can
@@ -199,6 +206,18 @@ namespace mbshell
                                                       solver.solution());
         s.F_P              = forces.F_P;
         s.F_V              = forces.F_V;
+      }
+      /// The model has no contact law: a shell that touches itself is no
+      /// result.
+      void
+      check_state() const override
+      {
+        const std::string contact =
+          shell::self_contact(run.curve, bubble.shape());
+        if (!contact.empty())
+          throw SolverFailure("shell self-contact at t = " + format(time()) +
+                              " (" + format(time() * run.sc.time * 1e6) +
+                              " us): " + contact);
       }
       void
       advance(

@@ -72,7 +72,7 @@ main(int argc, char **argv)
   out << "registered: " << names << std::endl;
   MBSHELL_CHECK(names ==
                   "time series, period table, shell curves, extreme "
-                  "shapes, flow fields, flow fields (HDF5), progress, step "
+                  "shapes, flow fields, flow fields HDF5, progress, step "
                   "counter, "
                   "resonance",
                 "registry " << names);
@@ -116,4 +116,27 @@ main(int argc, char **argv)
   const bool no_flow = !std::filesystem::exists("out/flow.pvd");
   out << "no flow fields for the reduced model: " << no_flow << std::endl;
   MBSHELL_CHECK(no_flow, "flow fields written by a reduced run");
+
+  // Output/Postprocessors without the counter (the default lists it).
+  const bool listed_by_default =
+    std::find(p.postprocessors.begin(),
+              p.postprocessors.end(),
+              "step counter") != p.postprocessors.end();
+  p.postprocessors.erase(std::find(p.postprocessors.begin(),
+                                   p.postprocessors.end(),
+                                   "step counter"));
+  std::filesystem::remove_all("out");
+  std::filesystem::create_directories("out");
+  {
+    dynamics::DynamicRun run(p, MPI_COMM_WORLD);
+    run.add_standard_postprocessors();
+    run.run();
+  }
+  const bool left_out = !std::filesystem::exists("out/counts.csv") &&
+                        std::filesystem::exists("out/timeseries.csv");
+  out << "listed by default: " << listed_by_default
+      << "; left out of Output/Postprocessors, not run: " << left_out
+      << std::endl;
+  MBSHELL_CHECK(listed_by_default && left_out,
+                "Output/Postprocessors not obeyed");
 }

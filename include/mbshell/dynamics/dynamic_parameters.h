@@ -5,6 +5,7 @@
 #include <mbshell/core/physical_parameters.h>
 #include <mbshell/core/program.h>
 #include <mbshell/core/selection.h>
+#include <mbshell/dynamics/postprocessor.h>
 #include <mbshell/flow/exterior_mesh.h>
 #include <mbshell/flow/flow_parameters.h>
 #include <mbshell/shell/discretisation.h>
@@ -68,8 +69,12 @@ namespace mbshell
       /// Checkpoints, in forcing periods (0: none).
       double checkpoint_interval = 1.;
       /// The liquid's fields (flow_*.vtu) at every output of a coupled run.
-      bool                flow_fields = true;
-      FlowFormat          flow_format = FlowFormat::vtu;
+      bool       flow_fields = true;
+      FlowFormat flow_format = FlowFormat::vtu;
+      /// Output/Postprocessors: the registered postprocessors a run may add
+      /// (each where it applies).
+      std::vector<std::string> postprocessors =
+        registered_postprocessor_names();
       ResonanceParameters resonance;
 
       /// Every entry of mbshell-dynamics' file, bound to the members.

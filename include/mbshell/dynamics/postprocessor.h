@@ -76,6 +76,10 @@ namespace mbshell
     std::vector<PostprocessorEntry>
     registered_postprocessors();
 
+    /// Their names, by order (the default of Output/Postprocessors).
+    std::vector<std::string>
+    registered_postprocessor_names();
+
     /// Registers an entry when the library (or program) is loaded.
     struct PostprocessorRegistration
     {
