@@ -31,6 +31,9 @@ Generators:
                          Newton tolerance of their parameters.prm, the speed
                          of each period FIRST..LAST (mm/s) and the volume
                          range over them
+  resonance RUN...        run folders' resonance.csv side by side: case,
+                         the step of ε, the FFT peak and the fitted
+                         frequency with its standard error, the damping
   means FIRST LAST RUN...
                          run folders side by side: the steps per period of
                          their parameters.prm (Maximum step), the mean speed
@@ -186,9 +189,25 @@ def means_table(first, last, *runs):
     return lines
 
 
+def resonance_table(*runs):
+    lines = ["| run | case | ε step | f_fft (MHz) | f_fit (MHz) | damping "
+             "(1/us) |", "|---|---|---|---|---|---|"]
+    for run in runs:
+        for r in results.rows(os.path.join(ROOT, run, "resonance.csv")):
+            lines.append("| %s | %s | %s → %s | %s | %s ± %s | %s |" % (
+                os.path.basename(run), r["case"],
+                significant(float(r["start_eps"])),
+                significant(float(r["step_eps"])),
+                fixed(float(r["f_fft_MHz"]), 3),
+                fixed(float(r["f_fit_MHz"]), 4),
+                significant(float(r["f_fit_std_MHz"]), 1),
+                fixed(float(r["damping_per_us"]), 3)))
+    return lines
+
+
 GENERATORS = {"sweep": sweep_table, "settling": settling_table,
               "critical": critical_table, "periods": periods_table,
-              "means": means_table}
+              "means": means_table, "resonance": resonance_table}
 
 
 def rewrite(page):
