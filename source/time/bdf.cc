@@ -1,4 +1,5 @@
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/lac/lapack_full_matrix.h>
 
 #include <mbshell/core/exceptions.h>
 #include <mbshell/core/parameters.h>
@@ -17,43 +18,34 @@ namespace mbshell
     bdf_amplification(const unsigned int order, const std::complex<double> z)
     {
       // Fixed steps: sum_i a_i y_{n+1-i} = z y_{n+1}, a the BDF weights of
-      // equal steps. The roots of (a_0 - z) r^k + a_1 r^(k-1) + ... + a_k,
-      // made monic, by the Durand-Kerner iteration.
+      // equal steps, so y_{n+1} = sum_{j>=1} c_j y_{n+1-j} with
+      // c_j = -a_j / (a_0 - z). The amplification is the spectral radius of
+      // that recurrence's companion matrix C, taken as the real matrix
+      // [[Re C, -Im C], [Im C, Re C]], whose eigenvalues are those of C and
+      // of its conjugate (the same moduli).
       std::vector<double> times(order + 1);
       for (unsigned int i = 0; i <= order; ++i)
         times[i] = -double(i);
-      const std::vector<double>         a = lagrange_weights(times, 0., 1);
-      std::vector<std::complex<double>> c(order + 1);
-      for (unsigned int i = 0; i <= order; ++i)
-        c[i] = (i == 0 ? a[0] - z : std::complex<double>(a[i])) / (a[0] - z);
-      const auto p = [&](const std::complex<double> r) {
-        std::complex<double> v = 0.;
-        for (const auto &ci : c)
-          v = v * r + ci;
-        return v;
-      };
-      std::vector<std::complex<double>> roots(order);
-      for (unsigned int i = 0; i < order; ++i)
-        roots[i] = std::pow(std::complex<double>(0.4, 0.9), double(i));
-      for (unsigned int it = 0; it < 500; ++it)
+      const std::vector<double> a = lagrange_weights(times, 0., 1);
+      const unsigned int        k = order;
+      LAPACKFullMatrix<double>  M(2 * k, 2 * k);
+      for (unsigned int j = 0; j < k; ++j)
         {
-          double change = 0.;
-          for (unsigned int i = 0; i < order; ++i)
-            {
-              std::complex<double> d = 1.;
-              for (unsigned int j = 0; j < order; ++j)
-                if (j != i)
-                  d *= roots[i] - roots[j];
-              const std::complex<double> step = p(roots[i]) / d;
-              roots[i] -= step;
-              change = std::max(change, std::abs(step));
-            }
-          if (change < 1e-15)
-            break;
+          const std::complex<double> c = -a[j + 1] / (a[0] - z);
+          M(0, j)                      = c.real();
+          M(0, k + j)                  = -c.imag();
+          M(k, j)                      = c.imag();
+          M(k, k + j)                  = c.real();
         }
+      for (unsigned int i = 1; i < k; ++i)
+        {
+          M(i, i - 1)         = 1.;
+          M(k + i, k + i - 1) = 1.;
+        }
+      M.compute_eigenvalues();
       double largest = 0.;
-      for (const auto &r : roots)
-        largest = std::max(largest, std::abs(r));
+      for (unsigned int i = 0; i < 2 * k; ++i)
+        largest = std::max(largest, std::abs(M.eigenvalue(i)));
       return largest;
     }
 
