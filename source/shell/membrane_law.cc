@@ -14,12 +14,19 @@ namespace mbshell
   {
     namespace
     {
-      /// Every alternative of the variant, default-constructed.
       template <std::size_t... I>
       std::array<MembraneLaw, sizeof...(I)>
       all_laws(std::index_sequence<I...>)
       {
         return {MembraneLaw(std::in_place_index<I>)...};
+      }
+
+      /// Every alternative of the variant, default-constructed.
+      std::array<MembraneLaw, std::variant_size_v<MembraneLaw>>
+      default_laws()
+      {
+        return all_laws(
+          std::make_index_sequence<std::variant_size_v<MembraneLaw>>());
       }
 
       /// The constants of a law (a copy: constants() binds its members).
@@ -60,8 +67,7 @@ namespace mbshell
     }
 
     MembraneLawParameters::MembraneLawParameters()
-      : laws(all_laws(
-          std::make_index_sequence<std::variant_size_v<MembraneLaw>>()))
+      : laws(default_laws())
     {
     }
 
@@ -104,8 +110,7 @@ namespace mbshell
     void
     MembraneLawParameters::check() const
     {
-      const auto defaults =
-        all_laws(std::make_index_sequence<std::variant_size_v<MembraneLaw>>());
+      const auto defaults = default_laws();
       for (unsigned int k = 0; k < laws.size(); ++k)
         {
           const std::string n = membrane_law_name(laws[k]);

@@ -101,8 +101,6 @@ namespace mbshell
       write(const unsigned int index) override;
     };
 
-    /// One progress line per output (rank 0): percent, simulated time, wall
-    /// time and ETA (the last two not in test mode).
     /// The flow fields as HDF5 with an XDMF time series (Output/Flow
     /// format = hdf5).
     class FlowFieldHdf5Output : public Postprocessor
@@ -122,6 +120,8 @@ namespace mbshell
       std::vector<dealii::XDMFEntry> entries;
     };
 
+    /// One progress line per output (rank 0): percent, simulated time, wall
+    /// time and ETA (the last two not in test mode).
     class ProgressOutput : public Postprocessor
     {
     public:
