@@ -40,6 +40,7 @@ Generators:
                          over periods FIRST..LAST, the spread of its
                          two-period means, the volume range over them
 """
+import math
 import os
 import re
 import statistics
@@ -147,6 +148,18 @@ def prm_value(prm_path, entry):
     raise SystemExit("%s: no entry '%s'" % (prm_path, entry))
 
 
+def steps_per_period(prm_path):
+    """The steps per forcing period its Maximum step asks for (steps are in
+    units of 1/omega)."""
+    return round(2 * math.pi / float(prm_value(prm_path, "Maximum step")))
+
+
+def volume_range(period_rows):
+    """V_min–V_max over the given rows of a periods.csv."""
+    return "%s–%s" % (fixed(min(float(r["V_min"]) for r in period_rows), 3),
+                      fixed(max(float(r["V_max"]) for r in period_rows), 3))
+
+
 def periods_table(first, last, *runs):
     first, last = int(first), int(last)
     lines = ["| run | steps per period asked | Newton tolerance | " +
@@ -157,15 +170,12 @@ def periods_table(first, last, *runs):
     for run in runs:
         folder = os.path.join(ROOT, run)
         prm = os.path.join(folder, "parameters.prm")
-        steps = 2 * 3.141592653589793 / float(prm_value(prm, "Maximum step"))
         p = results.rows(os.path.join(folder, "periods.csv"))[first - 1:last]
         speeds = " | ".join(significant(1e3 * float(r["u_mean_m_per_s"]))
                             for r in p)
-        lines.append("| %s | %d | %s | %s | %s–%s |" % (
-            os.path.basename(run), round(steps),
-            prm_value(prm, "Newton tolerance"), speeds,
-            fixed(min(float(r["V_min"]) for r in p), 3),
-            fixed(max(float(r["V_max"]) for r in p), 3)))
+        lines.append("| %s | %d | %s | %s | %s |" % (
+            os.path.basename(run), steps_per_period(prm),
+            prm_value(prm, "Newton tolerance"), speeds, volume_range(p)))
     return lines
 
 
@@ -177,15 +187,12 @@ def means_table(first, last, *runs):
     for run in runs:
         folder = os.path.join(ROOT, run)
         prm = os.path.join(folder, "parameters.prm")
-        steps = 2 * 3.141592653589793 / float(prm_value(prm, "Maximum step"))
         p = results.rows(os.path.join(folder, "periods.csv"))
         mean, spread = window_mean_spread(
             [float(r["u_mean_m_per_s"]) for r in p], first, last)
-        w = p[first - 1:last]
-        lines.append("| %s | %d | %d | %s | %s | %s–%s |" % (
-            os.path.basename(run), round(steps), len(p), mean, spread,
-            fixed(min(float(r["V_min"]) for r in w), 3),
-            fixed(max(float(r["V_max"]) for r in w), 3)))
+        lines.append("| %s | %d | %d | %s | %s | %s |" % (
+            os.path.basename(run), steps_per_period(prm), len(p), mean,
+            spread, volume_range(p[first - 1:last])))
     return lines
 
 
