@@ -214,11 +214,23 @@ namespace mbshell
     void
     MeshMotion::set_displacement(const TrilinosWrappers::MPI::Vector &d)
     {
+      store(d, nullptr);
+    }
+
+    void
+    MeshMotion::store(const Vector &d, const dealii::Vector<double> *Y)
+    {
       TrilinosWrappers::MPI::Vector d_owned(owned, comm);
       add_owned(1., d, d_owned);
       displacement_ghosted = d_owned;
       add_owned(1., curvature_offset, d_owned);
       mapping_vector = d_owned;
+      boundary_known = Y != nullptr;
+      if (Y)
+        {
+          boundary_Y     = *Y;
+          boundary_shift = following->shift(*Y);
+        }
     }
 
     void
@@ -304,23 +316,100 @@ namespace mbshell
     }
 
     void
-    MeshMotion::correct(const InterfaceDisplacement &interface_displacement,
-                        const double                 shift_z)
+    MeshMotion::follow(const SolutionFollowingMotion &motion,
+                       const unsigned int             n_coefficients)
     {
-      if (type == MeshMotionType::laplace)
+      following      = &motion;
+      boundary_known = false;
+      column_extensions.clear();
+      if (!motion.affine())
+        return;
+      const dealii::Vector<double> zero(n_coefficients);
+      const auto                   offset = [&](const Point<2> &X) {
+        return motion.displacement(zero, X);
+      };
+      harmonic_extension(boundary_data(offset, 0.), offset_extension);
+      harmonic_extension(
+        boundary_data([](const Point<2> &) { return Tensor<1, 2>(); }, 1.),
+        shift_extension);
+      dealii::Vector<double> e(n_coefficients);
+      for (unsigned int j = 0; j < n_coefficients; ++j)
         {
-          // The Laplace extension is linear: the same mesh as update().
-          update(interface_displacement, shift_z);
+          e                 = 0.;
+          e[j]              = 1.;
+          const auto column = [&](const Point<2> &X) {
+            return motion.displacement(e, X) - motion.displacement(zero, X);
+          };
+          column_extensions.emplace_back();
+          harmonic_extension(boundary_data(column, 0.),
+                             column_extensions.back());
+        }
+    }
+
+    void
+    MeshMotion::update(const dealii::Vector<double> &Y)
+    {
+      AssertThrow(following, ExcMessage("MeshMotion::follow() first"));
+      const double shift = following->shift(Y);
+      if (type == MeshMotionType::laplace && !column_extensions.empty())
+        {
+          // The Laplace extension is linear in the boundary data.
+          Vector d = offset_extension;
+          d.add(shift, shift_extension);
+          for (unsigned int j = 0; j < Y.size(); ++j)
+            if (Y[j] != 0.)
+              d.add(Y[j], column_extensions[j]);
+          ++total_solves;
+          store(d, &Y);
           return;
         }
-      const AffineConstraints<double> c =
-        boundary_data(interface_displacement, shift_z);
+      update([&](const Point<2> &X) { return following->displacement(Y, X); },
+             shift);
+      boundary_known = true;
+      boundary_Y     = Y;
+      boundary_shift = shift;
+    }
+
+    void
+    MeshMotion::correct(const dealii::Vector<double> &Y)
+    {
+      AssertThrow(following, ExcMessage("MeshMotion::follow() first"));
+      if (type == MeshMotionType::laplace)
+        {
+          update(Y);
+          return;
+        }
+      if (column_extensions.empty() || !boundary_known)
+        {
+          correct_by_interpolation(Y);
+          return;
+        }
+      // The change of the boundary data is that of the coefficients and
+      // of the shift since the last update or correction.
+      Vector d(owned, comm);
+      add_owned(1., displacement_ghosted, d);
+      for (unsigned int j = 0; j < Y.size(); ++j)
+        if (Y[j] != boundary_Y[j])
+          d.add(Y[j] - boundary_Y[j], column_extensions[j]);
+      const double shift = following->shift(Y);
+      if (shift != boundary_shift)
+        d.add(shift - boundary_shift, shift_extension);
+      store(d, &Y);
+      ++total_corrections;
+    }
+
+    void
+    MeshMotion::correct_by_interpolation(const dealii::Vector<double> &Y)
+    {
+      const AffineConstraints<double> c = boundary_data(
+        [&](const Point<2> &X) { return following->displacement(Y, X); },
+        following->shift(Y));
       Vector d;
       harmonic_extension(
         boundary_increment(c, displacement_ghosted, 1., displacement_ghosted),
         d);
       add_owned(1., displacement_ghosted, d);
-      set_displacement(d);
+      store(d, &Y);
       ++total_corrections;
     }
 

@@ -109,6 +109,8 @@ namespace mbshell
                                            flow_parameters.mesh_stiffening,
                                            flow_parameters.direct_solver,
                                            flow_parameters.winslow_tolerance);
+      if (following)
+        mesh->follow(*following, Y0.size());
       ns = std::make_unique<flow::AxisymmetricNavierStokes>(tria,
                                                             *mesh,
                                                             flow_parameters,
@@ -158,13 +160,10 @@ namespace mbshell
     {
       if (following)
         {
-          const auto interface = [&](const Point<2> &X) {
-            return following->displacement(shape_iterate, X);
-          };
           if (correction)
-            mesh->correct(interface, following->shift(shape_iterate));
+            mesh->correct(shape_iterate);
           else
-            mesh->update(interface, following->shift(shape_iterate));
+            mesh->update(shape_iterate);
         }
       else
         mesh->update(

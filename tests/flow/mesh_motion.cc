@@ -5,18 +5,26 @@
 // a moving, deforming mesh: the bubble translates at U = 0.5 with the
 // liquid moving with it (u = U e_z, p = P_inf is exact) while the outer
 // sphere stays fixed, so the mesh is compressed in front and stretched
-// behind.
+// behind. (4) With a following motion that is affine in its coefficients,
+// the mesh built from the precomputed column extensions equals the one
+// built by interpolating the boundary data (Laplace update, Winslow
+// correction) to round-off.
 
 #include <deal.II/base/mpi.h>
 
+#include <deal.II/distributed/tria.h>
+
 #include <mbshell/flow/analytic_solutions.h>
 #include <mbshell/flow/interface_postprocessing.h>
+#include <mbshell/flow/mesh_motion.h>
 #include <mbshell/time/prescribed_flow.h>
 
 #include <boost/math/special_functions/legendre.hpp>
 
 #include <cmath>
 #include <fstream>
+
+#include <mbshell/flow/vector_helpers.h>
 
 #include "../tests.h"
 #include "flow_tests.h"
@@ -91,6 +99,52 @@ namespace
   private:
     const double U;
   };
+
+  /// Y0 P2 + Y1 P3 in the normal direction plus Y2 e_z; the outer sphere
+  /// follows by sin(Y2) (any function of Y). Declared affine or not.
+  class ModeSum : public flow::SolutionFollowingMotion
+  {
+  public:
+    explicit ModeSum(const bool declared_affine)
+      : declared_affine(declared_affine)
+    {
+    }
+    Tensor<1, 2>
+    displacement(const Vector<double> &Y, const Point<2> &X) const override
+    {
+      const double c = X[1] / X.norm();
+      Tensor<1, 2> d = (Y[0] * boost::math::legendre_p(2, c) +
+                        Y[1] * boost::math::legendre_p(3, c)) *
+                       X / X.norm();
+      d[1] += Y[2];
+      return d;
+    }
+    double
+    shift(const Vector<double> &Y) const override
+    {
+      return std::sin(Y[2]);
+    }
+    bool
+    affine() const override
+    {
+      return declared_affine;
+    }
+
+  private:
+    const bool declared_affine;
+  };
+
+  /// max |a - b| of two displacements.
+  double
+  max_difference(const TrilinosWrappers::MPI::Vector &a,
+                 const TrilinosWrappers::MPI::Vector &b)
+  {
+    TrilinosWrappers::MPI::Vector diff(a.locally_owned_elements(),
+                                       MPI_COMM_WORLD);
+    flow::add_owned(1., a, diff);
+    flow::add_owned(-1., b, diff);
+    return diff.linfty_norm();
+  }
 
   flow::ExteriorMeshParameters
   mesh_parameters()
@@ -171,5 +225,48 @@ main(int argc, char **argv)
         << std::endl;
     MBSHELL_CHECK(e.velocity_L2 < 1e-10 && e.pressure_L2 < 1e-10,
                   "steady state drifts");
+  }
+  {
+    parallel::distributed::Triangulation<2> tria(MPI_COMM_WORLD);
+    flow::make_exterior_mesh(tria, mesh_parameters());
+    const ModeSum        affine(true), general(false);
+    const Vector<double> Y0({0.2, -0.1, 0.3}), Y1({0.21, -0.09, 0.31});
+    double               laplace_difference = 0., winslow_difference = 0.;
+    flow::MeshMotion     by_columns(tria), by_interpolation(tria);
+    by_columns.follow(affine, 3);
+    by_interpolation.follow(general, 3);
+    by_columns.update(Y1);
+    by_interpolation.update(Y1);
+    laplace_difference = max_difference(by_columns.displacement(),
+                                        by_interpolation.displacement());
+    flow::MeshMotion w_columns(tria, flow::MeshMotionType::winslow),
+      w_interpolation(tria, flow::MeshMotionType::winslow);
+    w_columns.follow(affine, 3);
+    w_interpolation.follow(general, 3);
+    w_columns.update(Y0);
+    w_interpolation.update(Y0);
+    w_columns.correct(Y1);
+    w_interpolation.correct(Y1);
+    winslow_difference =
+      max_difference(w_columns.displacement(), w_interpolation.displacement());
+    // The correction moved the mesh (it is not a no-op).
+    flow::MeshMotion w_start(tria, flow::MeshMotionType::winslow);
+    w_start.follow(general, 3);
+    w_start.update(Y0);
+    const double moved =
+      max_difference(w_columns.displacement(), w_start.displacement());
+    std::cout << "affine following motion: laplace " << laplace_difference
+              << ", winslow correction " << winslow_difference << " (moved "
+              << moved << ")" << std::endl;
+    out << "affine following motion: columns against interpolation: "
+           "laplace update and winslow correction agree (1e-12), the "
+           "correction moved the mesh (> 1e-3): "
+        << (laplace_difference < 1e-12 && winslow_difference < 1e-12 &&
+            moved > 1e-3)
+        << std::endl;
+    MBSHELL_CHECK(laplace_difference < 1e-12 && winslow_difference < 1e-12,
+                  "column extensions differ: " << laplace_difference << ", "
+                                               << winslow_difference);
+    MBSHELL_CHECK(moved > 1e-3, "correction did not move the mesh");
   }
 }

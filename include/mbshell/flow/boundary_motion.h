@@ -46,6 +46,13 @@ namespace mbshell
       /// Rigid translation of the whole mesh along z.
       virtual double
       shift(const dealii::Vector<double> &Y) const = 0;
+      /// Whether displacement(Y, X) is affine in Y. The mesh motion then
+      /// extends each of its columns once (MeshMotion::follow).
+      virtual bool
+      affine() const
+      {
+        return false;
+      }
     };
   } // namespace flow
 } // namespace mbshell

@@ -12,10 +12,12 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <mbshell/flow/boundary_motion.h>
 #include <mbshell/flow/flow_parameters.h>
 
 #include <functional>
 #include <memory>
+#include <vector>
 
 namespace mbshell
 {
@@ -82,15 +84,29 @@ namespace mbshell
       update(const InterfaceDisplacement &interface_displacement,
              const double                 shift_z);
 
-      /// A small change of the interface (a Newton correction within a
-      /// time step): the current displacement plus the Laplace extension
-      /// of the change of the boundary data, without a Winslow solve. The
-      /// cells keep the shapes of the last solve up to the size of the
-      /// change; the caller checks min_jacobian_ratio(). For laplace the
-      /// same as update().
+      /// From now on the interface follows motion, whose coefficients Y
+      /// (the coupled bubble's shell, n_coefficients of them) update(Y)
+      /// and correct(Y) take. If the motion is affine in Y, the Laplace
+      /// extensions of g(0, .), of each column g(e_j, .) - g(0, .) and of a
+      /// unit shift are computed here (n_coefficients + 2 solves): a
+      /// correction, and for laplace every update, is then a combination of
+      /// them instead of a boundary interpolation and a solve.
       void
-      correct(const InterfaceDisplacement &interface_displacement,
-              const double                 shift_z);
+      follow(const SolutionFollowingMotion &motion,
+             const unsigned int             n_coefficients);
+
+      /// update() for the interface of the followed motion at Y.
+      void
+      update(const dealii::Vector<double> &Y);
+
+      /// A small change of the followed interface (a Newton correction
+      /// within a time step): the current displacement plus the Laplace
+      /// extension of the change of the boundary data, without a Winslow
+      /// solve. The cells keep the shapes of the last solve up to the size
+      /// of the change; the caller checks min_jacobian_ratio(). For
+      /// laplace the same as update(Y).
+      void
+      correct(const dealii::Vector<double> &Y);
 
       MeshMotionType
       motion_type() const
@@ -109,7 +125,8 @@ namespace mbshell
       {
         return displacement_ghosted;
       }
-      /// Set the displacement directly (e.g. from a saved level).
+      /// Set the displacement directly (e.g. from a saved level); its
+      /// boundary data are then unknown to correct().
       void
       set_displacement(const dealii::TrilinosWrappers::MPI::Vector &d);
       /// Owned-only vector layout, for history storage.
@@ -159,6 +176,13 @@ namespace mbshell
     private:
       using Vector = dealii::TrilinosWrappers::MPI::Vector;
 
+      /// The displacement d, whose boundary data are those of the followed
+      /// motion at Y (nullptr: unknown).
+      void
+      store(const Vector &d, const dealii::Vector<double> *Y);
+      /// correct(Y) by interpolating the change of the boundary data.
+      void
+      correct_by_interpolation(const dealii::Vector<double> &Y);
       /// d_owned = the Laplace extension of the boundary data of c.
       void
       harmonic_extension(const dealii::AffineConstraints<double> &c,
@@ -200,6 +224,17 @@ namespace mbshell
       /// With winslow: the minimiser for given boundary data.
       std::unique_ptr<WinslowMinimiser> winslow;
       unsigned int                      total_solves = 0, total_corrections = 0;
+      /// The followed motion (nullptr: none) and, if it is affine, the
+      /// Laplace extensions of its offset g(0, .), of its columns and of a
+      /// unit shift (owned vectors).
+      const SolutionFollowingMotion *following = nullptr;
+      Vector                         offset_extension, shift_extension;
+      std::vector<Vector>            column_extensions;
+      /// The coefficients and shift whose boundary data the displacement
+      /// holds, if known.
+      bool                                  boundary_known = false;
+      dealii::Vector<double>                boundary_Y;
+      double                                boundary_shift = 0.;
       dealii::TrilinosWrappers::MPI::Vector displacement_ghosted;
       /// MappingQEulerian adds its vector to the straight (Q1) cells: the
       /// mapping vector is d + (X_curved - X_Q1), X_curved the Q2

@@ -105,6 +105,12 @@ namespace mbshell
       {
         return coupling.shell().centroid_z(q) - z0;
       }
+      /// The interface is the B-spline curve of the coefficients q.
+      bool
+      affine() const override
+      {
+        return true;
+      }
 
     private:
       const ShellCoupling &coupling;
