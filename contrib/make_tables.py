@@ -34,6 +34,14 @@ Generators:
   resonance RUN...        run folders' resonance.csv side by side: case,
                          the step of ε, the FFT peak and the fitted
                          frequency with its standard error, the damping
+  branches CSV...         static studies' branches.csv side by side: the
+                         folder, branch, points and why it ended
+  contact FOLDER BRANCH EPS...
+                         a static study's branch-BRANCH.csv through contact
+                         at the points nearest to each EPS: eps, V/V0, the
+                         pole gap and the smallest gap (units of R0) and
+                         both against the contact gap d_hat of the
+                         folder's parameters.prm
   means FIRST LAST RUN...
                          run folders side by side: the steps per period of
                          their parameters.prm (Maximum step), the mean speed
@@ -212,7 +220,44 @@ def resonance_table(*runs):
     return lines
 
 
-GENERATORS = {"sweep": sweep_table, "settling": settling_table,
+def branches_table(*csv_paths):
+    lines = ["| run | branch | points | ended |", "|---|---|---|---|"]
+    for path in csv_paths:
+        for r in results.rows(os.path.join(ROOT, path)):
+            lines.append("| %s | %s | %s | %s |" % (
+                os.path.basename(os.path.dirname(path)), r["branch"],
+                r["points"], r["termination"]))
+    return lines
+
+
+def contact_gap(prm_path):
+    """d_hat / R0 = Gap x 3 sqrt(kb / chi) / R0 (doc/contact.md)."""
+    kb = float(prm_value(prm_path, "Bending modulus kb (N m)"))
+    chi = float(prm_value(prm_path, "Area dilatation modulus chi (N/m)"))
+    R0 = 1e-6 * float(prm_value(prm_path, "Equivalent radius R0 (um)"))
+    return float(prm_value(prm_path, "Gap")) * 3 * math.sqrt(kb / chi) / R0
+
+
+def contact_table(folder, branch, *eps_values):
+    folder = os.path.join(ROOT, folder)
+    prm = os.path.join(folder, "parameters.prm")
+    d_hat = contact_gap(prm)
+    R0 = float(prm_value(prm, "Equivalent radius R0 (um)"))
+    points = results.rows(os.path.join(folder, "branch-%s.csv" % branch))
+    lines = ["| ε | V/V0 | pole gap (R0) | pole gap / d̂ | smallest gap (R0) "
+             "| smallest gap / d̂ |", "|---|---|---|---|---|---|"]
+    for eps in map(float, eps_values):
+        r = min(points, key=lambda r: abs(float(r["eps"]) - eps))
+        pole = (float(r["z_north_um"]) - float(r["z_south_um"])) / R0
+        gap = float(r["min_gap_um"]) / R0
+        lines.append("| %s | %s | %s | %s | %s | %s |" % (
+            fixed(float(r["eps"]), 2), fixed(float(r["V_over_V0"]), 3),
+            fixed(pole, 3), fixed(pole / d_hat, 2), fixed(gap, 3),
+            fixed(gap / d_hat, 2)))
+    return lines
+
+
+GENERATORS = {"branches": branches_table, "contact": contact_table, "sweep": sweep_table, "settling": settling_table,
               "critical": critical_table, "periods": periods_table,
               "means": means_table, "resonance": resonance_table}
 

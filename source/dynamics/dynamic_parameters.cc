@@ -29,6 +29,7 @@ namespace mbshell
       membrane.add_parameters(prm);
       shape.add_parameters(prm, true);
       shell.add_parameters(prm);
+      contact.add_parameters(prm);
       forcing.add_parameters(prm);
       mesh.add_parameters(prm);
       flow.add_parameters(prm);

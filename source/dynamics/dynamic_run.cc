@@ -42,8 +42,13 @@ namespace mbshell
       if (prm.output.resume && !std::filesystem::exists(checkpoint_file()))
         throw std::runtime_error("no checkpoint " + checkpoint_file() +
                                  " to resume from");
-      static_scene = std::make_unique<statics::StaticScene>(
-        curve, sc, prm.membrane.law(), prm.shape, prm.shell.n_quadrature);
+      static_scene =
+        std::make_unique<statics::StaticScene>(curve,
+                                               sc,
+                                               prm.membrane.law(),
+                                               prm.shape,
+                                               prm.shell.n_quadrature,
+                                               prm.contact);
       const double   eps0 = prm.forcing.initial_overpressure();
       const Model    m    = prm.resolved_model();
       Vector<double> q0;

@@ -207,8 +207,9 @@ namespace mbshell
         s.F_P              = forces.F_P;
         s.F_V              = forces.F_V;
       }
-      /// The model has no contact law: a shell that touches itself is no
-      /// result.
+      /// Without a contact law (Contact/Self-contact = stop) a shell that
+      /// touches itself is no result; with the barrier a crossing would be
+      /// its failure.
       void
       check_state() const override
       {

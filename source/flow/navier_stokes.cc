@@ -233,6 +233,20 @@ namespace mbshell
         std::vector<double>(norms.begin() + n_blocks, norms.end()));
     }
 
+    void
+    AxisymmetricNavierStokes::scale_to_admissible(const Vector &solution,
+                                                  Vector       &du) const
+    {
+      if (!coupling || !coupling->bounds_steps())
+        return;
+      Vector du_ghosted(owned, relevant, comm);
+      du_ghosted         = du;
+      const double alpha = coupling->admissible_step(extra_values(solution),
+                                                     extra_values(du_ghosted));
+      if (alpha < 1.)
+        du *= alpha;
+    }
+
     NewtonReport
     AxisymmetricNavierStokes::solve(
       const FlowStepData                        &data,
@@ -269,6 +283,7 @@ namespace mbshell
               linear_solver->solve(matrices, du, rhs, a0);
           }
           homogeneous.distribute(du);
+          scale_to_admissible(solution, du);
           u += du;
           solution          = u;
           report.iterations = it + 1;

@@ -11,6 +11,7 @@
 #include <mbshell/core/physical_parameters.h>
 #include <mbshell/core/program.h>
 #include <mbshell/postprocess/shape_output.h>
+#include <mbshell/shell/contact_barrier.h>
 #include <mbshell/shell/discretisation.h>
 #include <mbshell/shell/membrane_law.h>
 #include <mbshell/shell/reference_shape.h>
@@ -23,6 +24,8 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
+#include <memory>
 
 using namespace dealii;
 using namespace mbshell;
@@ -38,6 +41,7 @@ namespace
     shell::ReferenceShapeParameters shape;
     statics::ContinuationSettings   settings;
     shell::ShellDiscretisation      shell;
+    shell::ContactParameters        contact;
     bool                            spherical = true;
     unsigned int                    n_post    = 2;
     std::vector<Location> imperfect = {Location::north, Location::both};
@@ -54,6 +58,7 @@ namespace
       shape.add_parameters(prm);
       settings.add_parameters(prm);
       shell.add_parameters(prm);
+      contact.add_parameters(prm);
       output.add_parameters(prm);
       prm.enter_subsection("Study");
       add_parameter(prm,
@@ -168,7 +173,7 @@ namespace
                                                 "/branch-" + name + ".csv"));
     csv << "arclength,eps,V_over_V0,stable,n_negative,min_eigenvalue,P_G_Pa,"
            "P_inf_Pa,z_north_um,z_south_um,R_eq_um,A_over_A0,a2,a3,a4,a5,a6,"
-           "newton_its\n"
+           "newton_its,min_gap_um\n"
         << std::setprecision(10);
     const double um = scales.length * 1e6;
     for (const auto &pt : branch.points)
@@ -187,7 +192,11 @@ namespace
             << model.area(pt.q) / model.reference_area();
         for (unsigned int n = 2; n <= 6; ++n)
           csv << ',' << a[n];
-        csv << ',' << pt.newton_iterations << '\n';
+        csv << ',' << pt.newton_iterations << ','
+            << (scene.contact_geometry ?
+                  scene.contact_geometry->min_distance(pt.q) * um :
+                  std::numeric_limits<double>::quiet_NaN())
+            << '\n';
       }
     check_written(csv, p.output.directory + "/branch-" + name + ".csv");
 
@@ -289,12 +298,23 @@ namespace
         check_written(branches, p.output.directory + "/branches.csv");
       };
 
+      // The scene of the study's shell with the reference shape's dimple
+      // (or none) at where.
+      const auto scene_with = [&](const Location where) {
+        shell::ReferenceShapeParameters shape = p.shape;
+        shape.location                        = where;
+        return std::make_unique<const statics::StaticScene>(
+          curve,
+          scales,
+          p.membrane.law(),
+          shape,
+          p.shell.n_quadrature,
+          p.contact);
+      };
       if (p.spherical)
         {
-          shell::ReferenceShapeParameters sphere_prm = p.shape;
-          sphere_prm.location                        = Location::none;
-          const statics::StaticScene scene(
-            curve, scales, p.membrane.law(), sphere_prm, p.shell.n_quadrature);
+          const auto                  sphere_scene = scene_with(Location::none);
+          const statics::StaticScene &scene        = *sphere_scene;
           const statics::Continuation cont(scene.problem, p.settings);
           const PointAtEps            on_branch = along(cont);
           // The perfect sphere's own branch by the reduced radial model,
@@ -330,10 +350,8 @@ namespace
         }
       for (const Location where : p.imperfect)
         {
-          shell::ReferenceShapeParameters dimple_prm = p.shape;
-          dimple_prm.location                        = where;
-          const statics::StaticScene scene(
-            curve, scales, p.membrane.law(), dimple_prm, p.shell.n_quadrature);
+          const auto                  dimple_scene = scene_with(where);
+          const statics::StaticScene &scene        = *dimple_scene;
           const statics::Continuation cont(scene.problem, p.settings);
           const PointAtEps            on_branch = along(cont);
           const std::string           name =

@@ -117,7 +117,7 @@ namespace mbshell
               const unsigned int m1 = (m + 1) % n;
               if (m == k || m1 == k || !separated(k, m) || !separated(k, m1))
                 continue;
-              pairs.push_back({k, m, kappa * l_k});
+              pairs.push_back({k, m, kappa * l_k * length[m] / gap});
             }
         }
     }

@@ -2,6 +2,7 @@
 #include <deal.II/base/numbers.h>
 #include <deal.II/base/quadrature_lib.h>
 
+#include <mbshell/shell/contact_barrier.h>
 #include <mbshell/shell/shell_model.h>
 
 #include <cmath>
@@ -321,12 +322,27 @@ namespace mbshell
         }
     }
 
+    void
+    ShellModel::set_contact(std::shared_ptr<const ContactBarrier> contact)
+    {
+      barrier = std::move(contact);
+    }
+
+    double
+    ShellModel::admissible_step(const Vector<double> &q,
+                                const Vector<double> &dq) const
+    {
+      return barrier ? barrier->step_bound(q, dq, 0.1) : 1.;
+    }
+
     double
     ShellModel::internal_energy(const Vector<double> &q) const
     {
-      return integrate(q, [this](const auto &r, const auto &p) {
-        return point_energy(r, p);
-      });
+      return integrate(q,
+                       [this](const auto &r, const auto &p) {
+                         return point_energy(r, p);
+                       }) +
+             (barrier ? barrier->energy(q) : 0.);
     }
 
     void
@@ -342,6 +358,8 @@ namespace mbshell
         [this](const auto &r, const auto &p) { return point_energy(r, p); },
         R,
         J);
+      if (barrier)
+        barrier->add_derivatives(q, R, J);
     }
 
     double

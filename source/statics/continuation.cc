@@ -260,6 +260,7 @@ namespace mbshell
             problem.bordered_jacobian(J, &R_eps, &Mt, p.tangent_eps);
           A.compute_lu_factorization();
           A.solve(rhs);
+          problem.scale_to_admissible(r.q, rhs);
           for (unsigned int i = 0; i < n; ++i)
             r.q[i] += rhs[i];
           r.mu += rhs[n];
@@ -400,8 +401,9 @@ namespace mbshell
               continue;
             }
           const double ds_taken = ds;
-          // The model has no contact law: a shell that touches itself ends
-          // the branch, and its point is not a result.
+          // Without a contact law a shell that touches itself ends the
+          // branch, and its point is not a result (with the barrier no
+          // step can cross: a crossing would be its failure).
           const std::string contact =
             shell::self_contact(problem.model().curve(), r.q);
           if (!contact.empty())

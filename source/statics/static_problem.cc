@@ -148,6 +148,7 @@ namespace mbshell
           LAPACKFullMatrix<double> A = bordered_jacobian(J);
           A.compute_lu_factorization();
           A.solve(rhs);
+          scale_to_admissible(qi, rhs);
           y += rhs;
           const double update = rhs.linfty_norm();
           if (settings.converged(update, previous_update, res))
@@ -159,6 +160,21 @@ namespace mbshell
           previous_update = update;
         }
       return -1;
+    }
+
+    void
+    StaticProblem::scale_to_admissible(const Vector<double> &q,
+                                       Vector<double>       &update) const
+    {
+      if (!shell_model.contact())
+        return;
+      const unsigned int n = n_dofs();
+      Vector<double>     dq(n);
+      for (unsigned int i = 0; i < n; ++i)
+        dq[i] = update[i];
+      const double alpha = shell_model.admissible_step(q, dq);
+      if (alpha < 1.)
+        update *= alpha;
     }
 
     Stability

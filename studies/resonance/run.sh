@@ -10,10 +10,7 @@
 # Usage: studies/resonance/run.sh [WORK]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-root=$(cd "$here/../.." && pwd)
-work=${1:-$(mktemp -d)}
-"$root/contrib/setup.sh" "$root/build" Release > /dev/null
-mkdir -p "$work"
+source "$here/../../contrib/studies/study_setup.sh"
 cases=(case-I-stress-free case-I-compressed case-II-stress-free case-II-compressed)
 run_case() {
   sed "s#^\( *set Directory *=\).*#\1 $1#" "$root/prm/resonance-$1.prm" > "$work/$1.prm"

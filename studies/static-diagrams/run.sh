@@ -6,10 +6,7 @@
 # Usage: studies/static-diagrams/run.sh [WORK]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-root=$(cd "$here/../.." && pwd)
-work=${1:-$(mktemp -d)}
-"$root/contrib/setup.sh" "$root/build" Release > /dev/null
-mkdir -p "$work"
+source "$here/../../contrib/studies/study_setup.sh"
 for c in I II; do
   sed "s#^\( *set Directory *=\).*#\1 case-$c#" "$root/prm/static-case-$c.prm" > "$work/static-case-$c.prm"
   (cd "$work" && "$root/build/mbshell-static" "static-case-$c.prm" > "case-$c.log")

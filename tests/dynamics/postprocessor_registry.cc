@@ -71,7 +71,7 @@ main(int argc, char **argv)
     names += (names.empty() ? "" : ", ") + e.name;
   out << "registered: " << names << std::endl;
   MBSHELL_CHECK(names ==
-                  "time series, period table, shell curves, extreme "
+                  "time series, period table, contact, shell curves, extreme "
                   "shapes, flow fields, flow fields HDF5, progress, step "
                   "counter, "
                   "resonance",

@@ -8,6 +8,7 @@
 #include <mbshell/dynamics/postprocessor.h>
 #include <mbshell/flow/exterior_mesh.h>
 #include <mbshell/flow/flow_parameters.h>
+#include <mbshell/shell/contact_parameters.h>
 #include <mbshell/shell/discretisation.h>
 #include <mbshell/shell/membrane_law.h>
 #include <mbshell/shell/reference_shape.h>
@@ -56,6 +57,7 @@ namespace mbshell
       shell::MembraneLawParameters    membrane;
       shell::ReferenceShapeParameters shape;
       shell::ShellDiscretisation      shell;
+      shell::ContactParameters        contact;
       Forcing                         forcing;
       flow::ExteriorMeshParameters    mesh;
       flow::FlowParameters            flow;

@@ -60,6 +60,22 @@ namespace mbshell
                      dealii::Vector<double>       &E,
                      dealii::FullMatrix<double>   *dE_dY,
                      dealii::FullMatrix<double>   *dE_dYdot) const = 0;
+
+      /// Whether admissible_step() can be below 1.
+      virtual bool
+      bounds_steps() const
+      {
+        return false;
+      }
+      /// The largest fraction in [0, 1] of a Newton update dY from Y that
+      /// the coupling admits (a shell that may not pass through itself);
+      /// the flow solver scales the whole update by it.
+      virtual double
+      admissible_step(const dealii::Vector<double> & /*Y*/,
+                      const dealii::Vector<double> & /*dY*/) const
+      {
+        return 1.;
+      }
     };
   } // namespace flow
 } // namespace mbshell

@@ -115,6 +115,12 @@ namespace mbshell
       {
         return dofs.n_dofs();
       }
+      /// The Newton update du (owned) from the ghosted solution scaled in
+      /// place to what the coupling admits (InterfaceCoupling::
+      /// admissible_step).
+      void
+      scale_to_admissible(const dealii::TrilinosWrappers::MPI::Vector &solution,
+                          dealii::TrilinosWrappers::MPI::Vector &du) const;
       /// The coupling unknowns of a ghosted solution vector.
       dealii::Vector<double>
       extra_values(const dealii::TrilinosWrappers::MPI::Vector &v) const;

@@ -54,6 +54,19 @@ namespace mbshell
                      dealii::FullMatrix<double>   *dE_dq,
                      dealii::FullMatrix<double>   *dE_dqdot) const override;
 
+      /// With a contact barrier: ShellModel::admissible_step.
+      bool
+      bounds_steps() const override
+      {
+        return model.contact() != nullptr;
+      }
+      double
+      admissible_step(const dealii::Vector<double> &q,
+                      const dealii::Vector<double> &dq) const override
+      {
+        return model.admissible_step(q, dq);
+      }
+
       /// Displacement of the interface node with reference position X
       /// (unit sphere) when the shell is at q.
       dealii::Tensor<1, 2>

@@ -27,12 +27,16 @@ namespace mbshell
      * number of points per element (points linear in q), it is a closed
      * polygon with 2 M segments, M = samples x elements. The energy is
      *
-     *   E_c = kappa sum_k l_k sum_m b(d(P_k, segment m)),
+     *   E_c = (kappa / gap) sum_k sum_m l_k l_m b(d(P_k, segment m)),
      *
      * over the meridian's vertices P_k (k = 0..M, poles included) and the
      * segments m of the closed polygon that are farther from P_k along the
      * reference curve than the exclusion length, l_k the reference length
-     * vertex k carries and d the point-segment distance. One sum holds the
+     * vertex k carries, l_m that of segment m and d the point-segment
+     * distance: a quadrature of kappa / gap times the double integral of
+     * the barrier over the meridian, so that its force does not grow with
+     * the number of segments within the gap. It stays unbounded when a
+     * point reaches a segment. One sum holds the
      * three ways the surface can touch itself: the north pole against the
      * south (segments at the south pole), the meridian against itself, and
      * the meridian against its mirror image (a crossing of the axis). Each
@@ -49,10 +53,10 @@ namespace mbshell
     class ContactBarrier
     {
     public:
-      /// gap: d_hat (units of R0); stiffness: kappa (dimensionless energy
-      /// per length^3); exclusion: the pairs closer along the reference
-      /// curve than exclusion x gap are left out (besides a point's own two
-      /// segments).
+      /// gap: d_hat (units of R0); stiffness: kappa (a pressure: a
+      /// dimensionless energy per length^3); exclusion: the pairs closer along
+      /// the reference curve than exclusion x gap are left out (besides a
+      /// point's own two segments).
       ContactBarrier(const BSplineCurve           &curve,
                      const dealii::Vector<double> &q_ref,
                      const double                  gap,
@@ -111,7 +115,7 @@ namespace mbshell
       struct Pair
       {
         unsigned int point, segment;
-        double       weight; // kappa l_k
+        double       weight; // kappa l_k l_m / gap
       };
 
       std::vector<Position>

@@ -7,12 +7,15 @@
 #include <mbshell/shell/bspline_curve.h>
 #include <mbshell/shell/constitutive_laws.h>
 
+#include <memory>
 #include <vector>
 
 namespace mbshell
 {
   namespace shell
   {
+    class ContactBarrier;
+
     /// Reference (stress-free) geometry at one quadrature point.
     struct ReferencePoint
     {
@@ -77,7 +80,29 @@ namespace mbshell
         return spline.n_dofs();
       }
 
-      /// Stored energy: membrane + bending + A/We.
+      /// Self-contact as part of the stored energy (nullptr, the default:
+      /// none; the shell may then pass through itself, and the solvers stop
+      /// at a crossing).
+      void
+      set_contact(std::shared_ptr<const ContactBarrier> contact);
+      /// The contact barrier, nullptr if none.
+      const ContactBarrier *
+      contact() const
+      {
+        return barrier.get();
+      }
+      /**
+       * The largest fraction in [0, 1] of the step dq from q along which no
+       * piece of the shell can pass through another (ContactBarrier::
+       * step_bound, no pair closer than a tenth of its distance or of the
+       * gap); 1 without a barrier. Newton iterations scale their updates
+       * by it.
+       */
+      double
+      admissible_step(const dealii::Vector<double> &q,
+                      const dealii::Vector<double> &dq) const;
+
+      /// Stored energy: membrane + bending + A/We (+ contact).
       double
       internal_energy(const dealii::Vector<double> &q) const;
 
@@ -187,6 +212,7 @@ namespace mbshell
       std::vector<std::vector<ReferencePoint>> ref_points;
       double                                   V_ref;
       double                                   A_ref;
+      std::shared_ptr<const ContactBarrier>    barrier;
     };
 
     /// Kinematics at a quadrature point, for any number type.

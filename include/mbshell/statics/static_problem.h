@@ -125,6 +125,16 @@ namespace mbshell
                         const double                      corner   = 0.) const;
 
       /**
+       * A Newton update of (q, ...) whose first n_dofs() entries change the
+       * shell, scaled in place so that no piece of the shell passes
+       * through another along it (ShellModel::admissible_step; nothing to
+       * do without a contact barrier).
+       */
+      void
+      scale_to_admissible(const dealii::Vector<double> &q,
+                          dealii::Vector<double>       &update) const;
+
+      /**
        * Newton at fixed eps (with the constraint). q is the initial guess and
        * the result. Returns the number of iterations, or -1 if it did not
        * converge (q is then left at the initial guess).
