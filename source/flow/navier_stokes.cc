@@ -233,18 +233,19 @@ namespace mbshell
         std::vector<double>(norms.begin() + n_blocks, norms.end()));
     }
 
-    void
+    double
     AxisymmetricNavierStokes::scale_to_admissible(const Vector &solution,
                                                   Vector       &du) const
     {
       if (!coupling || !coupling->bounds_steps())
-        return;
+        return 1.;
       Vector du_ghosted(owned, relevant, comm);
       du_ghosted         = du;
       const double alpha = coupling->admissible_step(extra_values(solution),
                                                      extra_values(du_ghosted));
       if (alpha < 1.)
         du *= alpha;
+      return alpha;
     }
 
     NewtonReport

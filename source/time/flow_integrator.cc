@@ -270,6 +270,21 @@ namespace mbshell
       // Newton from the extrapolated solution.
       Vector predicted(ns->owned_dofs(), tria.get_communicator());
       extrapolate(history, t1, order, u, predicted);
+      // A predictor that would carry the shell through itself is shortened
+      // to what the coupling admits from the last accepted state, as every
+      // Newton update is (doc/contact.md).
+      if (coupling && coupling->bounds_steps())
+        {
+          Vector increment(ns->owned_dofs(), tria.get_communicator());
+          flow::add_owned(1., predicted, increment);
+          flow::add_owned(-1., u.front(), increment);
+          if (ns->scale_to_admissible(u.front(), increment) < 1.)
+            {
+              predicted = 0.;
+              flow::add_owned(1., u.front(), predicted);
+              predicted += increment;
+            }
+        }
       Vector solution = ns->new_vector();
       solution        = predicted;
 

@@ -35,6 +35,8 @@ mbshell_program_test(flow_hdf5 ${_dynamics} ${_dimpled_prm}
   ${MBSHELL_SOURCE_DIR}/contrib/flow_ranges.py)
 mbshell_program_test(collapse_stress ${_dynamics} ${_sweep} ${_dimpled_prm})
 mbshell_program_test(output_directory ${_static} ${_quick_static_prm})
+mbshell_program_test(dynamic_contact ${_dynamics}
+  ${MBSHELL_SOURCE_DIR}/prm/dynamics-case-II-1.0MHz-contact.prm)
 mbshell_program_test(static_contact ${_static}
   ${MBSHELL_SOURCE_DIR}/prm/static-case-II-contact.prm)
 mbshell_program_test(write_failure ${_dynamics} ${_dimpled_prm})

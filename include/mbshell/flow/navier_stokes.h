@@ -117,8 +117,8 @@ namespace mbshell
       }
       /// The Newton update du (owned) from the ghosted solution scaled in
       /// place to what the coupling admits (InterfaceCoupling::
-      /// admissible_step).
-      void
+      /// admissible_step); returns the factor.
+      double
       scale_to_admissible(const dealii::TrilinosWrappers::MPI::Vector &solution,
                           dealii::TrilinosWrappers::MPI::Vector &du) const;
       /// The coupling unknowns of a ghosted solution vector.
