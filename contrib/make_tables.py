@@ -42,6 +42,14 @@ Generators:
                          pole gap and the smallest gap (units of R0) and
                          both against the contact gap d_hat of the
                          folder's parameters.prm
+  contact_runs FIRST LAST RUN...
+                         dynamic run folders through self-contact side by
+                         side: the gap (Contact/Gap), periods run, the
+                         fastest period, the mean speed over periods
+                         FIRST..LAST with the spread of its two-period means,
+                         the fraction of the run in contact (gap below
+                         d_hat), the smallest gap and the volume range over
+                         FIRST..LAST
   means FIRST LAST RUN...
                          run folders side by side: the steps per period of
                          their parameters.prm (Maximum step), the mean speed
@@ -257,7 +265,35 @@ def contact_table(folder, branch, *eps_values):
     return lines
 
 
-GENERATORS = {"branches": branches_table, "contact": contact_table, "sweep": sweep_table, "settling": settling_table,
+def contact_runs_table(first, last, *runs):
+    first, last = int(first), int(last)
+    lines = ["| run | gap (d_eff) | periods run | fastest period (m/s) | "
+             "u over periods %d–%d (mm/s) | spread of its two-period means "
+             "(mm/s) | time in contact | smallest gap / d̂ | V/V0 over "
+             "periods %d–%d |" % (first, last, first, last),
+             "|---|---|---|---|---|---|---|---|---|"]
+    for run in runs:
+        folder = os.path.join(ROOT, run)
+        p = results.rows(os.path.join(folder, "periods.csv"))
+        u = [float(r["u_mean_m_per_s"]) for r in p]
+        mean, spread = window_mean_spread(u, first, last)
+        fastest = max(range(len(u)), key=lambda k: u[k])
+        c = results.rows(os.path.join(folder, "contact.csv"))
+        t = [float(r["t"]) for r in c]
+        ratio = [float(r["min_gap_over_gap"]) for r in c]
+        in_contact = sum(t[k + 1] - t[k] for k in range(len(t) - 1)
+                         if ratio[k + 1] < 1)
+        lines.append("| %s | %s | %d | %s (%d) | %s | %s | %s %% | %s | %s |" % (
+                         os.path.basename(run),
+                         prm_value(os.path.join(folder, "parameters.prm"),
+                                   "Gap"),
+                         len(p), fixed(u[fastest], 2), fastest + 1, mean,
+                         spread, fixed(100 * in_contact / (t[-1] - t[0]), 0),
+                         fixed(min(ratio), 2), volume_range(p[first - 1:last])))
+    return lines
+
+
+GENERATORS = {"branches": branches_table, "contact_runs": contact_runs_table, "contact": contact_table, "sweep": sweep_table, "settling": settling_table,
               "critical": critical_table, "periods": periods_table,
               "means": means_table, "resonance": resonance_table}
 
