@@ -283,19 +283,20 @@ def contact_runs_table(first, last, *runs):
         ratio = [float(r["min_gap_over_gap"]) for r in c]
         in_contact = sum(t[k + 1] - t[k] for k in range(len(t) - 1)
                          if ratio[k + 1] < 1)
-        lines.append("| %s | %s | %d | %s (%d) | %s | %s | %s %% | %s | %s |" % (
-                         os.path.basename(run),
-                         prm_value(os.path.join(folder, "parameters.prm"),
-                                   "Gap"),
-                         len(p), fixed(u[fastest], 2), fastest + 1, mean,
-                         spread, fixed(100 * in_contact / (t[-1] - t[0]), 0),
-                         fixed(min(ratio), 2), volume_range(p[first - 1:last])))
+        gap = prm_value(os.path.join(folder, "parameters.prm"), "Gap")
+        lines.append("| %s | %s | %d | %s (%d) | %s | %s | %s %% | %s | %s |"
+                     % (os.path.basename(run), gap, len(p),
+                        fixed(u[fastest], 2), fastest + 1, mean, spread,
+                        fixed(100 * in_contact / (t[-1] - t[0]), 0),
+                        fixed(min(ratio), 2), volume_range(p[first - 1:last])))
     return lines
 
 
-GENERATORS = {"branches": branches_table, "contact_runs": contact_runs_table, "contact": contact_table, "sweep": sweep_table, "settling": settling_table,
-              "critical": critical_table, "periods": periods_table,
-              "means": means_table, "resonance": resonance_table}
+GENERATORS = {"branches": branches_table, "contact": contact_table,
+              "contact_runs": contact_runs_table, "sweep": sweep_table,
+              "settling": settling_table, "critical": critical_table,
+              "periods": periods_table, "means": means_table,
+              "resonance": resonance_table}
 
 
 def rewrite(page):

@@ -214,23 +214,21 @@ namespace mbshell
     void
     MeshMotion::set_displacement(const TrilinosWrappers::MPI::Vector &d)
     {
-      store(d, nullptr);
-    }
-
-    void
-    MeshMotion::store(const Vector &d, const dealii::Vector<double> *Y)
-    {
       TrilinosWrappers::MPI::Vector d_owned(owned, comm);
       add_owned(1., d, d_owned);
       displacement_ghosted = d_owned;
       add_owned(1., curvature_offset, d_owned);
       mapping_vector = d_owned;
-      boundary_known = Y != nullptr;
-      if (Y)
-        {
-          boundary_Y     = *Y;
-          boundary_shift = following->shift(*Y);
-        }
+      boundary_known = false;
+    }
+
+    void
+    MeshMotion::remember_boundary(const dealii::Vector<double> &Y,
+                                  const double                  shift)
+    {
+      boundary_known = true;
+      boundary_Y     = Y;
+      boundary_shift = shift;
     }
 
     void
@@ -360,14 +358,13 @@ namespace mbshell
             if (Y[j] != 0.)
               d.add(Y[j], column_extensions[j]);
           ++total_solves;
-          store(d, &Y);
+          set_displacement(d);
+          remember_boundary(Y, shift);
           return;
         }
       update([&](const Point<2> &X) { return following->displacement(Y, X); },
              shift);
-      boundary_known = true;
-      boundary_Y     = Y;
-      boundary_shift = shift;
+      remember_boundary(Y, shift);
     }
 
     void
@@ -394,22 +391,25 @@ namespace mbshell
       const double shift = following->shift(Y);
       if (shift != boundary_shift)
         d.add(shift - boundary_shift, shift_extension);
-      store(d, &Y);
+      set_displacement(d);
+      remember_boundary(Y, shift);
       ++total_corrections;
     }
 
     void
     MeshMotion::correct_by_interpolation(const dealii::Vector<double> &Y)
     {
-      const AffineConstraints<double> c = boundary_data(
+      const double                    shift = following->shift(Y);
+      const AffineConstraints<double> c     = boundary_data(
         [&](const Point<2> &X) { return following->displacement(Y, X); },
-        following->shift(Y));
+        shift);
       Vector d;
       harmonic_extension(
         boundary_increment(c, displacement_ghosted, 1., displacement_ghosted),
         d);
       add_owned(1., displacement_ghosted, d);
-      store(d, &Y);
+      set_displacement(d);
+      remember_boundary(Y, shift);
       ++total_corrections;
     }
 

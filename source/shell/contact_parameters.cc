@@ -49,8 +49,10 @@ namespace mbshell
                     "Stiffness",
                     stiffness,
                     "The barrier's strength kappa in units of 2 pi P_st / "
-                    "d_hat: 1 balances the static pressure on a ring of "
-                    "unit radius at about half the gap.",
+                    "d_hat (so that its response in units of eps does not "
+                    "depend on the frequency scale). With 1 the compressed "
+                    "Case II shell keeps its poles 0.85-0.76 d_hat apart "
+                    "for eps 4.25-8 (doc/contact.md).",
                     ExactDouble(1e-6, 1e6));
       add_parameter(prm,
                     "Samples per element",

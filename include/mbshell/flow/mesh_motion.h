@@ -176,10 +176,10 @@ namespace mbshell
     private:
       using Vector = dealii::TrilinosWrappers::MPI::Vector;
 
-      /// The displacement d, whose boundary data are those of the followed
-      /// motion at Y (nullptr: unknown).
+      /// The displacement's boundary data are those of the followed motion
+      /// at Y with the given shift (until set_displacement()).
       void
-      store(const Vector &d, const dealii::Vector<double> *Y);
+      remember_boundary(const dealii::Vector<double> &Y, const double shift);
       /// correct(Y) by interpolating the change of the boundary data.
       void
       correct_by_interpolation(const dealii::Vector<double> &Y);

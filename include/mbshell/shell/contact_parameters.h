@@ -32,8 +32,8 @@ namespace mbshell
      * stop: the shell has no contact law, and a run ends where it crosses
      * itself. barrier: the stored energy holds a ContactBarrier with the
      * gap d_hat = Gap x d_eff and the stiffness kappa = Stiffness x 2 pi
-     * P_st / d_hat, so that the barrier balances the static pressure on a
-     * ring of unit radius at about half the gap (doc/contact.md).
+     * P_st / d_hat, so that its response in units of eps does not depend
+     * on the frequency scale (what Stiffness = 1 does: doc/contact.md).
      */
     struct ContactParameters
     {
