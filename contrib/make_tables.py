@@ -50,6 +50,11 @@ Generators:
                          the fraction of the run in contact (gap below
                          d_hat), the smallest gap and the volume range over
                          FIRST..LAST
+  energy RUN...           run folders' energy.csv side by side: the steps
+                         per period, the periods, the work per period
+                         (mean), the residual of the energy budget against
+                         the work (largest and mean magnitude) and the
+                         period of the largest
   means FIRST LAST RUN...
                          run folders side by side: the steps per period of
                          their parameters.prm (Maximum step), the mean speed
@@ -292,7 +297,26 @@ def contact_runs_table(first, last, *runs):
     return lines
 
 
-GENERATORS = {"branches": branches_table, "contact": contact_table,
+def energy_table(*runs):
+    lines = ["| run | steps per period | periods | work per period (pJ) | "
+             "largest \\|residual\\| / work (period) | mean \\|residual\\| / work |",
+             "|---|---|---|---|---|---|"]
+    for run in runs:
+        folder = os.path.join(ROOT, run)
+        e = results.rows(os.path.join(folder, "energy.csv"))
+        W = [float(r["work_far_field_J"]) for r in e]
+        ratio = [abs(float(r["residual_over_work"])) for r in e]
+        worst = max(range(len(ratio)), key=lambda k: ratio[k])
+        lines.append("| %s | %s | %d | %s | %s (%s) | %s |"
+                     % (os.path.basename(run),
+                        steps_per_period(os.path.join(folder, "parameters.prm")),
+                        len(e), significant(1e12 * sum(W) / len(W)),
+                        significant(ratio[worst], 2), e[worst]["period"],
+                        significant(sum(ratio) / len(ratio), 2)))
+    return lines
+
+
+GENERATORS = {"branches": branches_table, "energy": energy_table, "contact": contact_table,
               "contact_runs": contact_runs_table, "sweep": sweep_table,
               "settling": settling_table, "critical": critical_table,
               "periods": periods_table, "means": means_table,

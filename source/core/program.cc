@@ -177,12 +177,13 @@ namespace mbshell
       const bool once = !running || (agreed && program.failures_agreed());
       if (once && !root)
         return;
-      std::cerr << name << ": "
-                << (once ||
-                        Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) == 1 ?
-                       std::string() :
-                       "[rank " + std::to_string(rank) + "] ")
-                << message << std::endl;
+      // One write (std::cerr is unbuffered): under mpirun the pieces of
+      // two ranks' messages would otherwise interleave.
+      const std::string prefix =
+        once || Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) == 1 ?
+           std::string() :
+           "[rank " + std::to_string(rank) + "] ";
+      std::cerr << (name + ": " + prefix + message + "\n") << std::flush;
     };
     try
       {

@@ -185,6 +185,12 @@ namespace mbshell
       return model->shape();
     }
 
+    LiquidEnergy
+    DynamicRun::liquid_energy() const
+    {
+      return model->liquid_energy();
+    }
+
     postprocess::BubbleState
     DynamicRun::state() const
     {

@@ -36,6 +36,8 @@ namespace mbshell
       /// P_G of the shell coefficients q (those of shape()).
       virtual double
       gas_pressure(const Vector<double> &q) const = 0;
+      virtual LiquidEnergy
+      liquid_energy() const = 0;
       /// F_P, F_V of the last step (none before the first).
       virtual void
       add_forces(postprocess::BubbleState &) const
@@ -119,6 +121,18 @@ namespace mbshell
       gas_pressure(const Vector<double> &) const override
       {
         return bubble.gas_pressure(integrator.state().R);
+      }
+      /// The radial potential flow of the whole liquid: kinetic energy
+      /// 2 pi R^3 R'^2, dissipation 16 pi R R'^2 / Re.
+      LiquidEnergy
+      liquid_energy() const override
+      {
+        const auto  &y = integrator.state();
+        LiquidEnergy e;
+        e.kinetic = 2. * numbers::PI * y.R * y.R * y.R * y.Rdot * y.Rdot;
+        e.dissipation_rate =
+          16. * numbers::PI * y.R * y.Rdot * y.Rdot / bubble.reynolds();
+        return e;
       }
       void
       advance(
@@ -207,6 +221,25 @@ namespace mbshell
         s.F_P              = forces.F_P;
         s.F_V              = forces.F_V;
       }
+      /// The flow on the mesh, and beyond R_inf, if the far field carries
+      /// the potential-flow correction, the source flow of the volume flux
+      /// Q: kinetic energy Q^2 / (8 pi R_inf), whose rate is the
+      /// correction's work on the mesh's outer sphere.
+      LiquidEnergy
+      liquid_energy() const override
+      {
+        const auto &solver = bubble.integrator();
+        const auto  e =
+          flow::liquid_energy(solver.navier_stokes(), solver.solution());
+        LiquidEnergy result;
+        result.kinetic          = e.kinetic;
+        result.dissipation_rate = e.dissipation_rate;
+        if (run.prm.flow.far_field ==
+            flow::FarFieldCondition::potential_correction)
+          result.kinetic +=
+            e.Q * e.Q / (8. * numbers::PI * run.prm.mesh.outer_radius);
+        return result;
+      }
       /// Without a contact law (Contact/Self-contact = stop) a shell that
       /// touches itself is no result; with the barrier a crossing would be
       /// its failure.
@@ -215,10 +248,14 @@ namespace mbshell
       {
         const std::string contact =
           shell::self_contact(run.curve, bubble.shape());
-        if (!contact.empty())
-          throw SolverFailure("shell self-contact at t = " + format(time()) +
-                              " (" + format(time() * run.sc.time * 1e6) +
-                              " us): " + contact);
+        if (contact.empty())
+          return;
+        const std::string what = "shell self-contact at t = " + format(time()) +
+                                 " (" + format(time() * run.sc.time * 1e6) +
+                                 " us): " + contact;
+        if (run.prm.contact.mode == shell::ContactParameters::Mode::barrier)
+          throw SolverFailure(what + " (through the contact barrier)");
+        throw SelfContactStop(what);
       }
       void
       advance(

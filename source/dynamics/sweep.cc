@@ -4,7 +4,9 @@
 #include <mbshell/core/exceptions.h>
 #include <mbshell/core/output_manifest.h>
 #include <mbshell/core/parameters.h>
+#include <mbshell/dynamics/dynamic_run.h>
 #include <mbshell/dynamics/sweep.h>
+#include <mbshell/shell/contact_barrier.h>
 
 #include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
@@ -113,9 +115,10 @@ namespace mbshell
       return runs;
     }
 
-    SweepSummary::SweepSummary(const Scales &scales,
-                               const double  buckling_threshold)
-      : scales(scales)
+    SweepSummary::SweepSummary(const DynamicRun &run,
+                               const double      buckling_threshold)
+      : run(run)
+      , scales(run.scales())
       , threshold(buckling_threshold)
       , statistics(2. * numbers::PI)
     {
@@ -124,15 +127,23 @@ namespace mbshell
     void
     SweepSummary::step(const postprocess::BubbleState &s)
     {
+      const shell::ContactBarrier &contact = *run.scene().contact_geometry;
+      const double                 gap     = contact.min_distance(run.shape());
       if (!started)
         {
           started = true;
           z0      = s.z_cm;
           V_min = V_max = s.V_over_V0;
+          t_first = t_last = s.t;
+          min_gap          = gap;
         }
-      z_last = s.z_cm;
-      V_min  = std::min(V_min, s.V_over_V0);
-      V_max  = std::max(V_max, s.V_over_V0);
+      if (gap < contact.gap())
+        time_in_contact += s.t - t_last;
+      t_last  = s.t;
+      min_gap = std::min(min_gap, gap);
+      z_last  = s.z_cm;
+      V_min   = std::min(V_min, s.V_over_V0);
+      V_max   = std::max(V_max, s.V_over_V0);
       for (unsigned int n = 0; n < 5; ++n)
         max_abs_a[n] = std::max(max_abs_a[n], std::abs(s.a[n + 2]));
       for (const auto &p : statistics.add(s))
@@ -173,7 +184,10 @@ namespace mbshell
       r.dominant_mode =
         2 + std::distance(max_abs_a.begin(),
                           std::max_element(max_abs_a.begin(), max_abs_a.end()));
-      r.buckled = max_abs_a[r.dominant_mode - 2] > threshold;
+      r.buckled          = max_abs_a[r.dominant_mode - 2] > threshold;
+      const double t_run = t_last - t_first;
+      r.contact_fraction = t_run > 0. ? time_in_contact / t_run : 0.;
+      r.min_gap_um       = min_gap * scales.length * 1e6;
       return r;
     }
 
@@ -181,14 +195,15 @@ namespace mbshell
     SweepSummary::save(checkpoint::Out &archive) const
     {
       archive << statistics << periods << started << z0 << z_last << V_min
-              << V_max << max_abs_a;
+              << V_max << max_abs_a << t_first << t_last << time_in_contact
+              << min_gap;
     }
 
     void
     SweepSummary::load(checkpoint::In &archive)
     {
       archive >> statistics >> periods >> started >> z0 >> z_last >> V_min >>
-        V_max >> max_abs_a;
+        V_max >> max_abs_a >> t_first >> t_last >> time_in_contact >> min_gap;
     }
 
     namespace
@@ -237,7 +252,8 @@ namespace mbshell
           << "case,f_MHz,eps,periods_run,u_mean_m_per_s,u_std_m_per_s,"
              "u_last_m_per_s,z_total_um,V_min,V_max,max_abs_a2,max_abs_a3,"
              "max_abs_a4,max_abs_a5,max_abs_a6,dominant_mode,buckled,status,"
-             "stopped_at_periods,wall_s,diagnosis\n";
+             "stopped_at_periods,wall_s,contact_fraction,min_gap_um,"
+             "diagnosis\n";
       for (const SweepRow &r : rows)
         {
           // f and eps exactly: a resumed sweep compares them with its own.
@@ -249,6 +265,7 @@ namespace mbshell
             out << ',' << a;
           out << ',' << r.dominant_mode << ',' << r.buckled << ',' << r.status
               << ',' << r.stopped_at_periods << ',' << r.wall_s << ','
+              << r.contact_fraction << ',' << r.min_gap_um << ','
               << quoted_field(r.diagnosis) << '\n';
         }
       check_written(out, filename);
@@ -265,10 +282,10 @@ namespace mbshell
       for (unsigned int number = 2; std::getline(in, line); ++number)
         {
           const std::vector<std::string> f = csv_fields(line);
-          if (f.size() != 21 && f.size() != 19)
+          if (f.size() != 23 && f.size() != 21 && f.size() != 19)
             throw std::runtime_error(
               filename + ", line " + std::to_string(number) + ": " +
-              std::to_string(f.size()) + " columns instead of 21");
+              std::to_string(f.size()) + " columns instead of 23");
           SweepRow r;
           try
             {
@@ -286,11 +303,16 @@ namespace mbshell
               r.dominant_mode = std::stoul(f[15]);
               r.buckled       = std::stoi(f[16]) != 0;
               r.status        = f[17];
-              if (f.size() == 21)
+              if (f.size() >= 21)
                 {
                   r.stopped_at_periods = std::stod(f[18]);
                   r.wall_s             = std::stod(f[19]);
-                  r.diagnosis          = f[20];
+                  r.diagnosis          = f.back();
+                }
+              if (f.size() == 23)
+                {
+                  r.contact_fraction = std::stod(f[20]);
+                  r.min_gap_um       = std::stod(f[21]);
                 }
               else
                 r.wall_s = std::stod(f[18]);

@@ -1,4 +1,5 @@
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/fe/fe_values.h>
 
 #include <mbshell/flow/boundary_faces.h>
@@ -138,6 +139,63 @@ namespace mbshell
             }
         });
       return result;
+    }
+
+    LiquidEnergy
+    liquid_energy(const AxisymmetricNavierStokes &ns, const Vector &solution)
+    {
+      const auto                        &dofs = ns.dof_handler();
+      const auto                        &fe   = dofs.get_fe();
+      const double                       Re   = ns.parameters().Re;
+      const QGauss<2>                    quadrature(fe.degree + 1);
+      const QGauss<1>                    face_quadrature(fe.degree + 1);
+      FEValues<2>                        fev(ns.mesh_motion().mapping(),
+                      fe,
+                      quadrature,
+                      update_values | update_gradients |
+                        update_quadrature_points | update_JxW_values);
+      FEFaceValues<2>                    face_fev(ns.mesh_motion().mapping(),
+                               fe,
+                               face_quadrature,
+                               update_values | update_normal_vectors |
+                                 update_quadrature_points | update_JxW_values);
+      const FEValuesExtractors::Vector   velocity(0);
+      std::vector<Tensor<1, 2>>          u_q(quadrature.size());
+      std::vector<SymmetricTensor<2, 2>> D_q(quadrature.size());
+      std::vector<Tensor<1, 2>>          uf_q(face_quadrature.size());
+      LiquidEnergy                       e;
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fev.reinit(cell);
+            fev[velocity].get_function_values(solution, u_q);
+            fev[velocity].get_function_symmetric_gradients(solution, D_q);
+            for (const unsigned int q : fev.quadrature_point_indices())
+              {
+                const double x = fev.quadrature_point(q)[0];
+                e.kinetic += 0.5 * (u_q[q] * u_q[q]) * x * fev.JxW(q);
+                // With the hoop strain rate u_x/x: (u_x/x)^2 times the x
+                // of the volume element (Gauss points lie off the axis).
+                e.dissipation_rate +=
+                  2. / Re * (D_q[q] * D_q[q] * x + u_q[q][0] * u_q[q][0] / x) *
+                  fev.JxW(q);
+              }
+          }
+      for_each_boundary_face(
+        dofs, boundary::interface, [&](const auto &cell, const unsigned int f) {
+          face_fev.reinit(cell, f);
+          face_fev[velocity].get_function_values(solution, uf_q);
+          for (const unsigned int q : face_fev.quadrature_point_indices())
+            e.Q -= face_fev.quadrature_point(q)[0] *
+                   (uf_q[q] * face_fev.normal_vector(q)) * face_fev.JxW(q);
+        });
+      const double two_pi = 2. * numbers::PI;
+      const auto   comm   = ns.communicator();
+      e.kinetic           = two_pi * Utilities::MPI::sum(e.kinetic, comm);
+      e.dissipation_rate =
+        two_pi * Utilities::MPI::sum(e.dissipation_rate, comm);
+      e.Q = two_pi * Utilities::MPI::sum(e.Q, comm);
+      return e;
     }
 
     FlowErrors

@@ -76,7 +76,7 @@ namespace
             folder, dynamics::DynamicParameters::outputs());
         dynamics::DynamicRun run(r.parameters, MPI_COMM_SELF);
         auto                 summary =
-          std::make_unique<dynamics::SweepSummary>(run.scales(),
+          std::make_unique<dynamics::SweepSummary>(run,
                                                    sweep.buckling_threshold);
         const dynamics::SweepSummary &s = *summary;
         run.add_postprocessor(std::move(summary));
@@ -85,6 +85,12 @@ namespace
         try
           {
             run.run();
+          }
+        catch (const SelfContactStop &e)
+          {
+            status    = "contact";
+            diagnosis = e.what();
+            std::cerr << r.name << ": self-contact: " << e.what() << std::endl;
           }
         catch (const SolverFailure &e)
           {
@@ -177,11 +183,14 @@ namespace
               const std::exception &e)
   {
     const bool write = dynamic_cast<const WriteFailure *>(&e) != nullptr;
-    std::cerr << "mbshell-sweep: [rank " << rank << "] " << run << ": "
-              << (write ? "write error: " : "error: ") << e.what()
-              << "\nThe sweep stops on every rank; the runs keep their last "
-                 "checkpoints (continue with --resume)."
-              << std::endl;
+    // One write: std::cerr is unbuffered, and mpirun would otherwise
+    // interleave the pieces with its own abort notice.
+    std::ostringstream message;
+    message << "mbshell-sweep: [rank " << rank << "] " << run << ": "
+            << (write ? "write error: " : "error: ") << e.what()
+            << "\nThe sweep stops on every rank; the runs keep their last "
+               "checkpoints (continue with --resume).\n";
+    std::cerr << message.str() << std::flush;
     MPI_Abort(MPI_COMM_WORLD, write ? 4 : 1);
     std::abort(); // MPI_Abort does not return
   }

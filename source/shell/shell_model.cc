@@ -206,19 +206,29 @@ namespace mbshell
     }
 
     template <typename Number>
-    Number
-    ShellModel::point_energy(const ReferencePoint     &r,
-                             const CurvePoint<Number> &p) const
+    std::array<Number, 3>
+    ShellModel::point_energy_parts(const ReferencePoint     &r,
+                                   const CurvePoint<Number> &p) const
     {
       const Kinematics<Number> k =
         compute_kinematics(p, r, mat.stretched_curvature);
       const Number area_ratio = k.lambda_s * k.lambda_p;
       const Number W_bending  = bending_energy(mat, k.K_s, k.K_p);
-      const Number W =
-        membrane_energy(mat.membrane, mat.G, k.lambda_s, k.lambda_p) +
-        (mat.bending_per_current_area ? W_bending * area_ratio : W_bending) +
-        mat.inv_We * area_ratio;
-      return W * (2. * numbers::PI * r.x0 * r.s0 * r.weight);
+      const double dA0        = 2. * numbers::PI * r.x0 * r.s0 * r.weight;
+      return {
+        {membrane_energy(mat.membrane, mat.G, k.lambda_s, k.lambda_p) * dA0,
+         (mat.bending_per_current_area ? W_bending * area_ratio : W_bending) *
+           dA0,
+         mat.inv_We * area_ratio * dA0}};
+    }
+
+    template <typename Number>
+    Number
+    ShellModel::point_energy(const ReferencePoint     &r,
+                             const CurvePoint<Number> &p) const
+    {
+      const auto parts = point_energy_parts(r, p);
+      return parts[0] + parts[1] + parts[2];
     }
 
     template <typename Number>
@@ -343,6 +353,17 @@ namespace mbshell
                          return point_energy(r, p);
                        }) +
              (barrier ? barrier->energy(q) : 0.);
+    }
+
+    StoredEnergy
+    ShellModel::stored_energy(const Vector<double> &q) const
+    {
+      const auto part = [&](const unsigned int i) {
+        return integrate(q, [this, i](const auto &r, const auto &p) {
+          return point_energy_parts(r, p)[i];
+        });
+      };
+      return {part(0), part(1), part(2), barrier ? barrier->energy(q) : 0.};
     }
 
     void

@@ -70,12 +70,13 @@ main(int argc, char **argv)
   for (const auto &e : dynamics::registered_postprocessors())
     names += (names.empty() ? "" : ", ") + e.name;
   out << "registered: " << names << std::endl;
-  MBSHELL_CHECK(names ==
-                  "time series, period table, contact, shell curves, extreme "
-                  "shapes, flow fields, flow fields HDF5, progress, step "
-                  "counter, "
-                  "resonance",
-                "registry " << names);
+  MBSHELL_CHECK(
+    names ==
+      "time series, period table, contact, energy budget, shell curves, extreme "
+      "shapes, flow fields, flow fields HDF5, progress, step "
+      "counter, "
+      "resonance",
+    "registry " << names);
   const auto files = dynamics::DynamicParameters::outputs();
   const bool named =
     std::find(files.begin(), files.end(), "counts.csv") != files.end() &&

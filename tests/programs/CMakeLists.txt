@@ -35,10 +35,11 @@ mbshell_program_test(flow_hdf5 ${_dynamics} ${_dimpled_prm}
   ${MBSHELL_SOURCE_DIR}/contrib/flow_ranges.py)
 mbshell_program_test(collapse_stress ${_dynamics} ${_sweep} ${_dimpled_prm})
 mbshell_program_test(output_directory ${_static} ${_quick_static_prm})
-mbshell_program_test(dynamic_contact ${_dynamics}
+mbshell_program_test(dynamic_contact ${_dynamics} ${_sweep}
   ${MBSHELL_SOURCE_DIR}/prm/dynamics-case-II-1.0MHz-contact.prm)
 mbshell_program_test(static_contact ${_static}
   ${MBSHELL_SOURCE_DIR}/prm/static-case-II-contact.prm)
+mbshell_program_test(energy_budget ${_dynamics} ${_sphere_prm})
 mbshell_program_test(write_failure ${_dynamics} ${_dimpled_prm})
 mbshell_program_test(fault_injection ${_dynamics} ${_dimpled_prm})
 # The documentation's marked tables equal what contrib/make_tables.py makes

@@ -2,11 +2,15 @@
 # Case II at 1.0 MHz, eps = 0.6, on a coarse mesh (16 shell elements, 32
 # faces, T/100; prm/dynamics-case-II-1.0MHz-contact.prm otherwise): without
 # a contact law (Self-contact = stop) the run stops in period 5, the
-# meridian crossing itself (exit code 3, "shell self-contact"); with the
-# barrier it runs through contact to the end of period 6, with contact.csv
-# showing the gap below d_hat and never at 0.
+# meridian crossing itself: mbshell-sweep gives the run the status
+# "contact" with the self-contact diagnosis, a contact fraction above 0 and
+# the smallest gap below d_hat (exit code 3). With the barrier
+# (mbshell-dynamics) it runs through contact to the end of period 6, with
+# contact.csv showing the gap below d_hat and never at 0, and the energy
+# budget closing to 5 % of the work in every period (2-3 % measured at
+# this resolution).
 set -u
-exe=$1; prm=$2; dir=$3
+exe=$1; sweep=$2; prm=$3; dir=$4
 rm -rf "$dir"; mkdir -p "$dir"; cd "$dir"
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
 variant() {
@@ -17,10 +21,19 @@ variant() {
     "Forcing/Duration in periods=6" "Output/Interval in periods=1" "Output/Test mode=true"
 }
 variant stop; variant barrier
-"$exe" stop.prm > stop.log 2>&1; rc=$?
-grep -q "shell self-contact" stop.log && [ $rc -eq 3 ] ||
-  { echo "FAILED: stop mode did not end in self-contact (exit $rc)"; tail -3 stop.log; exit 1; }
-echo "stop: $(grep 'self-contact' stop.log)"
+printf 'subsection Sweep\n  set Frequencies (MHz) = 1\nend\n' >> stop.prm
+"$sweep" stop.prm > stop.log 2>&1; rc=$?
+[ $rc -eq 3 ] || { echo "FAILED: the stop sweep's exit code $rc, not 3"; tail -3 stop.log; exit 1; }
+/usr/bin/python3 - <<'PY' || { cat stop/sweep.csv; exit 1; }
+import csv, sys
+(r,) = list(csv.DictReader(open("stop/sweep.csv")))
+print("stop: status %s at %.3f periods, contact fraction %s, smallest gap %s um: %s"
+      % (r["status"], float(r["stopped_at_periods"]), r["contact_fraction"], r["min_gap_um"], r["diagnosis"][:90]))
+d_hat = 0.577 # um, Contact/Gap = 1 (doc/contact.md)
+if not (r["status"] == "contact" and r["diagnosis"].startswith("shell self-contact")
+        and 0 < float(r["contact_fraction"]) < 1 and float(r["min_gap_um"]) < d_hat):
+    sys.exit("FAILED: the stopped run's row")
+PY
 "$exe" barrier.prm > barrier.log 2>&1 || { echo "FAILED: the barrier run"; tail -3 barrier.log; exit 1; }
 /usr/bin/python3 - <<'PY'
 import csv, sys
@@ -32,5 +45,9 @@ print("barrier: %d periods, %d states in contact, smallest gap %.3f d_hat"
 if len(periods) != 6: sys.exit("FAILED: periods")
 if not any(x < 1 for x in ratio): sys.exit("FAILED: no contact")
 if not min(ratio) > 0: sys.exit("FAILED: a gap of 0")
+budget = list(csv.DictReader(open("barrier/energy.csv")))
+worst = max(abs(float(r["residual_over_work"])) for r in budget)
+print("energy budget: %d periods, largest residual %.3f of the work" % (len(budget), worst))
+if len(budget) != 6 or not worst < 0.05: sys.exit("FAILED: energy budget")
 print("through contact: ok")
 PY

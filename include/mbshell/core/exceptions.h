@@ -61,6 +61,15 @@ namespace mbshell
     }
   };
 
+  /// The shell touched itself in a run without a contact law
+  /// (Contact/Self-contact = stop): the run ends as a solver failure does,
+  /// and a sweep calls its status "contact".
+  class SelfContactStop : public SolverFailure
+  {
+  public:
+    using SolverFailure::SolverFailure;
+  };
+
   /// A result file could not be written (exit status 4): a full disk, a
   /// file-size limit, a name taken by a directory.
   class WriteFailure : public std::runtime_error

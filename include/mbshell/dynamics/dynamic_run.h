@@ -34,6 +34,14 @@ namespace mbshell
     using InitialShape =
       std::function<dealii::Vector<double>(const shell::BSplineCurve &)>;
 
+    /// The liquid's kinetic energy (with the potential flow beyond the
+    /// mesh, where the far field carries its correction) and its viscous
+    /// dissipation rate, dimensionless.
+    struct LiquidEnergy
+    {
+      double kinetic = 0., dissipation_rate = 0.;
+    };
+
     /**
      * One dynamic run, built from its parameters: the scene (the reduced
      * spherical model for a perfect sphere, or the coupled flow-shell
@@ -117,6 +125,10 @@ namespace mbshell
       /// step, the forces).
       postprocess::BubbleState
       state() const;
+      /// The liquid's energy now: of the flow on the mesh (coupled), of
+      /// the radial potential flow (reduced).
+      LiquidEnergy
+      liquid_energy() const;
       bool
       is_root() const;
 

@@ -65,8 +65,11 @@ namespace mbshell
       std::string           status;
       /// Where the run ended (the Duration, unless it failed), and why it
       /// failed ("" for ok).
-      double      stopped_at_periods = 0.;
-      double      wall_s             = 0.;
+      double stopped_at_periods = 0.;
+      double wall_s             = 0.;
+      /// The fraction of the run's time with two pieces of the shell
+      /// within the contact gap d_hat, and their smallest distance (um).
+      double      contact_fraction = 0., min_gap_um = 0.;
       std::string diagnosis;
 
       /// For the gather of the rows to rank 0.
@@ -76,7 +79,7 @@ namespace mbshell
       {
         ar &f_MHz &eps &periods_run &u_mean &u_std &u_last &z_total_um &V_min
           &V_max &max_abs_a &dominant_mode &buckled &status &stopped_at_periods
-            &wall_s &diagnosis;
+            &wall_s &contact_fraction &min_gap_um &diagnosis;
       }
     };
 
@@ -84,12 +87,14 @@ namespace mbshell
      * Collects a run's periods and extremes for its sweep.csv row. u_mean
      * and u_std are the mean and the standard deviation of the per-period
      * mean speeds over the second half of the completed periods (at least
-     * the last one), u_last the last period's speed.
+     * the last one), u_last the last period's speed; the shell's
+     * self-contact: the time within the gap d_hat, weighted by the steps
+     * that end in it, and the smallest distance of its pieces.
      */
     class SweepSummary : public Postprocessor
     {
     public:
-      SweepSummary(const Scales &scales, const double buckling_threshold);
+      SweepSummary(const DynamicRun &run, const double buckling_threshold);
       void
       step(const postprocess::BubbleState &s) override;
       /// The row so far (status and wall time are the caller's).
@@ -101,6 +106,7 @@ namespace mbshell
       load(checkpoint::In &archive) override;
 
     private:
+      const DynamicRun                       &run;
       const Scales                            scales;
       const double                            threshold;
       postprocess::PeriodStatistics           statistics;
@@ -109,6 +115,7 @@ namespace mbshell
       double                                  z0 = 0., z_last = 0.;
       double                                  V_min = 0., V_max = 0.;
       std::array<double, 5>                   max_abs_a{};
+      double t_first = 0., t_last = 0., time_in_contact = 0., min_gap = 0.;
     };
 
     /// sweep.csv: the header and the rows in the order given.
@@ -117,8 +124,9 @@ namespace mbshell
                       const std::string           &case_label,
                       const std::vector<SweepRow> &rows);
     /// The rows of a table write_sweep_table wrote (throws naming the file
-    /// and the line if it is not one); a table of 19 columns (no
-    /// stopped_at_periods and diagnosis) is read too.
+    /// and the line if it is not one); tables of earlier builds are read
+    /// too: 21 columns (no contact_fraction and min_gap_um) and 19 (nor
+    /// stopped_at_periods and diagnosis).
     std::vector<SweepRow>
     read_sweep_table(const std::string &filename);
   } // namespace dynamics

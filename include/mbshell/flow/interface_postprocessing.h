@@ -40,6 +40,20 @@ namespace mbshell
     /// Errors against an exact solution (u_x, u_z, p) on the current mesh:
     /// x-weighted L2 norms over the domain (2 pi dropped) and the max of
     /// |p - p_exact| over the interface quadrature points.
+    /**
+     * The liquid's energy on the mesh (all with the factor 2 pi): the
+     * kinetic energy 1/2 int |u|^2 dV, the viscous dissipation rate
+     * 2/Re int (D(u):D(u) + (u_x/x)^2) dV of the weak form, and the
+     * volume flux Q = dV/dt through the interface.
+     */
+    struct LiquidEnergy
+    {
+      double kinetic = 0., dissipation_rate = 0., Q = 0.;
+    };
+    LiquidEnergy
+    liquid_energy(const AxisymmetricNavierStokes              &ns,
+                  const dealii::TrilinosWrappers::MPI::Vector &solution);
+
     struct FlowErrors
     {
       double velocity_L2 = 0., pressure_L2 = 0., interface_pressure_max = 0.;

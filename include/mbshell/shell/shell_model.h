@@ -7,6 +7,7 @@
 #include <mbshell/shell/bspline_curve.h>
 #include <mbshell/shell/constitutive_laws.h>
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -33,6 +34,19 @@ namespace mbshell
     {
       Number lambda_s, lambda_p; // stretches
       Number K_s, K_p;           // bending strains
+    };
+
+    /// The stored energy of the shell by its parts (model.md §3, all with
+    /// the factor 2 pi): membrane, bending, surface tension A/We and the
+    /// contact barrier.
+    struct StoredEnergy
+    {
+      double membrane = 0., bending = 0., surface = 0., contact = 0.;
+      double
+      total() const
+      {
+        return membrane + bending + surface + contact;
+      }
     };
 
     /**
@@ -105,6 +119,10 @@ namespace mbshell
       /// Stored energy: membrane + bending + A/We (+ contact).
       double
       internal_energy(const dealii::Vector<double> &q) const;
+
+      /// The same energy by its parts.
+      StoredEnergy
+      stored_energy(const dealii::Vector<double> &q) const;
 
       /**
        * Internal virtual work residual R_i = dE/dq_i and, if J is not null,
@@ -184,7 +202,14 @@ namespace mbshell
       }
 
     private:
-      /// The stored energy at a quadrature point, times its area element.
+      /// The membrane, bending and surface-tension energies at a quadrature
+      /// point, times its area element.
+      template <typename Number>
+      std::array<Number, 3>
+      point_energy_parts(const ReferencePoint     &r,
+                         const CurvePoint<Number> &p) const;
+
+      /// Their sum.
       template <typename Number>
       Number
       point_energy(const ReferencePoint &r, const CurvePoint<Number> &p) const;
