@@ -128,6 +128,7 @@ namespace mbshell
     DynamicParameters::check()
     {
       membrane.check();
+      contact.check(Scales(physical));
       forcing.check();
       mesh.check();
       steps.check();

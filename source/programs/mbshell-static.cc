@@ -119,6 +119,7 @@ namespace
     check() const
     {
       membrane.check();
+      contact.check(Scales(physical));
       settings.check();
       output.check();
       if (n_post > 0 && !spherical)

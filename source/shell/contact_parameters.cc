@@ -62,24 +62,28 @@ namespace mbshell
       prm.leave_subsection();
     }
 
+    void
+    ContactParameters::check(const Scales &scales) const
+    {
+      // A shell without bending stiffness has no thickness to set the gap.
+      if (mode == Mode::barrier && !(gap * effective_thickness(scales) > 0.))
+        throw BadParameter("Contact/Self-contact",
+                           "barrier",
+                           "stop for a shell without bending modulus or area "
+                           "dilatation modulus (the gap is a multiple of "
+                           "d_eff = 3 sqrt(kb / chi), which is then 0 or "
+                           "undefined)");
+    }
+
     std::shared_ptr<const ContactBarrier>
     ContactParameters::make_barrier(const BSplineCurve   &curve,
                                     const Vector<double> &q_ref,
                                     const Scales         &scales) const
     {
+      check(scales);
       const double d_hat = gap * effective_thickness(scales);
-      // A shell without bending stiffness has no thickness to set the gap.
       if (!(d_hat > 0.))
-        {
-          if (mode == Mode::barrier)
-            throw BadParameter(
-              "Contact/Self-contact",
-              "barrier",
-              "stop for a shell without bending modulus or area "
-              "dilatation modulus (the gap is a multiple of d_eff = 3 "
-              "sqrt(kb / chi), which is then 0 or undefined)");
-          return nullptr;
-        }
+        return nullptr;
       return std::make_shared<const ContactBarrier>(curve,
                                                     q_ref,
                                                     d_hat,

@@ -52,6 +52,12 @@ namespace mbshell
       void
       add_parameters(dealii::ParameterHandler &prm);
 
+      /// Throws BadParameter for barrier if the case has no thickness to
+      /// set the gap by (kb = 0 or chi = 0): before anything is written,
+      /// and by --validate.
+      void
+      check(const Scales &scales) const;
+
       /// The barrier of the shell for the case (built in either mode; the
       /// shell's energy holds it only with barrier). nullptr for stop if
       /// the case has no thickness (kb = 0); throws BadParameter for
