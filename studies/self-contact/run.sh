@@ -2,17 +2,20 @@
 # Runs through self-contact with the contact barrier (doc/contact.md):
 # * the Case II sweep through contact, prm/sweep-case-II-contact.prm:
 #   eps = 0.6 at 1.0 and 1.1 MHz, thirty periods, d_hat = d_eff, on two
-#   ranks (mpirun -np 2), into results/sweep-case-II/ (sweep.csv and each
-#   run's parameters.prm, periods.csv, contact.csv and energy.csv);
-# * Case II at 1.0 MHz for twenty periods (prm/dynamics-case-II-1.0MHz-
-#   contact.prm) with the gap d_hat at 0.5 and 2 times the effective
-#   thickness, and with d_hat = d_eff and the time step halved (T/500);
+#   ranks (mpirun -np 2), into results/sweep-case-II/ (the sweep's
+#   parameters.prm and sweep.csv; each run's row run.csv, periods.csv,
+#   contact.csv and energy.csv);
+# * Case II at 1.0 MHz (prm/dynamics-case-II-1.0MHz-contact.prm) for
+#   thirty periods with the gap d_hat at 0.5 and 2 times the effective
+#   thickness, and for twenty with d_hat = d_eff and the time step halved
+#   (T/500);
 # * Case I at its swimming peak, 1.7 MHz, driven harder, eps = 1.2
 #   (prm/dynamics-case-I-1.7MHz-peak.prm with the barrier), twenty periods.
 # Two runs at a time, each pinned to a core with one BLAS thread; copies
 # each run's parameters.prm, periods.csv, contact.csv and energy.csv into
-# results/<run>/ beside this file. 8-12 min a run of twenty periods at
-# T/250, about 50 min in all.
+# results/<run>/ beside this file. About 23 s a period at T/250 on one
+# core, about 45 min in all. A second call with the same WORK continues
+# from the checkpoints there (finished runs only write their outputs again).
 # Usage: studies/self-contact/run.sh [WORK]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -22,8 +25,12 @@ run() { # name core base.prm overrides...
   shift 3
   /usr/bin/python3 "$root/contrib/benchmarks/prm_variant.py" "$base" \
     "$work/$name.prm" "$@" "Output/Directory=$name"
+  # A run with a checkpoint in WORK continues from it (a finished one only
+  # writes its final outputs again).
+  local resume=""
+  [ -f "$work/$name/checkpoint.bin" ] && resume=--resume
   (cd "$work" && taskset -c "$core" env OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 \
-     "$root/build/mbshell-dynamics" "$name.prm" > "$name.log")
+     "$root/build/mbshell-dynamics" $resume "$name.prm" > "$name.log")
   local out="$here/results/$name"
   rm -rf "$out"; mkdir -p "$out"
   cp "$work/$name"/{parameters.prm,periods.csv,contact.csv,energy.csv} "$out/"
@@ -34,19 +41,27 @@ case_I=$root/prm/dynamics-case-I-1.7MHz-peak.prm
 sweep=sweep-case-II
 /usr/bin/python3 "$root/contrib/benchmarks/prm_variant.py" \
   "$root/prm/sweep-case-II-contact.prm" "$work/$sweep.prm" "Output/Directory=$sweep"
+resume=""
+[ -d "$work/$sweep" ] && resume=--resume # finished runs are kept
+# Exit status 3: a run failed; its row says why.
 (cd "$work" && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
    OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 \
-   mpirun -np 2 "$root/build/mbshell-sweep" "$sweep.prm" > "$sweep.log")
+   mpirun -np 2 "$root/build/mbshell-sweep" $resume "$sweep.prm" > "$sweep.log") ||
+  [ $? -eq 3 ]
 out="$here/results/$sweep"
 rm -rf "$out"; mkdir -p "$out"
 cp "$work/$sweep"/{parameters.prm,sweep.csv} "$out/"
-for f in 1.0 1.1; do
-  mkdir -p "$out/f${f}MHz-eps0.6"
-  cp "$work/$sweep/f${f}MHz-eps0.6"/{parameters.prm,periods.csv,contact.csv,energy.csv} \
-    "$out/f${f}MHz-eps0.6/"
+for folder in "$work/$sweep"/f*MHz-eps*/; do
+  name=$(basename "$folder")
+  mkdir -p "$out/$name"
+  cp "$folder"/{run.csv,periods.csv,contact.csv,energy.csv} "$out/$name/"
 done
-run case-II-f1.0MHz-gap0.5 0 "$case_II" "Contact/Gap=0.5" & first=$!
-run case-II-f1.0MHz-gap2 1 "$case_II" "Contact/Gap=2" & second=$!
+# Thirty periods, as the sweep's run with d_hat = d_eff: its speed settles
+# only from period 21 on.
+run case-II-f1.0MHz-gap0.5 0 "$case_II" "Contact/Gap=0.5" \
+  "Forcing/Duration in periods=30" & first=$!
+run case-II-f1.0MHz-gap2 1 "$case_II" "Contact/Gap=2" \
+  "Forcing/Duration in periods=30" & second=$!
 wait "$first"; wait "$second"
 # The time step halved (T/500), d_hat = d_eff.
 dt=0.012566370614359 # 2 pi / 500
