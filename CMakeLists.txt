@@ -14,6 +14,7 @@ file(GLOB MBSHELL_SOURCES
   ${CMAKE_SOURCE_DIR}/source/time/*.cc
   ${CMAKE_SOURCE_DIR}/source/reduced/*.cc
   ${CMAKE_SOURCE_DIR}/source/dynamics/*.cc
+  ${CMAKE_SOURCE_DIR}/source/dynamics/postprocessors/*.cc
   ${CMAKE_SOURCE_DIR}/source/postprocess/*.cc)
 add_library(mbshell SHARED ${MBSHELL_SOURCES})
 target_include_directories(mbshell PUBLIC ${CMAKE_SOURCE_DIR}/include)
