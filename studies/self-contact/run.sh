@@ -9,12 +9,13 @@
 #   thirty periods with the gap d_hat at 0.5 and 2 times the effective
 #   thickness, and for twenty with d_hat = d_eff and the time step halved
 #   (T/500);
+# * Case II at 0.9 MHz, thirty periods, with the same settings;
 # * Case I at its swimming peak, 1.7 MHz, driven harder, eps = 1.2
 #   (prm/dynamics-case-I-1.7MHz-peak.prm with the barrier), twenty periods.
 # Two runs at a time, each pinned to a core with one BLAS thread; copies
 # each run's parameters.prm, periods.csv, contact.csv and energy.csv into
 # results/<run>/ beside this file. About 23 s a period at T/250 on one
-# core, about 45 min in all. A second call with the same WORK continues
+# core, about 60 min in all. A second call with the same WORK continues
 # from the checkpoints there (finished runs only write their outputs again).
 # Usage: studies/self-contact/run.sh [WORK]
 set -euo pipefail
@@ -67,6 +68,11 @@ wait "$first"; wait "$second"
 dt=0.012566370614359 # 2 pi / 500
 run case-II-f1.0MHz-gap1-T500 0 "$case_II" "Time stepping/Initial step=$dt" \
   "Time stepping/Maximum step=$dt" & first=$!
-run case-I-f1.7MHz-eps1.2 1 "$case_I" "Forcing/Amplitude=1.2" \
-  "Forcing/Duration in periods=20" "Contact/Self-contact=barrier" & second=$!
+# Beside it Case I at 1.7 MHz, then on that core Case II below the contact
+# frequencies: 0.9 MHz with the same settings, thirty periods (its
+# twenty-period run without the barrier still rises).
+{ run case-I-f1.7MHz-eps1.2 1 "$case_I" "Forcing/Amplitude=1.2" \
+    "Forcing/Duration in periods=20" "Contact/Self-contact=barrier"
+  run case-II-f0.9MHz 1 "$case_II" "Case/Reference frequency (MHz)=0.9" \
+    "Forcing/Duration in periods=30"; } & second=$!
 wait "$first"; wait "$second"
