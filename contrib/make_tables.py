@@ -169,13 +169,6 @@ def prm_value(prm_path, entry):
     raise SystemExit("%s: no entry '%s'" % (prm_path, entry))
 
 
-def run_parameters(folder):
-    """The parameters.prm a run folder was made with: its own, or, for a
-    run of a sweep, the sweep's beside it (f and eps in the folder name)."""
-    own = os.path.join(folder, "parameters.prm")
-    return own if os.path.exists(own) else os.path.join(os.path.dirname(folder), "parameters.prm")
-
-
 def steps_per_period(prm_path):
     """The steps per forcing period its Maximum step asks for (steps are in
     units of 1/omega)."""
@@ -197,7 +190,7 @@ def periods_table(first, last, *runs):
              "|---|---|---|" + "---|" * (last - first + 1) + "---|"]
     for run in runs:
         folder = os.path.join(ROOT, run)
-        prm = run_parameters(folder)
+        prm = os.path.join(folder, "parameters.prm")
         p = results.rows(os.path.join(folder, "periods.csv"))[first - 1:last]
         speeds = " | ".join(significant(1e3 * float(r["u_mean_m_per_s"]))
                             for r in p)
@@ -214,7 +207,7 @@ def means_table(first, last, *runs):
              "them |" % (first, last), "|---|---|---|---|---|---|"]
     for run in runs:
         folder = os.path.join(ROOT, run)
-        prm = run_parameters(folder)
+        prm = os.path.join(folder, "parameters.prm")
         p = results.rows(os.path.join(folder, "periods.csv"))
         mean, spread = window_mean_spread(
             [float(r["u_mean_m_per_s"]) for r in p], first, last)
@@ -295,7 +288,7 @@ def contact_runs_table(first, last, *runs):
         ratio = [float(r["min_gap_over_gap"]) for r in c]
         in_contact = sum(t[k + 1] - t[k] for k in range(len(t) - 1)
                          if ratio[k + 1] < 1)
-        gap = prm_value(run_parameters(folder), "Gap")
+        gap = prm_value(os.path.join(folder, "parameters.prm"), "Gap")
         lines.append("| %s | %s | %d | %s (%d) | %s | %s | %s %% | %s | %s |"
                      % (os.path.basename(run), gap, len(p),
                         fixed(u[fastest], 2), fastest + 1, mean, spread,
@@ -316,7 +309,7 @@ def energy_table(*runs):
         worst = max(range(len(ratio)), key=lambda k: ratio[k])
         lines.append("| %s | %s | %d | %s | %s (%s) | %s |"
                      % (os.path.basename(run),
-                        steps_per_period(run_parameters(folder)),
+                        steps_per_period(os.path.join(folder, "parameters.prm")),
                         len(e), significant(1e12 * sum(W) / len(W)),
                         significant(ratio[worst], 2), e[worst]["period"],
                         significant(sum(ratio) / len(ratio), 2)))

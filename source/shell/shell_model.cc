@@ -358,12 +358,15 @@ namespace mbshell
     StoredEnergy
     ShellModel::stored_energy(const Vector<double> &q) const
     {
-      const auto part = [&](const unsigned int i) {
-        return integrate(q, [this, i](const auto &r, const auto &p) {
-          return point_energy_parts(r, p)[i];
-        });
-      };
-      return {part(0), part(1), part(2), barrier ? barrier->energy(q) : 0.};
+      // One pass over the quadrature points, the parts summed beside it.
+      std::array<double, 3> parts{};
+      integrate(q, [&](const auto &r, const auto &p) {
+        const auto e = point_energy_parts(r, p);
+        for (unsigned int i = 0; i < 3; ++i)
+          parts[i] += e[i];
+        return 0.;
+      });
+      return {parts[0], parts[1], parts[2], barrier ? barrier->energy(q) : 0.};
     }
 
     void

@@ -3,8 +3,9 @@
 # * the Case II sweep through contact, prm/sweep-case-II-contact.prm:
 #   eps = 0.6 at 1.0 and 1.1 MHz, thirty periods, d_hat = d_eff, on two
 #   ranks (mpirun -np 2), into results/sweep-case-II/ (the sweep's
-#   parameters.prm and sweep.csv; each run's row run.csv, periods.csv,
-#   contact.csv and energy.csv);
+#   parameters.prm and sweep.csv; each run's folder the same
+#   parameters.prm, its row run.csv, periods.csv, contact.csv and
+#   energy.csv);
 # * Case II at 1.0 MHz (prm/dynamics-case-II-1.0MHz-contact.prm) for
 #   thirty periods with the gap d_hat at 0.5 and 2 times the effective
 #   thickness, and for twenty with d_hat = d_eff and the time step halved
@@ -55,7 +56,9 @@ cp "$work/$sweep"/{parameters.prm,sweep.csv} "$out/"
 for folder in "$work/$sweep"/f*MHz-eps*/; do
   name=$(basename "$folder")
   mkdir -p "$out/$name"
-  cp "$folder"/{run.csv,periods.csv,contact.csv,energy.csv} "$out/$name/"
+  # The file the run was made with: the sweep's (mbshell-sweep runs it).
+  cp "$work/$sweep/parameters.prm" "$folder"/{run.csv,periods.csv,contact.csv,energy.csv} \
+    "$out/$name/"
 done
 # Thirty periods, as the sweep's run with d_hat = d_eff: its speed settles
 # only from period 21 on.
