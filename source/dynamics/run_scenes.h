@@ -289,7 +289,9 @@ namespace mbshell
               << " factorisations; mesh: " << mesh.solves() << " solves ("
               << mesh.newton_iterations() << " Winslow Newton iterations, "
               << mesh.factorisations() << " factorisations), "
-              << mesh.corrections() << " corrections";
+              << mesh.corrections() << " corrections ("
+              << bubble.integrator().folded_corrections_resolved()
+              << " that would fold a cell solved instead)";
           }
         return s.str();
       }

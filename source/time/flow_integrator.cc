@@ -181,7 +181,20 @@ namespace mbshell
         const auto scope = timed_section(timer, "mesh motion");
         try
           {
+            // A correction extends the change of the boundary linearly; where
+            // the interface moves far in a thin region (a deep dimple in
+            // contact) that extension can fold cells that a solve keeps
+            // valid: then the mesh is solved for this iterate, from the
+            // last valid mesh.
+            const Vector before = correction ? mesh->displacement() : Vector();
             move_mesh(t1, correction);
+            if (correction &&
+                mesh->min_jacobian_ratio() < minimum_jacobian_ratio_allowed())
+              {
+                mesh->set_displacement(before);
+                move_mesh(t1, false);
+                ++folded_corrections;
+              }
           }
         catch (const SolverFailure &e)
           {
@@ -321,17 +334,34 @@ namespace mbshell
           if (mesh->min_jacobian_ratio() < minimum_jacobian_ratio_allowed())
             mesh->set_displacement(d.front());
         }
-      // The step data (BDF weights, levels) before Newton sets up the
-      // constraints with them.
-      update_geometry(t1, a, report, false);
-      const flow::NewtonReport newton =
-        ns->solve(step_data, solution, follow_shell);
+      // A mesh that cannot follow the boundary of this step (a fold, a
+      // Winslow failure) rejects the step like a failed Newton iteration:
+      // a shorter step moves the boundary less.
+      report.mesh_failure.clear();
+      flow::NewtonReport newton;
+      try
+        {
+          // The step data (BDF weights, levels) before Newton sets up the
+          // constraints with them.
+          update_geometry(t1, a, report, false);
+          newton = ns->solve(step_data, solution, follow_shell);
+          // The mesh of the converged shell (it moved by at most the last
+          // Newton update).
+          if (coupled && newton.converged)
+            follow_shell(solution);
+        }
+      catch (const SelfContactStop &)
+        {
+          throw;
+        }
+      catch (const SolverFailure &e)
+        {
+          report.mesh_failure = e.what();
+          mesh->set_displacement(d.front());
+          return false;
+        }
       report.newton_iterations = newton.iterations;
       report.linear_iterations = newton.linear_iterations;
-      // The mesh of the converged shell (it moved by at most the last
-      // Newton update).
-      if (coupled && newton.converged)
-        follow_shell(solution);
       if (!newton.converged)
         {
           mesh->set_displacement(d.front());
@@ -497,7 +527,9 @@ namespace mbshell
                       << " (or more than " << control.max_rejections
                       << " rejections in a row) at t = " << history.current()
                       << ": "
-                      << (control.adaptive && report.error > control.tolerance ?
+                      << (!report.mesh_failure.empty() ?
+                            report.mesh_failure :
+                          control.adaptive && report.error > control.tolerance ?
                             "the local error estimate " + format(report.error) +
                               " stayed above Time stepping/Tolerance " +
                               format(control.tolerance) :

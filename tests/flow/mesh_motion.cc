@@ -8,12 +8,17 @@
 // behind. (4) With a following motion that is affine in its coefficients,
 // the mesh built from the precomputed column extensions equals the one
 // built by interpolating the boundary data (Laplace update, Winslow
-// correction) to round-off.
+// correction) to round-off. (5) A step whose mesh cannot follow the
+// boundary (here a motion that refuses a window of times) is rejected and
+// shortened like a failed Newton iteration, so the run goes on past the
+// window; a boundary that no step can reach stops the run with the
+// mesh's diagnosis.
 
 #include <deal.II/base/mpi.h>
 
 #include <deal.II/distributed/tria.h>
 
+#include <mbshell/core/exceptions.h>
 #include <mbshell/flow/analytic_solutions.h>
 #include <mbshell/flow/interface_postprocessing.h>
 #include <mbshell/flow/mesh_motion.h>
@@ -53,6 +58,28 @@ namespace
   private:
     const unsigned int n;
     const double       a;
+  };
+
+  /// The P4 mode, except that no mesh follows it for t in (t_a, t_b).
+  class RefusedWindow : public ShapeMode
+  {
+  public:
+    RefusedWindow(const double t_a, const double t_b)
+      : ShapeMode(4, 0.3)
+      , t_a(t_a)
+      , t_b(t_b)
+    {
+    }
+    Tensor<1, 2>
+    displacement(const Point<2> &X, const double t) const override
+    {
+      if (t > t_a && t < t_b)
+        throw SolverFailure("mesh motion: refused at t = " + std::to_string(t));
+      return ShapeMode::displacement(X, t);
+    }
+
+  private:
+    const double t_a, t_b;
   };
 
   /// Rigid translation by U t; the outer sphere follows or stays.
@@ -268,5 +295,50 @@ main(int argc, char **argv)
                   "column extensions differ: " << laplace_difference << ", "
                                                << winslow_difference);
     MBSHELL_CHECK(moved > 1e-3, "correction did not move the mesh");
+  }
+  {
+    // Steps of 0.25 land at 0.75 in the window (0.7, 0.8): that step is
+    // halved, the next one passes.
+    const RefusedWindow  window(0.7, 0.8);
+    time::PrescribedFlow s_run(
+      mesh_parameters(), fp, fixed_steps(0.25), window, P_inf, MPI_COMM_WORLD);
+    unsigned int rejections = 0;
+    s_run.solver->run(1., [&](const time::StepReport &r) {
+      rejections += r.rejections;
+    });
+    const bool reached_end = std::abs(s_run.solver->time() - 1.) < 1e-12;
+    std::cout << "refused window: reached t = " << s_run.solver->time()
+              << " with " << rejections << " rejected step(s)" << std::endl;
+    out << "a step whose mesh fails is rejected and shortened, the run "
+           "goes on: "
+        << (reached_end && rejections == 1) << std::endl;
+    MBSHELL_CHECK(reached_end && rejections == 1,
+                  "t = " << s_run.solver->time() << ", " << rejections
+                         << " rejections");
+    // Refused from 0.7 on: the steps shrink to the minimum, the mesh's
+    // reason is the diagnosis.
+    const RefusedWindow  forever(0.7, 10.);
+    time::PrescribedFlow stop_run(
+      mesh_parameters(), fp, fixed_steps(0.25), forever, P_inf, MPI_COMM_WORLD);
+    std::string diagnosis;
+    try
+      {
+        stop_run.solver->run(1., [](const time::StepReport &) {});
+      }
+    catch (const SolverFailure &e)
+      {
+        diagnosis = e.what();
+      }
+    const bool named =
+      diagnosis.find("mesh motion: refused") != std::string::npos &&
+      stop_run.solver->time() > 0.69 && stop_run.solver->time() < 0.7;
+    std::cout << "refused from 0.7: stopped at t = " << stop_run.solver->time()
+              << ": " << diagnosis << std::endl;
+    out << "a boundary no step reaches stops the run just before it, with "
+           "the mesh's diagnosis: "
+        << named << std::endl;
+    MBSHELL_CHECK(named,
+                  "stopped at " << stop_run.solver->time() << ": "
+                                << diagnosis);
   }
 }

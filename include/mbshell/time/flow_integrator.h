@@ -15,6 +15,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 
 namespace mbshell
 {
@@ -30,6 +31,9 @@ namespace mbshell
       /// |V_mesh - V_shell| / V_shell of the accepted state, the liquid
       /// mesh's enclosed volume against the shell's (0 without a shell).
       double volume_mismatch = 0.;
+      /// Why the last try of the step failed, if the mesh could not follow
+      /// the boundary (empty when Newton did not converge).
+      std::string mesh_failure;
     };
 
     /**
@@ -159,6 +163,14 @@ namespace mbshell
       {
         return 0.05;
       }
+      /// Newton iterates whose mesh correction (Mesh motion solves = once
+      /// per step) would have folded a cell, so that the mesh was solved
+      /// for them instead (since construction or restore).
+      unsigned int
+      folded_corrections_resolved() const
+      {
+        return folded_corrections;
+      }
 
     private:
       FlowIntegrator(
@@ -209,6 +221,7 @@ namespace mbshell
       flow::FlowStepData                    step_data;
       double                                dt_next;
       unsigned int                          steps_taken           = 0;
+      unsigned int                          folded_corrections    = 0;
       dealii::Function<2>                  *far_field_velocity    = nullptr;
       dealii::TimerOutput                  *timer                 = nullptr;
       bool                                  far_field_inflow_only = false;
