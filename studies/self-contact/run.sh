@@ -1,27 +1,32 @@
 #!/bin/bash
 # Runs through self-contact with the contact barrier (doc/contact.md):
-# * the Case II sweep through contact, prm/sweep-case-II-contact.prm:
-#   eps = 0.6 at 1.0 and 1.1 MHz, thirty periods, d_hat = d_eff, on two
+# * sweep: the Case II sweep through contact, prm/sweep-case-II-contact.prm:
+#   eps = 0.6 at 0.8 to 1.2 MHz, thirty periods, d_hat = d_eff, on two
 #   ranks (mpirun -np 2), into results/sweep-case-II/ (the sweep's
 #   parameters.prm and sweep.csv; each run's folder the same
 #   parameters.prm, its row run.csv, periods.csv, contact.csv and
-#   energy.csv);
-# * Case II at 1.0 MHz (prm/dynamics-case-II-1.0MHz-contact.prm) for
+#   energy.csv); about 40 min;
+# * runs: Case II at 1.0 MHz (prm/dynamics-case-II-1.0MHz-contact.prm) for
 #   thirty periods with the gap d_hat at 0.5 and 2 times the effective
 #   thickness, and for twenty with d_hat = d_eff and the time step halved
-#   (T/500);
-# * Case II at 0.9 MHz, thirty periods, with the same settings;
-# * Case I at its swimming peak, 1.7 MHz, driven harder, eps = 1.2
-#   (prm/dynamics-case-I-1.7MHz-peak.prm with the barrier), twenty periods.
+#   (T/500); Case I at its swimming peak, 1.7 MHz, driven harder,
+#   eps = 1.2 (prm/dynamics-case-I-1.7MHz-peak.prm with the barrier),
+#   twenty periods; about 45 min.
 # Two runs at a time, each pinned to a core with one BLAS thread; copies
 # each run's parameters.prm, periods.csv, contact.csv and energy.csv into
 # results/<run>/ beside this file. About 23 s a period at T/250 on one
-# core, about 60 min in all. A second call with the same WORK continues
-# from the checkpoints there (finished runs only write their outputs again).
-# Usage: studies/self-contact/run.sh [WORK]
+# core. A second call with the same WORK continues from the checkpoints
+# there (finished runs only write their outputs again).
+# Usage: studies/self-contact/run.sh [WORK [sweep|runs]] (both by default)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/../../contrib/studies/study_setup.sh"
+part=${2:-all}
+case $part in sweep | runs | all) ;; *)
+  echo "run.sh: part '$part' is not one of sweep, runs, all" >&2
+  exit 2
+  ;;
+esac
 run() { # name core base.prm overrides...
   local name=$1 core=$2 base=$3
   shift 3
@@ -39,27 +44,30 @@ run() { # name core base.prm overrides...
 }
 case_II=$root/prm/dynamics-case-II-1.0MHz-contact.prm
 case_I=$root/prm/dynamics-case-I-1.7MHz-peak.prm
-# The sweep through contact, one run per rank.
-sweep=sweep-case-II
-/usr/bin/python3 "$root/contrib/benchmarks/prm_variant.py" \
-  "$root/prm/sweep-case-II-contact.prm" "$work/$sweep.prm" "Output/Directory=$sweep"
-resume=""
-[ -d "$work/$sweep" ] && resume=--resume # finished runs are kept
-# Exit status 3: a run failed; its row says why.
-(cd "$work" && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
-   OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 \
-   mpirun -np 2 "$root/build/mbshell-sweep" $resume "$sweep.prm" > "$sweep.log") ||
-  [ $? -eq 3 ]
-out="$here/results/$sweep"
-rm -rf "$out"; mkdir -p "$out"
-cp "$work/$sweep"/{parameters.prm,sweep.csv} "$out/"
-for folder in "$work/$sweep"/f*MHz-eps*/; do
-  name=$(basename "$folder")
-  mkdir -p "$out/$name"
-  # The file the run was made with: the sweep's (mbshell-sweep runs it).
-  cp "$work/$sweep/parameters.prm" "$folder"/{run.csv,periods.csv,contact.csv,energy.csv} \
-    "$out/$name/"
-done
+if [ "$part" != runs ]; then
+  # The sweep through contact, one run per rank.
+  sweep=sweep-case-II
+  /usr/bin/python3 "$root/contrib/benchmarks/prm_variant.py" \
+    "$root/prm/sweep-case-II-contact.prm" "$work/$sweep.prm" "Output/Directory=$sweep"
+  resume=""
+  [ -d "$work/$sweep" ] && resume=--resume # finished runs are kept
+  # Exit status 3: a run failed; its row says why.
+  (cd "$work" && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+     OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 \
+     mpirun -np 2 "$root/build/mbshell-sweep" $resume "$sweep.prm" > "$sweep.log") ||
+    [ $? -eq 3 ]
+  out="$here/results/$sweep"
+  rm -rf "$out"; mkdir -p "$out"
+  cp "$work/$sweep"/{parameters.prm,sweep.csv} "$out/"
+  for folder in "$work/$sweep"/f*MHz-eps*/; do
+    name=$(basename "$folder")
+    mkdir -p "$out/$name"
+    # The file the run was made with: the sweep's (mbshell-sweep runs it).
+    cp "$work/$sweep/parameters.prm" "$folder"/{run.csv,periods.csv,contact.csv,energy.csv} \
+      "$out/$name/"
+  done
+fi
+[ "$part" = sweep ] && exit 0
 # Thirty periods, as the sweep's run with d_hat = d_eff: its speed settles
 # only from period 21 on.
 run case-II-f1.0MHz-gap0.5 0 "$case_II" "Contact/Gap=0.5" \
@@ -71,11 +79,7 @@ wait "$first"; wait "$second"
 dt=0.012566370614359 # 2 pi / 500
 run case-II-f1.0MHz-gap1-T500 0 "$case_II" "Time stepping/Initial step=$dt" \
   "Time stepping/Maximum step=$dt" & first=$!
-# Beside it Case I at 1.7 MHz, then on that core Case II below the contact
-# frequencies: 0.9 MHz with the same settings, thirty periods (its
-# twenty-period run without the barrier still rises).
-{ run case-I-f1.7MHz-eps1.2 1 "$case_I" "Forcing/Amplitude=1.2" \
-    "Forcing/Duration in periods=20" "Contact/Self-contact=barrier"
-  run case-II-f0.9MHz 1 "$case_II" "Case/Reference frequency (MHz)=0.9" \
-    "Forcing/Duration in periods=30"; } & second=$!
+# Beside it Case I at 1.7 MHz.
+run case-I-f1.7MHz-eps1.2 1 "$case_I" "Forcing/Amplitude=1.2" \
+  "Forcing/Duration in periods=20" "Contact/Self-contact=barrier" & second=$!
 wait "$first"; wait "$second"
