@@ -1,5 +1,5 @@
 #include <mbshell/core/kill_point.h>
-#include <mbshell/postprocess/shape_output.h>
+#include <mbshell/shell/shape_output.h>
 
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/utility.hpp>
@@ -37,7 +37,7 @@ namespace mbshell
       records.emplace_back(s.t * run.scales().time * 1e6, write(index));
       kill_point("collection-written"); // before its PVD record
       if (run.is_root())
-        postprocess::write_pvd(in_output_directory(run, pvd_name), records);
+        shell::write_pvd(in_output_directory(run, pvd_name), records);
     }
   } // namespace dynamics
 } // namespace mbshell

@@ -1,6 +1,6 @@
 // shell-NNNNN.vtu/.csv and shell.pvd (doc/dynamics-outputs.md).
 
-#include <mbshell/postprocess/shape_output.h>
+#include <mbshell/shell/shape_output.h>
 
 #include "collection_output.h"
 #include "postprocessor_files.h"
@@ -33,10 +33,10 @@ namespace mbshell
     {
       const std::string base = "shell-" + Utilities::int_to_string(index, 5);
       if (run.is_root())
-        postprocess::write_shape(run.scene().model,
-                                 run.shape(),
-                                 run.scales().length * 1e6,
-                                 in_output_directory(run, base));
+        shell::write_shape(run.scene().model,
+                           run.shape(),
+                           run.scales().length * 1e6,
+                           in_output_directory(run, base));
       return base + ".vtu";
     }
 

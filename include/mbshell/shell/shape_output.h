@@ -1,5 +1,5 @@
-#ifndef mbshell_postprocess_shape_output_h
-#define mbshell_postprocess_shape_output_h
+#ifndef mbshell_shell_shape_output_h
+#define mbshell_shell_shape_output_h
 
 #include <deal.II/lac/vector.h>
 
@@ -11,7 +11,7 @@
 
 namespace mbshell
 {
-  namespace postprocess
+  namespace shell
   {
     /**
      * Write one shell shape as basename.csv (x_um, z_um, stretches) and
@@ -19,7 +19,7 @@ namespace mbshell
      * centroid, with the stretches and bending strains as point data).
      */
     void
-    write_shape(const shell::ShellModel      &model,
+    write_shape(const ShellModel             &model,
                 const dealii::Vector<double> &q,
                 const double                  length_um,
                 const std::string            &basename);
@@ -28,7 +28,7 @@ namespace mbshell
     void
     write_pvd(const std::string                                 &filename,
               const std::vector<std::pair<double, std::string>> &records);
-  } // namespace postprocess
+  } // namespace shell
 } // namespace mbshell
 
 #endif

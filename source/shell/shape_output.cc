@@ -2,22 +2,22 @@
 
 #include <mbshell/core/exceptions.h>
 #include <mbshell/core/output_manifest.h>
-#include <mbshell/postprocess/shape_output.h>
+#include <mbshell/shell/shape_output.h>
 
 #include <fstream>
 #include <iomanip>
 
 namespace mbshell
 {
-  namespace postprocess
+  namespace shell
   {
     using namespace dealii;
 
     void
-    write_shape(const shell::ShellModel &model,
-                const Vector<double>    &q,
-                const double             length_um,
-                const std::string       &basename)
+    write_shape(const ShellModel     &model,
+                const Vector<double> &q,
+                const double          length_um,
+                const std::string    &basename)
     {
       const shell::BSplineCurve         &curve = model.curve();
       const double                       zc    = model.centroid_z(q);
@@ -88,5 +88,5 @@ namespace mbshell
         }
       check_written(out, filename);
     }
-  } // namespace postprocess
+  } // namespace shell
 } // namespace mbshell
