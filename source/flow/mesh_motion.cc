@@ -10,11 +10,12 @@
 #include <mbshell/flow/boundary_faces.h>
 #include <mbshell/flow/direct_factorisation.h>
 #include <mbshell/flow/exterior_mesh.h>
+#include <mbshell/flow/laplace_motion.h>
 #include <mbshell/flow/mesh_motion.h>
 #include <mbshell/flow/vector_helpers.h>
+#include <mbshell/flow/winslow_motion.h>
 
 #include "reference_cells.h"
-#include "winslow_minimiser.h"
 
 #include <cmath>
 #include <limits>
@@ -91,16 +92,12 @@ namespace mbshell
     } // namespace
 
     MeshMotion::MeshMotion(const parallel::distributed::Triangulation<2> &tria,
-                           const MeshMotionType                           type,
                            const double       stiffening,
-                           const std::string &direct_solver,
-                           const double       winslow_tolerance)
+                           const std::string &direct_solver)
       : tria(tria)
       , comm(tria.get_communicator())
-      , type(type)
       , stiffening(stiffening)
       , direct_solver(direct_solver)
-      , winslow_tolerance(winslow_tolerance)
       , fe(FE_Q<2>(2), 2)
       , dofs(tria)
       , reference(2)
@@ -115,10 +112,13 @@ namespace mbshell
                        Functions::ZeroFunction<2>(2),
                        0.,
                        homogeneous);
-      DynamicSparsityPattern dsp(relevant);
-      DoFTools::make_sparsity_pattern(dofs, dsp, homogeneous, false);
-      SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, relevant);
-      matrix.reinit(owned, owned, dsp, comm);
+      sparsity.reinit(relevant.size(), relevant.size(), relevant);
+      DoFTools::make_sparsity_pattern(dofs, sparsity, homogeneous, false);
+      SparsityTools::distribute_sparsity_pattern(sparsity,
+                                                 owned,
+                                                 comm,
+                                                 relevant);
+      matrix.reinit(owned, owned, sparsity, comm);
 
       const QGauss<2>        quadrature(3);
       const QGaussLobatto<2> check_points(3);
@@ -163,15 +163,6 @@ namespace mbshell
       matrix.compress(VectorOperation::add);
       laplace_factors = std::make_unique<DirectFactorisation>(direct_solver);
       laplace_factors->factorise(matrix);
-      if (type == MeshMotionType::winslow)
-        winslow = std::make_unique<WinslowMinimiser>(*cells,
-                                                     homogeneous,
-                                                     owned,
-                                                     relevant,
-                                                     dsp,
-                                                     comm,
-                                                     direct_solver,
-                                                     winslow_tolerance);
 
       displacement_ghosted.reinit(owned, relevant, comm);
       {
@@ -192,18 +183,6 @@ namespace mbshell
     }
 
     MeshMotion::~MeshMotion() = default;
-
-    unsigned int
-    MeshMotion::newton_iterations() const
-    {
-      return winslow ? winslow->newton_iterations() : 0;
-    }
-
-    unsigned int
-    MeshMotion::factorisations() const
-    {
-      return winslow ? winslow->factorisations() : 0;
-    }
 
     TrilinosWrappers::MPI::Vector
     MeshMotion::new_vector() const
@@ -280,14 +259,7 @@ namespace mbshell
       const AffineConstraints<double> c =
         boundary_data(interface_displacement, shift_z);
       ++total_solves;
-      if (type == MeshMotionType::winslow)
-        {
-          winslow_solve(c);
-          return;
-        }
-      Vector d;
-      harmonic_extension(c, d);
-      set_displacement(d);
+      move_to(c);
     }
 
     AffineConstraints<double>
@@ -349,117 +321,9 @@ namespace mbshell
     {
       AssertThrow(following, ExcMessage("MeshMotion::follow() first"));
       const double shift = following->shift(Y);
-      if (type == MeshMotionType::laplace && !column_extensions.empty())
-        {
-          // The Laplace extension is linear in the boundary data.
-          Vector d = offset_extension;
-          d.add(shift, shift_extension);
-          for (unsigned int j = 0; j < Y.size(); ++j)
-            if (Y[j] != 0.)
-              d.add(Y[j], column_extensions[j]);
-          ++total_solves;
-          set_displacement(d);
-          remember_boundary(Y, shift);
-          return;
-        }
       update([&](const Point<2> &X) { return following->displacement(Y, X); },
              shift);
       remember_boundary(Y, shift);
-    }
-
-    void
-    MeshMotion::correct(const dealii::Vector<double> &Y)
-    {
-      AssertThrow(following, ExcMessage("MeshMotion::follow() first"));
-      if (type == MeshMotionType::laplace)
-        {
-          update(Y);
-          return;
-        }
-      if (column_extensions.empty() || !boundary_known)
-        {
-          correct_by_interpolation(Y);
-          return;
-        }
-      // The change of the boundary data is that of the coefficients and
-      // of the shift since the last update or correction.
-      Vector d(owned, comm);
-      add_owned(1., displacement_ghosted, d);
-      for (unsigned int j = 0; j < Y.size(); ++j)
-        if (Y[j] != boundary_Y[j])
-          d.add(Y[j] - boundary_Y[j], column_extensions[j]);
-      const double shift = following->shift(Y);
-      if (shift != boundary_shift)
-        d.add(shift - boundary_shift, shift_extension);
-      set_displacement(d);
-      remember_boundary(Y, shift);
-      ++total_corrections;
-    }
-
-    void
-    MeshMotion::correct_by_interpolation(const dealii::Vector<double> &Y)
-    {
-      const double                    shift = following->shift(Y);
-      const AffineConstraints<double> c     = boundary_data(
-        [&](const Point<2> &X) { return following->displacement(Y, X); },
-        shift);
-      Vector d;
-      harmonic_extension(
-        boundary_increment(c, displacement_ghosted, 1., displacement_ghosted),
-        d);
-      add_owned(1., displacement_ghosted, d);
-      set_displacement(d);
-      remember_boundary(Y, shift);
-      ++total_corrections;
-    }
-
-    void
-    MeshMotion::winslow_solve(const AffineConstraints<double> &c)
-    {
-      // The boundary data move from those of the current displacement
-      // (d_start) to those of c in load steps s in (0, 1]; each step starts
-      // from the last valid minimiser plus the Laplace extension of the
-      // change of the boundary data.
-      const Vector d_start = displacement_ghosted;
-      Vector       current(owned, comm), ghosted(owned, relevant, comm);
-      add_owned(1., d_start, current);
-      double       s = 0., ds = 1.;
-      const double smallest_load_step = 1. / 1024.;
-      unsigned int load_steps         = 0;
-      while (s < 1.)
-        {
-          const double s_next = std::min(1., s + ds);
-          ghosted             = current;
-          Vector guess;
-          harmonic_extension(boundary_increment(c, d_start, s_next, ghosted),
-                             guess);
-          add_owned(1., current, guess);
-          if (winslow->minimise(guess))
-            {
-              current = guess;
-              s       = s_next;
-              ds      = std::min(1., 2. * ds);
-              ++load_steps;
-            }
-          else
-            {
-              ds *= 0.5;
-              if (ds < smallest_load_step)
-                {
-                  set_displacement(current);
-                  std::ostringstream msg;
-                  msg << "mesh motion: the Winslow iteration failed for the "
-                         "new boundary position after "
-                      << load_steps << " load steps (reached " << s
-                      << " of the change; a load step below "
-                      << smallest_load_step
-                      << " would fold a cell): the boundary deformation is "
-                         "too large for one mesh";
-                  throw SolverFailure(msg.str());
-                }
-            }
-        }
-      set_displacement(current);
     }
 
     double
@@ -537,6 +401,21 @@ namespace mbshell
       m.max_aspect_ratio   = Utilities::MPI::max(m.max_aspect_ratio, comm);
       m.max_distortion     = Utilities::MPI::max(m.max_distortion, comm);
       return m;
+    }
+
+    std::unique_ptr<MeshMotion>
+    make_mesh_motion(const parallel::distributed::Triangulation<2> &tria,
+                     const MeshMotionType                           type,
+                     const double                                   stiffening,
+                     const std::string &direct_solver,
+                     const double       winslow_tolerance)
+    {
+      if (type == MeshMotionType::winslow)
+        return std::make_unique<WinslowMotion>(tria,
+                                               stiffening,
+                                               direct_solver,
+                                               winslow_tolerance);
+      return std::make_unique<LaplaceMotion>(tria, stiffening, direct_solver);
     }
   } // namespace flow
 } // namespace mbshell

@@ -103,12 +103,11 @@ namespace mbshell
       , history(0.)
       , dt_next(step_control.initial)
     {
-      mesh =
-        std::make_unique<flow::MeshMotion>(tria,
-                                           flow_parameters.mesh_motion,
-                                           flow_parameters.mesh_stiffening,
-                                           flow_parameters.direct_solver,
-                                           flow_parameters.winslow_tolerance);
+      mesh = flow::make_mesh_motion(tria,
+                                    flow_parameters.mesh_motion,
+                                    flow_parameters.mesh_stiffening,
+                                    flow_parameters.direct_solver,
+                                    flow_parameters.winslow_tolerance);
       if (following)
         mesh->follow(*following, Y0.size());
       ns = std::make_unique<flow::AxisymmetricNavierStokes>(tria,

@@ -158,7 +158,7 @@ main(int argc, char **argv)
       std::map<flow::MeshMotionType, std::unique_ptr<flow::MeshMotion>> meshes;
       for (const auto type :
            {flow::MeshMotionType::laplace, flow::MeshMotionType::winslow})
-        meshes[type] = std::make_unique<flow::MeshMotion>(tria, type);
+        meshes[type] = flow::make_mesh_motion(tria, type);
       const double z_pole0 = north_pole_z(curve, scene.shape.q);
       for (unsigned int k = 0; k < branch.points.size(); ++k)
         {

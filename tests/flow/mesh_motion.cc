@@ -21,7 +21,8 @@
 #include <mbshell/core/exceptions.h>
 #include <mbshell/flow/analytic_solutions.h>
 #include <mbshell/flow/interface_postprocessing.h>
-#include <mbshell/flow/mesh_motion.h>
+#include <mbshell/flow/laplace_motion.h>
+#include <mbshell/flow/winslow_motion.h>
 #include <mbshell/time/prescribed_flow.h>
 
 #include <boost/math/special_functions/legendre.hpp>
@@ -259,15 +260,14 @@ main(int argc, char **argv)
     const ModeSum        affine(true), general(false);
     const Vector<double> Y0({0.2, -0.1, 0.3}), Y1({0.21, -0.09, 0.31});
     double               laplace_difference = 0., winslow_difference = 0.;
-    flow::MeshMotion     by_columns(tria), by_interpolation(tria);
+    flow::LaplaceMotion  by_columns(tria), by_interpolation(tria);
     by_columns.follow(affine, 3);
     by_interpolation.follow(general, 3);
     by_columns.update(Y1);
     by_interpolation.update(Y1);
     laplace_difference = max_difference(by_columns.displacement(),
                                         by_interpolation.displacement());
-    flow::MeshMotion w_columns(tria, flow::MeshMotionType::winslow),
-      w_interpolation(tria, flow::MeshMotionType::winslow);
+    flow::WinslowMotion w_columns(tria), w_interpolation(tria);
     w_columns.follow(affine, 3);
     w_interpolation.follow(general, 3);
     w_columns.update(Y0);
@@ -277,7 +277,7 @@ main(int argc, char **argv)
     winslow_difference =
       max_difference(w_columns.displacement(), w_interpolation.displacement());
     // The correction moved the mesh (it is not a no-op).
-    flow::MeshMotion w_start(tria, flow::MeshMotionType::winslow);
+    flow::WinslowMotion w_start(tria);
     w_start.follow(general, 3);
     w_start.update(Y0);
     const double moved =

@@ -9,6 +9,7 @@
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/fe/mapping_q_eulerian.h>
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
@@ -25,7 +26,6 @@ namespace mbshell
   {
     class DirectFactorisation;
     struct ReferenceCells;
-    class WinslowMinimiser;
 
     /// Shape measures of the deformed mesh.
     struct MeshQuality
@@ -43,12 +43,20 @@ namespace mbshell
     };
 
     /**
-     * The ALE mesh: a Q2 displacement field d on the reference mesh, the
+     * The ALE mesh, the interface of its two motions (LaplaceMotion,
+     * WinslowMotion; make_mesh_motion picks one by Flow/Mesh motion): a Q2
+     * displacement field d on the reference mesh, the
      * deformed domain being x = X + d (MappingQEulerian). d is prescribed
      * on the interface, d = (0, shift) on the outer sphere (the whole mesh
      * follows the bubble's translation rigidly), d_x = 0 on the axis (d_z
      * slides). Both motions weight the cells by kappa = |K_ref|^-stiffening,
      * so that the small cells at the interface deform least.
+     *
+     * The base class holds what both use: the dofs, the boundary data,
+     * the Laplace extension (the Winslow motion starts from it and corrects
+     * with it), the followed motion and its column extensions, the
+     * mapping, volume and quality; a motion adds how it moves to new
+     * boundary data (move_to) and how it corrects a small change.
      *
      * laplace: div(kappa grad d) = 0. The matrix does not change: it is
      * factorised once. A linear extension can fold cells when the interface
@@ -67,12 +75,7 @@ namespace mbshell
     class MeshMotion
     {
     public:
-      MeshMotion(const dealii::parallel::distributed::Triangulation<2> &tria,
-                 const MeshMotionType type          = MeshMotionType::laplace,
-                 const double         stiffening    = 1.,
-                 const std::string   &direct_solver = "Amesos_Klu",
-                 const double         winslow_tolerance = 1e-10);
-      ~MeshMotion();
+      virtual ~MeshMotion();
 
       /// The displacement of the interface point with reference position X.
       using InterfaceDisplacement =
@@ -96,7 +99,7 @@ namespace mbshell
              const unsigned int             n_coefficients);
 
       /// update() for the interface of the followed motion at Y.
-      void
+      virtual void
       update(const dealii::Vector<double> &Y);
 
       /// A small change of the followed interface (a Newton correction
@@ -105,14 +108,11 @@ namespace mbshell
       /// solve. The cells keep the shapes of the last solve up to the size
       /// of the change; the caller checks min_jacobian_ratio(). For
       /// laplace the same as update(Y).
-      void
-      correct(const dealii::Vector<double> &Y);
+      virtual void
+      correct(const dealii::Vector<double> &Y) = 0;
 
-      MeshMotionType
-      motion_type() const
-      {
-        return type;
-      }
+      virtual MeshMotionType
+      motion_type() const = 0;
 
       const dealii::DoFHandler<2> &
       dof_handler() const
@@ -157,10 +157,16 @@ namespace mbshell
 
       /// Newton iterations and Hessian factorisations of the Winslow
       /// motion so far (0 for laplace).
-      unsigned int
-      newton_iterations() const;
-      unsigned int
-      factorisations() const;
+      virtual unsigned int
+      newton_iterations() const
+      {
+        return 0;
+      }
+      virtual unsigned int
+      factorisations() const
+      {
+        return 0;
+      }
       /// Winslow solves (update()) and corrections (correct()) so far.
       unsigned int
       solves() const
@@ -173,16 +179,21 @@ namespace mbshell
         return total_corrections;
       }
 
-    private:
+    protected:
+      MeshMotion(const dealii::parallel::distributed::Triangulation<2> &tria,
+                 const double       stiffening,
+                 const std::string &direct_solver);
+
       using Vector = dealii::TrilinosWrappers::MPI::Vector;
+
+      /// Move the mesh to the boundary data of c.
+      virtual void
+      move_to(const dealii::AffineConstraints<double> &c) = 0;
 
       /// The displacement's boundary data are those of the followed motion
       /// at Y with the given shift (until set_displacement()).
       void
       remember_boundary(const dealii::Vector<double> &Y, const double shift);
-      /// correct(Y) by interpolating the change of the boundary data.
-      void
-      correct_by_interpolation(const dealii::Vector<double> &Y);
       /// d_owned = the Laplace extension of the boundary data of c.
       void
       harmonic_extension(const dealii::AffineConstraints<double> &c,
@@ -200,30 +211,22 @@ namespace mbshell
                          const Vector                            &d_start,
                          const double                             s,
                          const Vector &current) const;
-      /// Minimise the Winslow functional for the boundary data of c, in
-      /// load steps from the current displacement.
-      void
-      winslow_solve(const dealii::AffineConstraints<double> &c);
 
       const dealii::parallel::distributed::Triangulation<2> &tria;
       MPI_Comm                                               comm;
-      const MeshMotionType                                   type;
       const double                                           stiffening;
       const std::string                                      direct_solver;
-      /// Max-norm of the last Winslow Newton update (units of R0).
-      const double                           winslow_tolerance;
-      dealii::FESystem<2>                    fe;
-      dealii::DoFHandler<2>                  dofs;
-      dealii::MappingQ<2>                    reference;
-      dealii::IndexSet                       owned, relevant;
-      std::unique_ptr<ReferenceCells>        cells;
-      dealii::AffineConstraints<double>      homogeneous;
-      dealii::TrilinosWrappers::SparseMatrix matrix;
+      dealii::FESystem<2>                                    fe;
+      dealii::DoFHandler<2>                                  dofs;
+      dealii::MappingQ<2>                                    reference;
+      dealii::IndexSet                                       owned, relevant;
+      std::unique_ptr<ReferenceCells>                        cells;
+      dealii::AffineConstraints<double>                      homogeneous;
+      dealii::DynamicSparsityPattern                         sparsity;
+      dealii::TrilinosWrappers::SparseMatrix                 matrix;
       /// The Laplace matrix's factorisation (once).
       std::unique_ptr<DirectFactorisation> laplace_factors;
-      /// With winslow: the minimiser for given boundary data.
-      std::unique_ptr<WinslowMinimiser> winslow;
-      unsigned int                      total_solves = 0, total_corrections = 0;
+      unsigned int total_solves = 0, total_corrections = 0;
       /// The followed motion (nullptr: none) and, if it is affine, the
       /// Laplace extensions of its offset g(0, .), of its columns and of a
       /// unit shift (owned vectors).
@@ -244,6 +247,15 @@ namespace mbshell
         dealii::MappingQEulerian<2, dealii::TrilinosWrappers::MPI::Vector>>
         eulerian;
     };
+
+    /// The mesh motion of the given type (Flow/Mesh motion).
+    std::unique_ptr<MeshMotion>
+    make_mesh_motion(
+      const dealii::parallel::distributed::Triangulation<2> &tria,
+      const MeshMotionType type              = MeshMotionType::laplace,
+      const double         stiffening        = 1.,
+      const std::string   &direct_solver     = "Amesos_Klu",
+      const double         winslow_tolerance = 1e-10);
   } // namespace flow
 } // namespace mbshell
 
