@@ -4,10 +4,13 @@
 #include <mbshell/flow/exterior_mesh.h>
 #include <mbshell/flow/navier_stokes.h>
 
-// The local assembly kernel of the flow: cell terms (ALE Navier-Stokes with
-// the hoop terms), far-field face terms (with the coupled volume term of
-// the potential correction), the coupling's own equations in the rows of
-// its unknowns, and the block preconditioner's matrices.
+#include "assembly_terms.h"
+
+// The local assembly of the flow, term by term: the cell term (ALE
+// Navier-Stokes with the hoop terms) and the far-field face load
+// (assembly_terms.h), the coupled volume term of the potential correction,
+// the coupling's own equations in the rows of its unknowns, and the block
+// preconditioner's matrices.
 
 namespace mbshell
 {
@@ -164,7 +167,6 @@ namespace mbshell
       const bool        with_jacobian = matrices != nullptr;
       const bool        with_blocks = with_jacobian && matrices->n_velocity > 0;
       const QGauss<2>   quadrature(3);
-      const QGauss<1>   face_quadrature(3);
       const Mapping<2> &mapping = mesh.mapping();
       const auto       &mesh_fe = mesh.dof_handler().get_fe();
       FEValues<2>       fev(mapping,
@@ -182,29 +184,19 @@ namespace mbshell
             mesh_values(2 * q + c, k) =
               mesh_fe.shape_value_component(k, quadrature.point(q), c);
       dealii::Vector<double>           mesh_local(n_mesh);
-      FEFaceValues<2>                  face_fev(mapping,
-                               fe,
-                               face_quadrature,
-                               update_values | update_normal_vectors |
-                                 update_quadrature_points | update_JxW_values);
+      const NavierStokesCellTerm       cell_term(fe, prm.Re);
+      FarFieldPressureTerm             far_field_term(mapping, fe);
       const FEValuesExtractors::Vector velocity(0);
       const FEValuesExtractors::Scalar pressure(2);
       const unsigned int     n = fe.dofs_per_cell, nq = quadrature.size();
       FullMatrix<double>     A(n, n);
       dealii::Vector<double> b(n);
       std::vector<types::global_dof_index> indices(n);
-      std::vector<Tensor<1, 2>>            u_q(nq), w_q(nq), u_t(nq), old_q(nq);
-      std::vector<Tensor<2, 2>>            grad_u(nq);
-      std::vector<double>                  p_q(nq);
-      std::vector<double>                  value(n), transport(n);
-      std::vector<Tensor<1, 2>>            gradient(n);
-      std::vector<unsigned int>            component(n);
-      for (unsigned int i = 0; i < n; ++i)
-        component[i] = fe.system_to_component_index(i).first;
-      const double nu2 = 2. / prm.Re;
-      const double a0  = data.bdf.empty() ? 0. : data.bdf[0];
+      CellFields                           fields(nq);
+      std::vector<Tensor<1, 2>>            old_q(nq);
+      const double a0 = data.bdf.empty() ? 0. : data.bdf[0];
       // The far-field pressure, with the coupled volume term if any.
-      dealii::Vector<double> far_field_load(n), volume_gradient;
+      dealii::Vector<double> volume_gradient;
       double P_far = data.far_field_pressure - data.pressure_gauge;
       if (coupling && data.far_field_volume_weight != 0.)
         P_far += data.far_field_volume_weight *
@@ -223,19 +215,19 @@ namespace mbshell
             (!interface_cells_only || at_interface(cell)))
           {
             fev.reinit(cell);
-            fev[velocity].get_function_values(u, u_q);
-            fev[velocity].get_function_gradients(u, grad_u);
-            fev[pressure].get_function_values(u, p_q);
+            fev[velocity].get_function_values(u, fields.u);
+            fev[velocity].get_function_gradients(u, fields.grad_u);
+            fev[pressure].get_function_values(u, fields.p);
             for (unsigned int q = 0; q < nq; ++q)
               {
-                u_t[q] = a0 * u_q[q];
-                w_q[q] = Tensor<1, 2>();
+                fields.u_t[q] = a0 * fields.u[q];
+                fields.w[q]   = Tensor<1, 2>();
               }
             for (unsigned int k = 0; k < data.old.size(); ++k)
               {
                 fev[velocity].get_function_values(*data.old[k], old_q);
                 for (unsigned int q = 0; q < nq; ++q)
-                  u_t[q] += data.bdf[k + 1] * old_q[q];
+                  fields.u_t[q] += data.bdf[k + 1] * old_q[q];
               }
             if (data.mesh_velocity)
               {
@@ -245,101 +237,22 @@ namespace mbshell
                 for (unsigned int q = 0; q < nq; ++q)
                   for (unsigned int c = 0; c < 2; ++c)
                     for (unsigned int k = 0; k < n_mesh; ++k)
-                      w_q[q][c] += mesh_values(2 * q + c, k) * mesh_local[k];
+                      fields.w[q][c] +=
+                        mesh_values(2 * q + c, k) * mesh_local[k];
               }
 
             A = 0.;
             b = 0.;
-            // Every shape function of the Taylor-Hood element has one
-            // nonzero component (component[i]: 0, 1 velocity, 2 pressure),
-            // so the products below are written per component instead of
-            // with vector- and tensor-valued shape functions.
-            for (unsigned int q = 0; q < nq; ++q)
-              {
-                const double                x     = fev.quadrature_point(q)[0];
-                const double                dx    = fev.JxW(q);
-                const Tensor<1, 2>          conv  = u_q[q] - w_q[q];
-                const SymmetricTensor<2, 2> D_u   = symmetrize(grad_u[q]);
-                const double                div_u = trace(grad_u[q]);
-                const Tensor<1, 2>          accel = u_t[q] + grad_u[q] * conv;
-                const Tensor<2, 2>         &G     = grad_u[q];
-                const double                p     = p_q[q];
-                for (unsigned int i = 0; i < n; ++i)
-                  {
-                    value[i]    = fev.shape_value(i, q);
-                    gradient[i] = fev.shape_grad(i, q);
-                    // a0 phi_j + conv . grad phi_j, the time derivative and
-                    // the convection of a velocity shape function
-                    transport[i] = a0 * value[i] + gradient[i] * conv;
-                  }
-                for (unsigned int i = 0; i < n; ++i)
-                  {
-                    const unsigned int  ci = component[i];
-                    const double        vi = value[i];
-                    const Tensor<1, 2> &gi = gradient[i];
-                    double              R;
-                    if (ci == 2)
-                      R = -vi * (x * div_u + u_q[q][0]);
-                    else
-                      {
-                        R =
-                          x * (vi * accel[ci] +
-                               nu2 * (D_u[ci][0] * gi[0] + D_u[ci][1] * gi[1]) -
-                               p * gi[ci]);
-                        if (ci == 0)
-                          R += nu2 * u_q[q][0] * vi / x - p * vi;
-                      }
-                    b(i) -= R * dx;
-                    if (!with_jacobian)
-                      continue;
-                    for (unsigned int j = 0; j < n; ++j)
-                      {
-                        const unsigned int  cj = component[j];
-                        const double        vj = value[j];
-                        const Tensor<1, 2> &gj = gradient[j];
-                        double              J  = 0.;
-                        if (ci == 2)
-                          {
-                            if (cj != 2)
-                              J = -vi * (x * gj[cj] + (cj == 0 ? vj : 0.));
-                          }
-                        else if (cj == 2)
-                          J = -vj * (x * gi[ci] + (ci == 0 ? vi : 0.));
-                        else
-                          {
-                            // phi_i.(a0 phi_j + grad phi_j conv + grad u
-                            // phi_j) + nu2 D(phi_j) : D(phi_i)
-                            J = x * (vi * G[ci][cj] * vj +
-                                     0.5 * nu2 * gj[ci] * gi[cj]);
-                            if (ci == cj)
-                              J +=
-                                x * (vi * transport[j] + 0.5 * nu2 * (gj * gi));
-                            if (ci == 0 && cj == 0)
-                              J += nu2 * vj * vi / x;
-                          }
-                        A(i, j) += J * dx;
-                      }
-                  }
-              }
+            cell_term.assemble(
+              fev, fields, a0, with_jacobian ? &A : nullptr, b);
             cell->get_dof_indices(indices);
             for (const unsigned int f : cell->face_indices())
               if (cell->face(f)->at_boundary() &&
                   cell->face(f)->boundary_id() == boundary::far_field &&
                   (!data.far_field_velocity || data.far_field_inflow_only))
                 {
-                  // load_i = int x phi_i.n, tested by the far-field pressure
-                  face_fev.reinit(cell, f);
-                  far_field_load = 0.;
-                  for (const unsigned int q :
-                       face_fev.quadrature_point_indices())
-                    {
-                      const double x = face_fev.quadrature_point(q)[0];
-                      for (unsigned int i = 0; i < n; ++i)
-                        far_field_load(i) += x *
-                                             (face_fev[velocity].value(i, q) *
-                                              face_fev.normal_vector(q)) *
-                                             face_fev.JxW(q);
-                    }
+                  const dealii::Vector<double> &far_field_load =
+                    far_field_term.load(cell, f);
                   b.add(-P_far, far_field_load);
                   if (with_jacobian && data.far_field_volume_weight != 0. &&
                       &c == &homogeneous)
