@@ -19,7 +19,10 @@ else
   sed "s#^\( *set Directory *=\).*#\1 sweep#" "$prm" > "$work/sweep.prm"
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
   resume=(); [ -f "$work/sweep/parameters.prm" ] && resume=(--resume)
-  (cd "$work" && mpirun -np 2 "$root/build/mbshell-sweep" "${resume[@]}" sweep.prm | tee sweep.log)
+  # Exit status 3: a run failed or stopped (self-contact without a contact
+  # law); its row in sweep.csv says why, and the results are gathered.
+  (cd "$work" && mpirun -np 2 "$root/build/mbshell-sweep" "${resume[@]}" sweep.prm | tee sweep.log) ||
+    [ $? -eq 3 ]
   work="$work/sweep"
 fi
 [ -f "$work/sweep.csv" ] || { echo "no finished sweep in $work (no sweep.csv)"; exit 1; }

@@ -30,25 +30,24 @@ namespace mbshell
     {
       const std::string format = "mbshell-dynamics checkpoint 4";
 
-      /// The parameter file as a run with these parameters reads it, but for
-      /// the entries a resumed run may change (ShortPRM text).
+      /// The parsed parameters, printed in the canonical form of the
+      /// parameter handler (ShortPRM text, every number exact), with the
+      /// entries a resumed run may change held at their defaults: the
+      /// duration, the checkpoint interval, the output directory and the
+      /// test mode. first_difference() compares two of them entry by entry.
       std::string
       identity_of(DynamicParameters p)
       {
+        const DynamicParameters defaults;
+        p.forcing.periods     = defaults.forcing.periods;
+        p.checkpoint_interval = defaults.checkpoint_interval;
+        p.output.directory    = defaults.output.directory;
+        p.output.test_mode    = defaults.output.test_mode;
         ParameterHandler handler;
         p.add_parameters(handler);
         std::ostringstream text;
         handler.print_parameters(text, ParameterHandler::ShortPRM);
-        std::istringstream lines(text.str());
-        std::string        line, kept;
-        while (std::getline(lines, line))
-          if (line.find("set Duration in periods ") == std::string::npos &&
-              line.find("set Checkpoint interval in periods ") ==
-                std::string::npos &&
-              line.find("set Directory ") == std::string::npos &&
-              line.find("set Test mode ") == std::string::npos)
-            kept += line + '\n';
-        return kept;
+        return text.str();
       }
     } // namespace checkpoint_identity
 
