@@ -5,7 +5,8 @@
 # north-dimple branch and V/V0 there at the forcing amplitude (Case I: 0.8,
 # Case II: 0.6), against the reference study's Case I points. Not a test.
 # Prints a Markdown table and writes $RESULTS/readings.csv (default
-# doc/results/readings).
+# studies/readings/results), and each run's parameters.prm as
+# $RESULTS/runs/<run>.prm.
 # The w0 entries (imperfection amplitude at the same R0/R_sph = 0.999, and
 # at a fixed width theta0 = 0.3) map the two folds against the defect: where
 # they merge (the cusp) the transition becomes smooth. plot_readings.py draws the Case I
@@ -15,7 +16,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
 build=${BUILD:-$here/build}
 work=${WORK:-/tmp/mbshell-readings}
-results=${RESULTS:-$here/doc/results/readings}
+results=${RESULTS:-$here/studies/readings/results}
 mkdir -p "$work" "$results"
 cd "$work"
 # name | overrides (the model.md reading first)
@@ -95,6 +96,11 @@ PY
   done
 done
 cp readings.csv "$results/readings.csv"
+# The parameters each run was made with.
+rm -rf "$results/runs"; mkdir -p "$results/runs"
+for f in out-*/parameters.prm; do
+  run=${f%/parameters.prm}; cp "$f" "$results/runs/${run#out-}.prm"
+done
 /usr/bin/python3 "$here/contrib/studies/plot_readings.py" "$work" "$results/readings.csv" \
   "$results/readings-case-I.png"
 PYTHONPATH="$here/contrib" /usr/bin/python3 - readings.csv <<'PY'
