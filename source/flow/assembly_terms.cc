@@ -32,6 +32,14 @@ namespace mbshell
                                    dealii::Vector<double> &b) const
     {
       const bool with_jacobian = A != nullptr;
+      // Locals, not members: a store into b or A may alias a double member
+      // (nu2) for the compiler, which would reload it in the inner loop.
+      const unsigned int        n         = this->n;
+      const double              nu2       = this->nu2;
+      const unsigned int *const component = this->component.data();
+      double *const             value     = this->value.data();
+      double *const             transport = this->transport.data();
+      Tensor<1, 2> *const       gradient  = this->gradient.data();
       // The products below are written per component instead of with
       // vector- and tensor-valued shape functions.
       for (const unsigned int q : fev.quadrature_point_indices())
