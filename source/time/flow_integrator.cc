@@ -334,9 +334,9 @@ namespace mbshell
             mesh->set_displacement(d.front());
         }
       // A mesh that cannot follow the boundary of this step (a fold, a
-      // Winslow failure) rejects the step like a failed Newton iteration:
-      // a shorter step moves the boundary less.
-      report.mesh_failure.clear();
+      // Winslow failure), or a failed factorisation, rejects the step like a
+      // failed Newton iteration: a shorter step moves the boundary less.
+      report.solver_failure.clear();
       flow::NewtonReport newton;
       try
         {
@@ -355,7 +355,7 @@ namespace mbshell
         }
       catch (const SolverFailure &e)
         {
-          report.mesh_failure = e.what();
+          report.solver_failure = e.what();
           mesh->set_displacement(d.front());
           return false;
         }
@@ -526,8 +526,8 @@ namespace mbshell
                       << " (or more than " << control.max_rejections
                       << " rejections in a row) at t = " << history.current()
                       << ": "
-                      << (!report.mesh_failure.empty() ?
-                            report.mesh_failure :
+                      << (!report.solver_failure.empty() ?
+                            report.solver_failure :
                           control.adaptive && report.error > control.tolerance ?
                             "the local error estimate " + format(report.error) +
                               " stayed above Time stepping/Tolerance " +

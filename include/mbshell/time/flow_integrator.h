@@ -31,9 +31,11 @@ namespace mbshell
       /// |V_mesh - V_shell| / V_shell of the accepted state, the liquid
       /// mesh's enclosed volume against the shell's (0 without a shell).
       double volume_mismatch = 0.;
-      /// Why the last try of the step failed, if the mesh could not follow
-      /// the boundary (empty when Newton did not converge).
-      std::string mesh_failure;
+      /// Why the last try of the step threw a solver failure: the mesh
+      /// could not follow the boundary, or a factorisation of the flow
+      /// failed (empty when Newton did not converge or the error estimate
+      /// rejected the step).
+      std::string solver_failure;
     };
 
     /**
