@@ -191,9 +191,9 @@ namespace mbshell
       const unsigned int     n = fe.dofs_per_cell, nq = quadrature.size();
       FullMatrix<double>     A(n, n);
       dealii::Vector<double> b(n);
+      std::vector<double>    u_local(n), ut_local(n);
       std::vector<types::global_dof_index> indices(n);
       CellFields                           fields(nq);
-      std::vector<Tensor<1, 2>>            old_q(nq);
       const double a0 = data.bdf.empty() ? 0. : data.bdf[0];
       // The far-field pressure, with the coupled volume term if any.
       dealii::Vector<double> volume_gradient;
@@ -215,20 +215,26 @@ namespace mbshell
             (!interface_cells_only || at_interface(cell)))
           {
             fev.reinit(cell);
-            fev[velocity].get_function_values(u, fields.u);
-            fev[velocity].get_function_gradients(u, fields.grad_u);
-            fev[pressure].get_function_values(u, fields.p);
+            // The cell's values of u and of the BDF combination u_t, read
+            // once (FEValues would read and allocate them per call).
+            cell->get_dof_indices(indices);
+            for (unsigned int i = 0; i < n; ++i)
+              {
+                u_local[i]  = u[indices[i]];
+                ut_local[i] = a0 * u_local[i];
+                for (unsigned int k = 0; k < data.old.size(); ++k)
+                  ut_local[i] += data.bdf[k + 1] * (*data.old[k])[indices[i]];
+              }
+            fev[velocity].get_function_values_from_local_dof_values(u_local,
+                                                                    fields.u);
+            fev[velocity].get_function_gradients_from_local_dof_values(
+              u_local, fields.grad_u);
+            fev[pressure].get_function_values_from_local_dof_values(u_local,
+                                                                    fields.p);
+            fev[velocity].get_function_values_from_local_dof_values(
+              ut_local, fields.u_t);
             for (unsigned int q = 0; q < nq; ++q)
-              {
-                fields.u_t[q] = a0 * fields.u[q];
-                fields.w[q]   = Tensor<1, 2>();
-              }
-            for (unsigned int k = 0; k < data.old.size(); ++k)
-              {
-                fev[velocity].get_function_values(*data.old[k], old_q);
-                for (unsigned int q = 0; q < nq; ++q)
-                  fields.u_t[q] += data.bdf[k + 1] * old_q[q];
-              }
+              fields.w[q] = Tensor<1, 2>();
             if (data.mesh_velocity)
               {
                 const typename DoFHandler<2>::active_cell_iterator mesh_cell(
@@ -245,7 +251,6 @@ namespace mbshell
             b = 0.;
             cell_term.assemble(
               fev, fields, a0, with_jacobian ? &A : nullptr, b);
-            cell->get_dof_indices(indices);
             for (const unsigned int f : cell->face_indices())
               if (cell->face(f)->at_boundary() &&
                   cell->face(f)->boundary_id() == boundary::far_field &&

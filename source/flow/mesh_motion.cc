@@ -6,6 +6,9 @@
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <Epetra_BlockMap.h>
+#include <Epetra_Vector.h>
+
 #include <mbshell/core/exceptions.h>
 #include <mbshell/flow/boundary_faces.h>
 #include <mbshell/flow/direct_factorisation.h>
@@ -167,19 +170,69 @@ namespace mbshell
       displacement_ghosted.reinit(owned, relevant, comm);
       {
         const Functions::IdentityFunction<2> identity;
-        TrilinosWrappers::MPI::Vector        curved(owned, comm),
-          straight(owned, comm);
+        Vector                               curved(owned, comm);
         VectorTools::interpolate(reference, dofs, identity, curved);
-        VectorTools::interpolate(MappingQ<2>(1), dofs, identity, straight);
-        curvature_offset.reinit(owned, comm);
-        add_owned(1., curved, curvature_offset);
-        add_owned(-1., straight, curvature_offset);
+        Vector curved_ghosted(owned, relevant, comm);
+        curved_ghosted = curved;
+        // FE_Q(2) numbers its support points as MappingQ(2) does (vertices,
+        // lines, interior); dof i is component c of support point k.
+        const unsigned int n_support = fe.base_element(0).dofs_per_cell;
+        const Epetra_BlockMap &map = displacement_ghosted.trilinos_vector().Map();
+        support_map = std::make_unique<Epetra_BlockMap>(map);
+        support_reference.assign(tria.n_active_cells() * n_support, Point<2>());
+        support_local_indices.assign(2 * support_reference.size(), -1);
+        std::vector<types::global_dof_index> indices(fe.dofs_per_cell);
+        for (const auto &cell : dofs.active_cell_iterators())
+          if (!cell->is_artificial())
+            {
+              cell->get_dof_indices(indices);
+              const std::size_t first = cell->active_cell_index() * n_support;
+              for (unsigned int i = 0; i < fe.dofs_per_cell; ++i)
+                {
+                  const auto [c, k] = fe.system_to_component_index(i);
+                  support_reference[first + k][c] = curved_ghosted[indices[i]];
+                  support_local_indices[2 * (first + k) + c] =
+                    map.LID(static_cast<TrilinosWrappers::types::int_type>(
+                      indices[i]));
+                }
+            }
       }
-      mapping_vector.reinit(owned, relevant, comm);
-      mapping_vector = curvature_offset;
-      eulerian =
-        std::make_unique<MappingQEulerian<2, TrilinosWrappers::MPI::Vector>>(
-          2, dofs, mapping_vector);
+      moved = std::make_unique<MappingQCache<2>>(2);
+      refresh_mapping();
+    }
+
+    void
+    MeshMotion::refresh_mapping()
+    {
+      const Epetra_Vector &d = *displacement_ghosted.trilinos_vector()(0);
+      AssertThrow(d.Map().SameAs(*support_map), ExcInternalError());
+      const unsigned int n_support = fe.base_element(0).dofs_per_cell;
+      moved->initialize(
+        tria, [&](const typename Triangulation<2>::cell_iterator &cell) {
+          std::vector<Point<2>> points(n_support);
+          if (cell->is_active() && !cell->is_artificial())
+            {
+              const std::size_t first = cell->active_cell_index() * n_support;
+              for (unsigned int k = 0; k < n_support; ++k)
+                {
+                  const int *lid = &support_local_indices[2 * (first + k)];
+                  points[k]      = support_reference[first + k] +
+                              Tensor<1, 2>({d[lid[0]], d[lid[1]]});
+                }
+              return points;
+            }
+          // Cells no FEValues sees here (parents, artificial): straight.
+          Point<2> centre;
+          for (const unsigned int v : cell->vertex_indices())
+            {
+              points[v] = cell->vertex(v);
+              centre += cell->vertex(v) / 4.;
+            }
+          for (const unsigned int l : cell->line_indices())
+            points[4 + l] = cell->line(l)->center();
+          points[8] = centre;
+          return points;
+        });
     }
 
     MeshMotion::~MeshMotion() = default;
@@ -196,8 +249,7 @@ namespace mbshell
       TrilinosWrappers::MPI::Vector d_owned(owned, comm);
       add_owned(1., d, d_owned);
       displacement_ghosted = d_owned;
-      add_owned(1., curvature_offset, d_owned);
-      mapping_vector = d_owned;
+      refresh_mapping();
       boundary_known = false;
     }
 
@@ -331,7 +383,7 @@ namespace mbshell
     {
       // V = (1/3) int X.n_b dA = (2 pi / 3) int x X.n_b ds, n_b = -n_domain.
       const QGauss<1> quadrature(4);
-      FEFaceValues<2> fev(*eulerian,
+      FEFaceValues<2> fev(*moved,
                           fe,
                           quadrature,
                           update_quadrature_points | update_normal_vectors |
@@ -375,7 +427,7 @@ namespace mbshell
     {
       const QGaussLobatto<2> quadrature(3);
       FEValues<2>            ref(reference, fe, quadrature, update_jacobians);
-      FEValues<2>            def(*eulerian, fe, quadrature, update_jacobians);
+      FEValues<2>            def(*moved, fe, quadrature, update_jacobians);
       MeshQuality            m;
       m.min_jacobian_ratio = std::numeric_limits<double>::max();
       for (const auto &cell : dofs.active_cell_iterators())

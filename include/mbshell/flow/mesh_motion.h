@@ -7,7 +7,7 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/mapping_q.h>
-#include <deal.II/fe/mapping_q_eulerian.h>
+#include <deal.II/fe/mapping_q_cache.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
@@ -19,6 +19,8 @@
 #include <functional>
 #include <memory>
 #include <vector>
+
+class Epetra_BlockMap;
 
 namespace mbshell
 {
@@ -136,7 +138,7 @@ namespace mbshell
       const dealii::Mapping<2> &
       mapping() const
       {
-        return *eulerian;
+        return *moved;
       }
       const dealii::Mapping<2> &
       reference_mapping() const
@@ -239,13 +241,23 @@ namespace mbshell
       dealii::Vector<double>                boundary_Y;
       double                                boundary_shift = 0.;
       dealii::TrilinosWrappers::MPI::Vector displacement_ghosted;
-      /// MappingQEulerian adds its vector to the straight (Q1) cells: the
-      /// mapping vector is d + (X_curved - X_Q1), X_curved the Q2
-      /// interpolation of the polar manifold.
-      dealii::TrilinosWrappers::MPI::Vector curvature_offset, mapping_vector;
-      std::unique_ptr<
-        dealii::MappingQEulerian<2, dealii::TrilinosWrappers::MPI::Vector>>
-        eulerian;
+
+    private:
+      /// The mapping of the moved mesh: its Q2 support points are the
+      /// curved reference's (X_curved, the Q2 interpolation of the polar
+      /// manifold) plus d, cached once per displacement (a MappingQEulerian
+      /// read its vector through global indices at every FEValues::reinit).
+      void
+      refresh_mapping();
+      std::unique_ptr<dealii::MappingQCache<2>> moved;
+      /// Per active cell (active_cell_index() * support points + k): X_curved
+      /// of its support point k, and the local indices in
+      /// displacement_ghosted of that point's x and y displacement (-1 on
+      /// artificial cells).
+      std::vector<dealii::Point<2>> support_reference;
+      std::vector<int>              support_local_indices;
+      /// The layout those local indices refer to.
+      std::unique_ptr<Epetra_BlockMap> support_map;
     };
 
     /// The mesh motion of the given type (Flow/Mesh motion).
