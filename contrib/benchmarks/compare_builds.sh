@@ -4,7 +4,9 @@
 # times each (default 3), so both see the same machine; prints the best wall
 # time of each, the timer sections of its best run, and how far the two
 # runs' periods.csv and timeseries.csv differ (the largest relative
-# difference of any number in them).
+# difference of any number in them). With $RESUME_FROM set to a run folder,
+# every run starts from a copy of it with --resume (a segment from its
+# checkpoint; RUN.prm then sets the Duration in periods to reach).
 #
 # Usage: contrib/benchmarks/compare_builds.sh OLD_BIN_DIR NEW_BIN_DIR RUN.prm
 #   (a BIN_DIR holds mbshell-dynamics and, if it is a copy, libmbshell.so;
@@ -27,10 +29,14 @@ declare -A best=([old]=inf [new]=inf)
 for ((r = 0; r < repeats; ++r)); do
   for b in old new; do
     bin=${!b}
+    resume=()
+    if [ -n "${RESUME_FROM:-}" ]; then
+      rm -rf "out-$b"; cp -a "$RESUME_FROM" "out-$b"; resume=(--resume)
+    fi
     start=$(date +%s.%N)
     taskset -c "$core" env OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 \
       LD_LIBRARY_PATH="$bin${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
-      "$bin/mbshell-dynamics" "$b.prm" > "$b-$r.log" 2>&1 ||
+      "$bin/mbshell-dynamics" "${resume[@]}" "$b.prm" > "$b-$r.log" 2>&1 ||
       { echo "$b run $r failed: $work/$b-$r.log"; exit 1; }
     s=$(/usr/bin/python3 -c "print($(date +%s.%N) - $start)")
     if /usr/bin/python3 -c "import sys; sys.exit(0 if $s < float('${best[$b]}') else 1)"; then

@@ -132,6 +132,8 @@ namespace mbshell
       FEValues<2> check_fev(reference, fe, check_points, update_gradients);
       cells->n_dofs = fe.dofs_per_cell;
       cells->n_q    = quadrature.size();
+      for (unsigned int i = 0; i < fe.dofs_per_cell; ++i)
+        cells->component.push_back(fe.system_to_component_index(i).first);
       const FEValuesExtractors::Vector displacement(0);
       for (const auto &cell : dofs.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -179,6 +181,10 @@ namespace mbshell
         const unsigned int n_support = fe.base_element(0).dofs_per_cell;
         const Epetra_BlockMap &map = displacement_ghosted.trilinos_vector().Map();
         support_map = std::make_unique<Epetra_BlockMap>(map);
+        for (auto &c : cells->list)
+          for (const auto i : c.indices)
+            c.local_indices.push_back(
+              map.LID(static_cast<TrilinosWrappers::types::int_type>(i)));
         support_reference.assign(tria.n_active_cells() * n_support, Point<2>());
         support_local_indices.assign(2 * support_reference.size(), -1);
         std::vector<types::global_dof_index> indices(fe.dofs_per_cell);
@@ -411,10 +417,12 @@ namespace mbshell
       dealii::Vector<double>    d_local(n);
       std::vector<Tensor<2, 2>> F;
       double                    m = std::numeric_limits<double>::max();
+      const Epetra_Vector      &d = *displacement_ghosted.trilinos_vector()(0);
+      AssertThrow(d.Map().SameAs(*support_map), ExcInternalError());
       for (const auto &cell : cells->list)
         {
           for (unsigned int i = 0; i < n; ++i)
-            d_local[i] = displacement_ghosted[cell.indices[i]];
+            d_local[i] = d[cell.local_indices[i]];
           cells->deformation_gradients(cell.check_gradients, d_local, F);
           for (const auto &F_check : F)
             m = std::min(m, determinant(F_check));

@@ -23,6 +23,8 @@ namespace mbshell
       struct Cell
       {
         std::vector<dealii::types::global_dof_index> indices;
+        /// The same dofs' local indices in the ghosted displacement.
+        std::vector<int> local_indices;
         double                                       weight; // |K|^-stiffening
         std::vector<double>                          JxW;
         std::vector<dealii::Tensor<2, 2>> gradients; // [q * n_dofs + i]
@@ -31,7 +33,10 @@ namespace mbshell
         std::vector<dealii::Tensor<2, 2>> check_gradients;
       };
       unsigned int      n_dofs = 0, n_q = 0;
-      std::vector<Cell> list;
+      /// The vector component of each dof: the only nonzero row of its
+      /// shape gradient.
+      std::vector<unsigned int> component;
+      std::vector<Cell>         list;
 
       const dealii::Tensor<2, 2> &
       gradient(const Cell &c, const unsigned int q, const unsigned int i) const
@@ -49,7 +54,10 @@ namespace mbshell
         F.assign(gradients.size() / n_dofs, dealii::unit_symmetric_tensor<2>());
         for (unsigned int q = 0; q < F.size(); ++q)
           for (unsigned int i = 0; i < n_dofs; ++i)
-            F[q] += d_local[i] * gradients[q * n_dofs + i];
+            {
+              const unsigned int c = component[i];
+              F[q][c] += d_local[i] * gradients[q * n_dofs + i][c];
+            }
       }
 
       /// The Laplace cell matrix weight * int grad phi_i : grad phi_j.

@@ -296,6 +296,30 @@ namespace mbshell
         J_qdot->reinit(n, n);
       if (mat.inv_Re_s == 0. && mat.inv_Re_sh == 0.)
         return;
+      if (!J_q && !J_qdot)
+        {
+          // The residual alone: first derivatives with respect to the
+          // rates (a Newton iteration on a kept Jacobian, the energy
+          // budget).
+          using Rate = Sacado::Fad::SFad<double, 8>;
+          for (unsigned int e = 0; e < spline.n_elements(); ++e)
+            {
+              const auto          map = spline.local_map(e);
+              const auto          c   = spline.gather(q, e);
+              const auto          cd  = spline.gather(qdot, e);
+              std::array<Rate, 8> ca, cda;
+              for (unsigned int i = 0; i < 8; ++i)
+                {
+                  ca[i]  = Rate(c[i]);
+                  cda[i] = Rate(8, i, cd[i]);
+                }
+              const Rate Phi = element_dissipation<Rate>(e, ca, cda);
+              for (unsigned int i = 0; i < 8; ++i)
+                if (map[i].sign != 0.)
+                  R[map[i].index] += map[i].sign * Phi.dx(i);
+            }
+          return;
+        }
       // Outer derivatives with respect to the rates give R; the inner ones,
       // with respect to (c, cdot), give both Jacobians.
       using InnerRate = Sacado::Fad::SFad<double, 16>;

@@ -187,12 +187,14 @@ namespace mbshell
             // last valid mesh.
             const Vector before = correction ? mesh->displacement() : Vector();
             move_mesh(t1, correction);
+            report.min_jacobian_ratio = mesh->min_jacobian_ratio();
             if (correction &&
-                mesh->min_jacobian_ratio() < minimum_jacobian_ratio_allowed())
+                report.min_jacobian_ratio < minimum_jacobian_ratio_allowed())
               {
                 mesh->set_displacement(before);
                 move_mesh(t1, false);
                 ++folded_corrections;
+                report.min_jacobian_ratio = mesh->min_jacobian_ratio();
               }
           }
         catch (const SolverFailure &e)
@@ -201,7 +203,6 @@ namespace mbshell
             throw SolverFailure(std::string(e.what()) +
                                 " (at t = " + format(t1) + ")");
           }
-        report.min_jacobian_ratio = mesh->min_jacobian_ratio();
       }
       if (report.min_jacobian_ratio < minimum_jacobian_ratio_allowed())
         {
