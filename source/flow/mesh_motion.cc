@@ -132,8 +132,18 @@ namespace mbshell
       FEValues<2> check_fev(reference, fe, check_points, update_gradients);
       cells->n_dofs = fe.dofs_per_cell;
       cells->n_q    = quadrature.size();
+      cells->n_base = fe.base_element(0).dofs_per_cell;
       for (unsigned int i = 0; i < fe.dofs_per_cell; ++i)
-        cells->component.push_back(fe.system_to_component_index(i).first);
+        {
+          cells->component.push_back(fe.system_to_component_index(i).first);
+          cells->base.push_back(fe.system_to_component_index(i).second);
+        }
+      // A dof of component 0 for each base function, whose row is that
+      // function's gradient.
+      std::vector<unsigned int> first_dof(cells->n_base);
+      for (unsigned int i = fe.dofs_per_cell; i-- > 0;)
+        if (cells->component[i] == 0)
+          first_dof[cells->base[i]] = i;
       const FEValuesExtractors::Vector displacement(0);
       for (const auto &cell : dofs.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -150,11 +160,12 @@ namespace mbshell
                 measure += fev.JxW(q);
                 for (unsigned int i = 0; i < fe.dofs_per_cell; ++i)
                   c.gradients.push_back(fev[displacement].gradient(i, q));
+                for (const unsigned int i : first_dof)
+                  c.rows.push_back(fev[displacement].gradient(i, q)[0]);
               }
             for (const unsigned int q : check_fev.quadrature_point_indices())
-              for (unsigned int i = 0; i < fe.dofs_per_cell; ++i)
-                c.check_gradients.push_back(
-                  check_fev[displacement].gradient(i, q));
+              for (const unsigned int i : first_dof)
+                c.check_rows.push_back(check_fev[displacement].gradient(i, q)[0]);
             c.weight = std::pow(measure, -stiffening);
             cells->list.push_back(std::move(c));
           }
@@ -423,7 +434,7 @@ namespace mbshell
         {
           for (unsigned int i = 0; i < n; ++i)
             d_local[i] = d[cell.local_indices[i]];
-          cells->deformation_gradients(cell.check_gradients, d_local, F);
+          cells->deformation_gradients(cell.check_rows, d_local, F);
           for (const auto &F_check : F)
             m = std::min(m, determinant(F_check));
         }

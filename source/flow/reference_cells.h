@@ -28,14 +28,18 @@ namespace mbshell
         double                                       weight; // |K|^-stiffening
         std::vector<double>                          JxW;
         std::vector<dealii::Tensor<2, 2>> gradients; // [q * n_dofs + i]
-        /// At the 3x3 Gauss-Lobatto points (vertices included), where the
+        /// The scalar shape gradients of the base element [q * n_base + k]
+        /// (the nonzero row of every vector one, a quarter of the memory
+        /// that F = I + grad d streams): at the quadrature points, and at
+        /// the 3x3 Gauss-Lobatto points (vertices included), where the
         /// quality monitor looks: no trial mesh may fold there either.
-        std::vector<dealii::Tensor<2, 2>> check_gradients;
+        std::vector<dealii::Tensor<1, 2>> rows, check_rows;
       };
       unsigned int      n_dofs = 0, n_q = 0;
-      /// The vector component of each dof: the only nonzero row of its
-      /// shape gradient.
-      std::vector<unsigned int> component;
+      /// The vector component of each dof (the only nonzero row of its
+      /// shape gradient) and its base element function.
+      std::vector<unsigned int> component, base;
+      unsigned int              n_base = 0;
       std::vector<Cell>         list;
 
       const dealii::Tensor<2, 2> &
@@ -44,20 +48,27 @@ namespace mbshell
         return c.gradients[q * n_dofs + i];
       }
 
-      /// F = I + grad d at every point of a cell, from the shape gradients
-      /// there (Cell::gradients or Cell::check_gradients).
+      /// F = I + grad d at every point of a cell, from the scalar shape
+      /// gradients there (Cell::rows or Cell::check_rows).
       void
-      deformation_gradients(const std::vector<dealii::Tensor<2, 2>> &gradients,
+      deformation_gradients(const std::vector<dealii::Tensor<1, 2>> &rows,
                             const dealii::Vector<double>            &d_local,
                             std::vector<dealii::Tensor<2, 2>>       &F) const
       {
-        F.assign(gradients.size() / n_dofs, dealii::unit_symmetric_tensor<2>());
+        F.assign(rows.size() / n_base, dealii::unit_symmetric_tensor<2>());
         for (unsigned int q = 0; q < F.size(); ++q)
           for (unsigned int i = 0; i < n_dofs; ++i)
-            {
-              const unsigned int c = component[i];
-              F[q][c] += d_local[i] * gradients[q * n_dofs + i][c];
-            }
+            F[q][component[i]] += d_local[i] * rows[q * n_base + base[i]];
+      }
+
+      /// P : grad phi_i, from the scalar row of phi_i at quadrature point q.
+      double
+      contract(const Cell                 &c,
+               const dealii::Tensor<2, 2> &P,
+               const unsigned int          q,
+               const unsigned int          i) const
+      {
+        return P[component[i]] * c.rows[q * n_base + base[i]];
       }
 
       /// The Laplace cell matrix weight * int grad phi_i : grad phi_j.

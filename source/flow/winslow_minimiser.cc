@@ -127,7 +127,7 @@ namespace mbshell
         {
           for (unsigned int i = 0; i < n; ++i)
             d_local[i] = d[cell.indices[i]];
-          cells.deformation_gradients(cell.gradients, d_local, F);
+          cells.deformation_gradients(cell.rows, d_local, F);
           A = 0.;
           r = 0.;
           for (unsigned int q = 0; q < cells.n_q; ++q)
@@ -135,7 +135,7 @@ namespace mbshell
               const double       w = cell.weight * cell.JxW[q];
               const Tensor<2, 2> P = winslow::stress(F[q]);
               for (unsigned int i = 0; i < n; ++i)
-                r[i] += w * scalar_product(P, cells.gradient(cell, q, i));
+                r[i] += w * cells.contract(cell, P, q, i);
               if (!with_matrix)
                 continue;
               // The tangent is linear in the direction: apply it to the
@@ -170,11 +170,11 @@ namespace mbshell
         {
           for (unsigned int i = 0; i < n; ++i)
             d_local[i] = d[cell.indices[i]];
-          cells.deformation_gradients(cell.check_gradients, d_local, F);
+          cells.deformation_gradients(cell.check_rows, d_local, F);
           for (const auto &F_check : F)
             if (!(determinant(F_check) > 0.))
               E = std::numeric_limits<double>::infinity();
-          cells.deformation_gradients(cell.gradients, d_local, F);
+          cells.deformation_gradients(cell.rows, d_local, F);
           for (unsigned int q = 0; q < cells.n_q; ++q)
             E += cell.weight * cell.JxW[q] * winslow::energy_density(F[q]);
         }
