@@ -256,8 +256,11 @@ mpirun -np 2 "$dyn" --resume sphere-2.prm > twice.log 2>&1 && fail "two ranks: a
 echo "two ranks: a refusal printed once"
 
 # 4. A sweep killed in its second run.
+# Three periods a run: a SIGTERM sent when a run has its first checkpoint
+# (0.25 periods) must reach the ranks before the run ends, also on a loaded
+# machine (one period, about 2 s, was not always enough).
 sweep_prm() { # directory
-  coarse "$1" 1 | grep -v "Checkpoint interval"
+  coarse "$1" 3 | grep -v "Checkpoint interval"
   printf 'subsection Output\n  set Checkpoint interval in periods = 0.25\nend\n'
   printf 'subsection Sweep\n  set Frequencies (MHz) = 0.5, 0.6\n  set Case label = I\nend\n'
 }
