@@ -13,7 +13,7 @@
 #   run folders go to $WORK, default a temporary folder, kept if $WORK is
 #   set.)
 set -euo pipefail
-[ $# -eq 3 ] || { sed -n 2,12p "$0"; exit 2; }
+[ $# -eq 3 ] || { sed -n 2,14p "$0"; exit 2; }
 here=$(cd "$(dirname "$0")/../.." && pwd)
 old=$(cd "$1" && pwd) new=$(cd "$2" && pwd) prm=$(cd "$(dirname "$3")" && pwd)/$(basename "$3")
 core=${CORE:-1}

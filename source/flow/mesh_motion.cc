@@ -189,7 +189,7 @@ namespace mbshell
         curved_ghosted = curved;
         // FE_Q(2) numbers its support points as MappingQ(2) does (vertices,
         // lines, interior); dof i is component c of support point k.
-        const unsigned int n_support = fe.base_element(0).dofs_per_cell;
+        const unsigned int n_support = cells->n_base;
         const Epetra_BlockMap &map = displacement_ghosted.trilinos_vector().Map();
         support_map = std::make_unique<Epetra_BlockMap>(map);
         for (auto &c : cells->list)
@@ -218,12 +218,19 @@ namespace mbshell
       refresh_mapping();
     }
 
-    void
-    MeshMotion::refresh_mapping()
+    const Epetra_Vector &
+    MeshMotion::local_displacement() const
     {
       const Epetra_Vector &d = *displacement_ghosted.trilinos_vector()(0);
       AssertThrow(d.Map().SameAs(*support_map), ExcInternalError());
-      const unsigned int n_support = fe.base_element(0).dofs_per_cell;
+      return d;
+    }
+
+    void
+    MeshMotion::refresh_mapping()
+    {
+      const Epetra_Vector &d         = local_displacement();
+      const unsigned int   n_support = cells->n_base;
       moved->initialize(
         tria, [&](const typename Triangulation<2>::cell_iterator &cell) {
           std::vector<Point<2>> points(n_support);
@@ -428,8 +435,7 @@ namespace mbshell
       dealii::Vector<double>    d_local(n);
       std::vector<Tensor<2, 2>> F;
       double                    m = std::numeric_limits<double>::max();
-      const Epetra_Vector      &d = *displacement_ghosted.trilinos_vector()(0);
-      AssertThrow(d.Map().SameAs(*support_map), ExcInternalError());
+      const Epetra_Vector      &d = local_displacement();
       for (const auto &cell : cells->list)
         {
           for (unsigned int i = 0; i < n; ++i)

@@ -99,8 +99,8 @@ namespace mbshell
             2, DataComponentInterpretation::component_is_part_of_vector));
         out.build_patches(mesh.mapping(), 2, DataOut<2>::curved_inner_cells);
         // zlib's best compression took a tenth of a run that writes the
-        // fields twenty times a period; its fastest level writes files about
-        // a third larger.
+        // fields twenty times a period; its fastest level makes the files
+        // about 5 % larger.
         DataOutBase::VtkFlags flags;
         flags.compression_level = DataOutBase::VtkFlags::best_speed;
         out.set_flags(flags);

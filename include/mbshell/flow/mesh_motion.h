@@ -21,6 +21,7 @@
 #include <vector>
 
 class Epetra_BlockMap;
+class Epetra_Vector;
 
 namespace mbshell
 {
@@ -249,6 +250,10 @@ namespace mbshell
       /// read its vector through global indices at every FEValues::reinit).
       void
       refresh_mapping();
+      /// The ghosted displacement by the local indices below (checked to
+      /// be the layout they refer to).
+      const Epetra_Vector &
+      local_displacement() const;
       std::unique_ptr<dealii::MappingQCache<2>> moved;
       /// Per active cell (active_cell_index() * support points + k): X_curved
       /// of its support point k, and the local indices in
