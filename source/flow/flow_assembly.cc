@@ -5,6 +5,7 @@
 #include <mbshell/flow/navier_stokes.h>
 
 #include "assembly_terms.h"
+#include "cell_local_indices.h"
 
 // The local assembly of the flow, term by term: the cell term (ALE
 // Navier-Stokes with the hoop terms) and the far-field face load
@@ -138,6 +139,15 @@ namespace mbshell
         K, p_global, m.pressure_laplace);
     }
 
+    const CellLocalIndices *
+    AxisymmetricNavierStokes::cell_local_indices(const Vector &v) const
+    {
+      if (!flow_indices)
+        flow_indices = std::make_unique<CellLocalIndices>();
+      return flow_indices->prepare(dofs, v, true) ? flow_indices.get() :
+                                                    nullptr;
+    }
+
     void
     AxisymmetricNavierStokes::assemble(const FlowStepData              &data,
                                        const Vector                    &u,
@@ -210,6 +220,22 @@ namespace mbshell
                         &matrices->pressure_laplace})
           *m = 0.;
       rhs = 0.;
+      // The cell values of u, the old levels and the mesh velocity from the
+      // local arrays where they share the layout of the indices.
+      const CellLocalIndices *local = cell_local_indices(u);
+      for (const Vector *old : data.old)
+        if (local && !flow_indices->prepare(dofs, *old, false))
+          local = nullptr;
+      if (!mesh_indices)
+        mesh_indices = std::make_unique<CellLocalIndices>();
+      const CellLocalIndices *mesh_local_indices =
+        data.mesh_velocity && mesh_indices->prepare(mesh.dof_handler(),
+                                                    *data.mesh_velocity,
+                                                    true) ?
+          mesh_indices.get() :
+          nullptr;
+      std::vector<double>                  old_local(n);
+      std::vector<types::global_dof_index> mesh_dof_indices(n_mesh);
       for (const auto &cell : dofs.active_cell_iterators())
         if (cell->is_locally_owned() &&
             (!interface_cells_only || at_interface(cell)))
@@ -218,12 +244,16 @@ namespace mbshell
             // The cell's values of u and of the BDF combination u_t, read
             // once (FEValues would read and allocate them per call).
             cell->get_dof_indices(indices);
+            const unsigned int index = cell->active_cell_index();
+            CellLocalIndices::read(local, u, index, indices, u_local.data());
             for (unsigned int i = 0; i < n; ++i)
+              ut_local[i] = a0 * u_local[i];
+            for (unsigned int k = 0; k < data.old.size(); ++k)
               {
-                u_local[i]  = u[indices[i]];
-                ut_local[i] = a0 * u_local[i];
-                for (unsigned int k = 0; k < data.old.size(); ++k)
-                  ut_local[i] += data.bdf[k + 1] * (*data.old[k])[indices[i]];
+                CellLocalIndices::read(
+                  local, *data.old[k], index, indices, old_local.data());
+                for (unsigned int i = 0; i < n; ++i)
+                  ut_local[i] += data.bdf[k + 1] * old_local[i];
               }
             fev[velocity].get_function_values_from_local_dof_values(u_local,
                                                                     fields.u);
@@ -231,15 +261,20 @@ namespace mbshell
               u_local, fields.grad_u);
             fev[pressure].get_function_values_from_local_dof_values(u_local,
                                                                     fields.p);
-            fev[velocity].get_function_values_from_local_dof_values(
-              ut_local, fields.u_t);
+            fev[velocity].get_function_values_from_local_dof_values(ut_local,
+                                                                    fields.u_t);
             for (unsigned int q = 0; q < nq; ++q)
               fields.w[q] = Tensor<1, 2>();
             if (data.mesh_velocity)
               {
                 const typename DoFHandler<2>::active_cell_iterator mesh_cell(
                   &tria, cell->level(), cell->index(), &mesh.dof_handler());
-                mesh_cell->get_dof_values(*data.mesh_velocity, mesh_local);
+                mesh_cell->get_dof_indices(mesh_dof_indices);
+                CellLocalIndices::read(mesh_local_indices,
+                                       *data.mesh_velocity,
+                                       index,
+                                       mesh_dof_indices,
+                                       mesh_local.begin());
                 for (unsigned int q = 0; q < nq; ++q)
                   for (unsigned int c = 0; c < 2; ++c)
                     for (unsigned int k = 0; k < n_mesh; ++k)

@@ -6,6 +6,8 @@
 #include <mbshell/flow/exterior_mesh.h>
 #include <mbshell/flow/interface_postprocessing.h>
 
+#include "cell_local_indices.h"
+
 #include <cmath>
 #include <set>
 
@@ -164,12 +166,24 @@ namespace mbshell
       std::vector<SymmetricTensor<2, 2>> D_q(quadrature.size());
       std::vector<Tensor<1, 2>>          uf_q(face_quadrature.size());
       LiquidEnergy                       e;
+      const CellLocalIndices *local = ns.cell_local_indices(solution);
+      std::vector<types::global_dof_index> indices(fe.dofs_per_cell);
+      std::vector<double>                  values(fe.dofs_per_cell);
       for (const auto &cell : dofs.active_cell_iterators())
         if (cell->is_locally_owned())
           {
             fev.reinit(cell);
-            fev[velocity].get_function_values(solution, u_q);
-            fev[velocity].get_function_symmetric_gradients(solution, D_q);
+            cell->get_dof_indices(indices);
+            CellLocalIndices::read(local,
+                                   solution,
+                                   cell->active_cell_index(),
+                                   indices,
+                                   values.data());
+            fev[velocity].get_function_values_from_local_dof_values(values,
+                                                                    u_q);
+            fev[velocity]
+              .get_function_symmetric_gradients_from_local_dof_values(values,
+                                                                      D_q);
             for (const unsigned int q : fev.quadrature_point_indices())
               {
                 const double x = fev.quadrature_point(q)[0];

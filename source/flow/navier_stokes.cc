@@ -12,6 +12,8 @@
 #include <mbshell/flow/newton_stop.h>
 #include <mbshell/flow/vector_helpers.h>
 
+#include "cell_local_indices.h"
+
 #include <cmath>
 #include <limits>
 

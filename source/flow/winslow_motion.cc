@@ -7,6 +7,8 @@
 #include "winslow_minimiser.h"
 
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace mbshell
 {
@@ -58,12 +60,24 @@ namespace mbshell
       // of the shift since the last update or correction.
       Vector d(owned, comm);
       add_owned(1., displacement_ghosted, d);
+      // Two columns per pass over d.
+      std::vector<std::pair<double, const Vector *>> terms;
       for (unsigned int j = 0; j < Y.size(); ++j)
         if (Y[j] != boundary_Y[j])
-          d.add(Y[j] - boundary_Y[j], column_extensions[j]);
+          terms.emplace_back(Y[j] - boundary_Y[j], &column_extensions[j]);
       const double shift = following->shift(Y);
       if (shift != boundary_shift)
-        d.add(shift - boundary_shift, shift_extension);
+        terms.emplace_back(shift - boundary_shift, &shift_extension);
+      Epetra_MultiVector &target = d.trilinos_vector();
+      for (std::size_t k = 0; k < terms.size(); k += 2)
+        if (k + 1 < terms.size())
+          target.Update(terms[k].first,
+                        terms[k].second->trilinos_vector(),
+                        terms[k + 1].first,
+                        terms[k + 1].second->trilinos_vector(),
+                        1.);
+        else
+          d.add(terms[k].first, *terms[k].second);
       set_displacement(d);
       remember_boundary(Y, shift);
       ++total_corrections;

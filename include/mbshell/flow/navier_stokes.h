@@ -31,6 +31,11 @@ namespace mbshell
 {
   namespace flow
   {
+    class CellLocalIndices;
+  } // namespace flow
+
+  namespace flow
+  {
     /// Everything a time step of the flow needs from the integrator.
     struct FlowStepData
     {
@@ -134,6 +139,12 @@ namespace mbshell
       {
         return dofs;
       }
+      /// The local indices of the locally owned cells' dofs in the layout
+      /// of the flow vector v, so that cell values are read without a
+      /// global-index lookup per entry; null if v has another layout
+      /// (read it by global index then). Collective.
+      const CellLocalIndices *
+      cell_local_indices(const dealii::TrilinosWrappers::MPI::Vector &v) const;
       const MeshMotion &
       mesh_motion() const
       {
@@ -298,6 +309,9 @@ namespace mbshell
       dealii::types::global_dof_index   pinned_pressure_dof = 0;
       dealii::AffineConstraints<double> boundary_values, homogeneous;
       SystemMatrices                    matrices;
+      /// The local indices of the cells' dofs in the flow vectors and in
+      /// the mesh vectors (built by the first assembly).
+      mutable std::unique_ptr<CellLocalIndices> flow_indices, mesh_indices;
       /// Zero Dirichlet values of the pressure Laplacian on the traction
       /// (far-field) boundary, in shifted pressure indices.
       dealii::AffineConstraints<double>     pressure_laplace_constraints;
