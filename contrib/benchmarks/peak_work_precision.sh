@@ -52,9 +52,10 @@ study[ref]='pinned_run ref "$base" "Forcing/Duration in periods=$ref_periods" $(
 study[before]='pinned_run before "$base" "Forcing/Duration in periods=$periods" "${before[@]}"'
 study[fast]='pinned_run fast "$base" "Forcing/Duration in periods=$periods"'
 study[fast_n4]='pinned_run fast_n4 "$base" "Forcing/Duration in periods=$periods" "Flow/Newton tolerance=1e-4"'
+study[fast_n5]='pinned_run fast_n5 "$base" "Forcing/Duration in periods=$periods" "Flow/Newton tolerance=1e-5"'
 study[fast_200]='pinned_run fast_200 "$base" "Forcing/Duration in periods=$periods" $(step 200)'
 study[fast_150]='pinned_run fast_150 "$base" "Forcing/Duration in periods=$periods" $(step 150)'
-all=(ref before fast fast_n4 fast_200 fast_150)
+all=(ref before fast fast_n4 fast_n5 fast_200 fast_150)
 if [ $# -gt 0 ]; then run_studies "$@"; else run_studies "${all[@]}"; fi
 
 have=()

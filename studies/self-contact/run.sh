@@ -79,7 +79,9 @@ wait "$first"; wait "$second"
 dt=0.012566370614359 # 2 pi / 500
 run case-II-f1.0MHz-gap1-T500 0 "$case_II" "Time stepping/Initial step=$dt" \
   "Time stepping/Maximum step=$dt" & first=$!
-# Beside it Case I at 1.7 MHz.
+# Beside it Case I at 1.7 MHz (with the Newton tolerance its results were
+# made with; the peak prm now sets 1e-5).
 run case-I-f1.7MHz-eps1.2 1 "$case_I" "Forcing/Amplitude=1.2" \
-  "Forcing/Duration in periods=20" "Contact/Self-contact=barrier" & second=$!
+  "Forcing/Duration in periods=20" "Contact/Self-contact=barrier" \
+  "Flow/Newton tolerance=1e-6" & second=$!
 wait "$first"; wait "$second"

@@ -6,8 +6,8 @@
 //    GMRES to 1e-8 with the lagged factorisation, Newton to 1e-8;
 //  * the mesh solved once per step (Laplace-extended corrections);
 //  * + the chord iteration (residual-only assembly, lagged factorisation);
-//  * + the Winslow mesh to 1e-6, refactorisation when an update exceeds
-//    0.4 times the one before, Newton to 1e-6 (the peak prm's settings).
+//  * + the Winslow mesh to 1e-4, refactorisation when an update exceeds
+//    0.4 times the one before, Newton to 1e-5 (the peak prm's settings).
 // Each setting must change V/V0, z_cm and the north pole's position by less
 // than a tenth of what halving the step (T/100 -> T/200) changes; the mesh
 // must stay on the shell (its enclosed volume as close to the shell's as
@@ -162,12 +162,12 @@ main(int argc, char **argv)
        p.flow.mesh_solves   = flow::MeshSolves::once_per_step;
        p.flow.linear_solver = flow::LinearSolverType::chord;
      }},
-    {"+ Winslow 1e-6, chord contraction 0.4, Newton 1e-6", [](auto &p) {
+    {"+ Winslow 1e-4, chord contraction 0.4, Newton 1e-5", [](auto &p) {
        p.flow.mesh_solves       = flow::MeshSolves::once_per_step;
        p.flow.linear_solver     = flow::LinearSolverType::chord;
-       p.flow.winslow_tolerance = 1e-6;
+       p.flow.winslow_tolerance = 1e-4;
        p.flow.chord_contraction = 0.4;
-       p.flow.newton_tolerance  = 1e-6;
+       p.flow.newton_tolerance  = 1e-5;
      }}};
   for (const auto &s : settings)
     {
