@@ -9,7 +9,7 @@ exe=$1; prm=$2; script=$3; dir=$4
 rm -rf "$dir"; mkdir -p "$dir"; cd "$dir"
 fail() { echo "FAILED: $*"; exit 1; }
 command -v pvbatch > /dev/null || fail "no pvbatch (contrib/setup.sh installs paraview)"
-command -v xvfb-run > /dev/null || fail "no xvfb-run (contrib/setup.sh installs xvfb)"
+command -v Xvfb > /dev/null || fail "no Xvfb (contrib/setup.sh installs xvfb)"
 { cat "$prm"
   coarse_coupled_settings
   printf 'subsection Forcing\n  set Duration in periods = 1\nend\n'
@@ -17,17 +17,38 @@ command -v xvfb-run > /dev/null || fail "no xvfb-run (contrib/setup.sh installs 
 } > run.prm
 "$exe" run.prm > run.log 2>&1 || { cat run.log; fail "the run"; }
 [ "$(grep -c ',dynamic,' run/extremes.csv)" -eq 2 ] || fail "extremes.csv: $(cat run/extremes.csv)"
-xvfb-run -a pvbatch "$script" run > render.log 2>&1
-status=$?
-# The virtual X server, not the script, failed now and then on a loaded
-# machine ("bad X server connection"): once more, on a server number of
-# its own (the log of the first try is kept).
-if grep -q "bad X server connection" render.log; then
-  mv render.log render-first-try.log
-  xvfb-run -n $((200 + $$ % 100)) pvbatch "$script" run > render.log 2>&1
+# The virtual X server is started here, and pvbatch runs once its socket
+# exists (a client that connects then waits for the server). xvfb-run -a
+# handed pvbatch a display that refused it now and then on a loaded machine
+# ("bad X server connection"), twice in a row once; up to three servers,
+# each on a free display number, are tried (the logs of failed tries are
+# kept).
+render() { # display number
+  local n=$1 xpid status
+  Xvfb ":$n" -screen 0 1280x1024x24 -nolisten tcp > "xvfb-$n.log" 2>&1 &
+  xpid=$!
+  for _ in $(seq 200); do
+    [ -S "/tmp/.X11-unix/X$n" ] && break
+    kill -0 "$xpid" 2> /dev/null || return 1
+    sleep 0.1
+  done
+  DISPLAY=":$n" pvbatch "$script" run > render.log 2>&1
   status=$?
-fi
-grep -q "wrote run/flow-expansion.png" render.log || { cat render.log; fail "pvbatch exit $status"; }
+  kill "$xpid" 2> /dev/null
+  wait "$xpid" 2> /dev/null
+  return $status
+}
+status=1
+for try in 1 2 3; do
+  n=$((100 + ($$ + 97 * try) % 800))
+  while [ -e "/tmp/.X$n-lock" ] || [ -e "/tmp/.X11-unix/X$n" ]; do n=$((n + 1)); done
+  render "$n"
+  status=$?
+  grep -q "wrote run/flow-expansion.png" render.log && break
+  [ -f render.log ] && mv render.log "render-try-$try.log"
+done
+grep -q "wrote run/flow-expansion.png" render.log 2> /dev/null ||
+  { tail -5 render-try-*.log xvfb-*.log; fail "pvbatch exit $status in three tries"; }
 /usr/bin/python3 - <<'PY' || fail "blank images"
 import sys
 import matplotlib.image as image
