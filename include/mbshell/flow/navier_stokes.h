@@ -32,10 +32,7 @@ namespace mbshell
   namespace flow
   {
     class CellLocalIndices;
-  } // namespace flow
 
-  namespace flow
-  {
     /// Everything a time step of the flow needs from the integrator.
     struct FlowStepData
     {
