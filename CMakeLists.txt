@@ -34,7 +34,7 @@ endforeach()
 # Benchmark drivers (not tests): contrib/benchmarks/*.sh configure with this on.
 option(MBSHELL_BENCHMARKS "Build the benchmark drivers in contrib/benchmarks" OFF)
 if(MBSHELL_BENCHMARKS)
-  foreach(_driver static_kernels flow_pulsating)
+  foreach(_driver static_kernels flow_pulsating block_preconditioner)
     add_executable(${_driver} ${CMAKE_SOURCE_DIR}/contrib/benchmarks/${_driver}.cc)
     target_link_libraries(${_driver} mbshell)
     deal_ii_setup_target(${_driver})

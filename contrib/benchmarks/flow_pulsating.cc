@@ -13,6 +13,8 @@
 #include <mbshell/flow/interface_postprocessing.h>
 #include <mbshell/time/prescribed_flow.h>
 
+#include "pulsating_run.h"
+
 #include <iostream>
 #include <sstream>
 
@@ -32,53 +34,25 @@ main(int argc, char **argv)
         {
           if (refinements == 3 && tolerance != 1e-5)
             continue;
-          flow::ExteriorMeshParameters mesh;
-          mesh.outer_radius    = 5.;
-          mesh.first_cell      = 0.1;
-          mesh.growth          = 1.3;
-          mesh.interface_faces = 8;
-          mesh.refinements     = refinements;
-          flow::FlowParameters fp;
-          fp.Re            = 10.;
-          fp.far_field     = flow::FarFieldCondition::traction;
-          fp.linear_solver = solver_type;
-          time::StepControl sc;
+          const flow::ExteriorMeshParameters mesh = pulsating_mesh(refinements);
+          flow::FlowParameters               fp   = pulsating_flow(solver_type);
+          time::StepControl                  sc;
           sc.tolerance = tolerance;
           sc.initial   = 1e-3;
           sc.maximum   = 0.5;
-          const flow::PulsatingSphere motion(0.3);
-          Timer                       wall;
-          TimerOutput                 timer(MPI_COMM_WORLD,
+          TimerOutput        timer(MPI_COMM_WORLD,
                             breakdown,
                             TimerOutput::never,
                             TimerOutput::wall_times);
-          time::PrescribedFlow        solver_run(
-            mesh, fp, sc, motion, [](double) { return 0.; }, MPI_COMM_WORLD);
-          time::FlowIntegrator &solver = *solver_run.solver;
-          solver.set_timer(&timer);
-          solver.set_initial_velocity(
-            flow::PulsatingSphereSolution(motion,
-                                          fp.Re,
-                                          mesh.outer_radius,
-                                          0.,
-                                          flow::FarFieldCondition::traction,
-                                          0.));
-          unsigned int steps = 0, newton = 0, linear = 0;
-          solver.run(2. * M_PI, [&](const time::StepReport &r) {
-            ++steps;
-            newton += r.newton_iterations;
-            linear += r.linear_iterations;
-          });
-          const double seconds = wall.wall_time();
-          const auto   e       = flow::flow_errors(
-            solver.navier_stokes(),
-            solver.solution(),
-            flow::PulsatingSphereSolution(motion,
-                                          fp.Re,
-                                          mesh.outer_radius,
-                                          0.,
-                                          flow::FarFieldCondition::traction,
-                                          solver.time()));
+          const PulsatingRun pulsating(mesh, fp, sc, 0.3, 2. * M_PI, timer);
+          const auto        &solver = pulsating.solver();
+          const unsigned int steps = pulsating.steps, newton = pulsating.newton,
+                             linear = pulsating.linear;
+          const double seconds      = pulsating.seconds;
+          const auto   e =
+            flow::flow_errors(solver.navier_stokes(),
+                              solver.solution(),
+                              pulsating.exact(fp, mesh, solver.time()));
           table.add_value(
             "solver",
             selection_name(solver_type,

@@ -25,7 +25,10 @@ main()
       const shell::BSplineCurve       curve(N);
       shell::ReferenceShapeParameters shape;
       shape.location = shell::ReferenceShapeParameters::Location::north;
-      const statics::StaticScene scene(curve, scales, shape);
+      const statics::StaticScene scene(curve,
+                                       scales,
+                                       shell::MooneyRivlin(),
+                                       shape);
       const auto                &problem = scene.problem;
       Vector<double>             R;
       FullMatrix<double>         J;

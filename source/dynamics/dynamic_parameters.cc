@@ -156,12 +156,6 @@ namespace mbshell
       // The shape now, so that a bad one is refused before anything is
       // written (and by --validate).
       shell::make_reference_shape(shell::BSplineCurve(shell.n_elements), shape);
-      if (model == Model::coupled &&
-          flow.linear_solver == flow::LinearSolverType::block)
-        throw BadParameter("Flow/Linear solver",
-                           "block",
-                           "direct, gmres or chord for the coupled bubble (the "
-                           "block preconditioner has no shell block)");
       if (model == Model::coupled)
         mesh.check_fits_in_memory();
     }

@@ -1,4 +1,13 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/lac/vector.h>
+
 #include <mbshell/flow/block_preconditioner.h>
+
+#include <Epetra_MultiVector.h>
+#include <Teuchos_ParameterList.hpp>
+
+#include <algorithm>
+#include <memory>
 
 namespace mbshell
 {
@@ -23,13 +32,21 @@ namespace mbshell
       , owned_u(A.locally_owned_range_indices())
       , owned_p(M_p.locally_owned_range_indices())
     {
+      // Smoothed aggregation with a Chebyshev smoother of degree 4 before
+      // and after the coarse correction: ML's non-symmetric defaults (one
+      // post-smoothing step) let the GMRES iterations grow from 21 to 184
+      // over three refinements, these from 16 to 43 (doc/flow.md).
       TrilinosWrappers::PreconditionAMG::AdditionalData velocity;
-      velocity.elliptic              = false;
+      velocity.elliptic              = true;
       velocity.higher_order_elements = true;
-      velocity.smoother_sweeps       = 2;
+      velocity.smoother_sweeps       = 4;
       velocity.aggregation_threshold = 0.02;
       velocity.constant_modes        = velocity_modes;
-      amg_A.initialize(A, velocity);
+      Teuchos::ParameterList              ml;
+      std::unique_ptr<Epetra_MultiVector> null_space; // ML copies it
+      velocity.set_parameters(ml, null_space, A);
+      ml.set("smoother: pre or post", "both");
+      amg_A.initialize(A, ml);
       TrilinosWrappers::PreconditionAMG::AdditionalData pressure;
       pressure.elliptic = true;
       amg_K.initialize(K_p, pressure);
@@ -41,41 +58,118 @@ namespace mbshell
       for (const auto i : owned_p)
         inverse_mass_diagonal[i] = 1. / inverse_mass_diagonal[i];
       inverse_mass_diagonal.compress(VectorOperation::insert);
+      const MPI_Comm comm = J.get_mpi_communicator();
+      for (Vector *v : {&r_u, &y_u})
+        v->reinit(owned_u, comm);
+      for (Vector *v : {&r_p, &y_p, &k})
+        v->reinit(owned_p, comm);
+      for (Vector *v : {&z, &Jz})
+        v->reinit(J.locally_owned_range_indices(), comm);
     }
 
     void
     BlockSchurPreconditioner::vmult(Vector &dst, const Vector &src) const
     {
-      const MPI_Comm comm = J.get_mpi_communicator();
-      Vector         r_u(owned_u, comm), r_p(owned_p, comm), y_u(owned_u, comm),
-        y_p(owned_p, comm), k(owned_p, comm);
-      for (const auto i : owned_u)
-        r_u[i] = src[i];
-      for (const auto i : owned_p)
-        r_p[i] = src[i + n_u];
-      r_u.compress(VectorOperation::insert);
-      r_p.compress(VectorOperation::insert);
+      // A vector of the Jacobian's layout holds its owned entries in index
+      // order: the velocity ones, then the pressure ones (then, on the last
+      // rank, the coupling unknowns), so the blocks are slices of it.
+      const std::size_t n_owned_u = r_u.locally_owned_size(),
+                        n_owned_p = r_p.locally_owned_size();
+      std::copy(src.begin(), src.begin() + n_owned_u, r_u.begin());
+      std::copy(src.begin() + n_owned_u,
+                src.begin() + n_owned_u + n_owned_p,
+                r_p.begin());
       // Pressure: y_p = -(nu M^-1 + a0 K^-1) r_p.
       amg_K.vmult(k, r_p);
-      for (const auto i : owned_p)
-        y_p[i] = -(nu * inverse_mass_diagonal[i] * r_p[i] + a0 * k[i]);
-      y_p.compress(VectorOperation::insert);
+      for (std::size_t i = 0; i < n_owned_p; ++i)
+        y_p.begin()[i] =
+          -(nu * inverse_mass_diagonal.begin()[i] * r_p.begin()[i] +
+            a0 * k.begin()[i]);
       // Velocity: y_u = A^-1 (r_u - B^T y_p), B^T y_p from J [0; y_p].
-      Vector z(dst), Jz(dst);
       z = 0.;
-      for (const auto i : owned_p)
-        z[i + n_u] = y_p[i];
-      z.compress(VectorOperation::insert);
+      std::copy(y_p.begin(), y_p.end(), z.begin() + n_owned_u);
       J.vmult(Jz, z);
-      for (const auto i : owned_u)
-        r_u[i] -= Jz[i];
-      r_u.compress(VectorOperation::insert);
+      for (std::size_t i = 0; i < n_owned_u; ++i)
+        r_u.begin()[i] -= Jz.begin()[i];
       amg_A.vmult(y_u, r_u);
-      for (const auto i : owned_u)
-        dst[i] = y_u[i];
-      for (const auto i : owned_p)
-        dst[i + n_u] = y_p[i];
-      dst.compress(VectorOperation::insert);
+      std::copy(y_u.begin(), y_u.end(), dst.begin());
+      std::copy(y_p.begin(), y_p.end(), dst.begin() + n_owned_u);
+    }
+
+    CoupledBlockPreconditioner::CoupledBlockPreconditioner(
+      const TrilinosWrappers::SparseMatrix     &J,
+      std::unique_ptr<BlockSchurPreconditioner> fluid_preconditioner,
+      const unsigned int                        n_extra)
+      : J(J)
+      , fluid(std::move(fluid_preconditioner))
+      , n_extra(n_extra)
+    {
+      const MPI_Comm                comm    = J.get_mpi_communicator();
+      const IndexSet               &owned   = J.locally_owned_range_indices();
+      const types::global_dof_index n_fluid = owned.size() - n_extra;
+      owns_extra                            = owned.is_element(n_fluid);
+      n_owned_fluid = owned.n_elements() - (owns_extra ? n_extra : 0);
+      w.reinit(owned, comm);
+      Jw.reinit(owned, comm);
+      Vector              e(owned, comm), column(owned, comm);
+      std::vector<double> s_tilde(n_extra * n_extra, 0.);
+      Z.resize(n_extra);
+      for (unsigned int j = 0; j < n_extra; ++j)
+        {
+          // Column j of J: C's column j above, S's below.
+          e = 0.;
+          if (owns_extra)
+            e[n_fluid + j] = 1.;
+          e.compress(VectorOperation::insert);
+          J.vmult(column, e);
+          if (owns_extra)
+            for (unsigned int i = 0; i < n_extra; ++i)
+              {
+                s_tilde[i * n_extra + j] = column.begin()[n_owned_fluid + i];
+                column.begin()[n_owned_fluid + i] = 0.;
+              }
+          Z[j].reinit(owned, comm);
+          fluid->vmult(Z[j], column);
+          // S~ = S - D Z: D Z_j is J Z_j in the coupling rows (Z_j has no
+          // coupling entries).
+          J.vmult(Jw, Z[j]);
+          if (owns_extra)
+            for (unsigned int i = 0; i < n_extra; ++i)
+              s_tilde[i * n_extra + j] -= Jw.begin()[n_owned_fluid + i];
+        }
+      Utilities::MPI::sum(s_tilde, comm, s_tilde);
+      schur = std::make_unique<LAPACKFullMatrix<double>>(n_extra, n_extra);
+      for (unsigned int i = 0; i < n_extra; ++i)
+        for (unsigned int j = 0; j < n_extra; ++j)
+          (*schur)(i, j) = s_tilde[i * n_extra + j];
+      schur->compute_lu_factorization();
+    }
+
+    CoupledBlockPreconditioner::~CoupledBlockPreconditioner() = default;
+
+    void
+    CoupledBlockPreconditioner::vmult(Vector &dst, const Vector &src) const
+    {
+      const MPI_Comm comm = J.get_mpi_communicator();
+      fluid->vmult(w, src); // w's coupling entries stay 0
+      J.vmult(Jw, w);
+      dealii::Vector<double> y(n_extra);
+      if (owns_extra)
+        for (unsigned int i = 0; i < n_extra; ++i)
+          y[i] = src.begin()[n_owned_fluid + i] - Jw.begin()[n_owned_fluid + i];
+      Utilities::MPI::sum(y, comm, y);
+      schur->solve(y);
+      std::copy(w.begin(), w.begin() + n_owned_fluid, dst.begin());
+      for (unsigned int j = 0; j < n_extra; ++j)
+        {
+          const double *z = Z[j].begin();
+          double       *d = dst.begin();
+          for (std::size_t k = 0; k < n_owned_fluid; ++k)
+            d[k] -= y[j] * z[k];
+        }
+      if (owns_extra)
+        for (unsigned int i = 0; i < n_extra; ++i)
+          dst.begin()[n_owned_fluid + i] = y[i];
     }
   } // namespace flow
 } // namespace mbshell

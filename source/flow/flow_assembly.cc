@@ -115,7 +115,9 @@ namespace mbshell
       for (unsigned int i = 0; i < u_local.size(); ++i)
         for (unsigned int j = 0; j < u_local.size(); ++j)
           A_uu(i, j) = A(u_local[i], u_local[j]);
-      homogeneous.distribute_local_to_global(A_uu, u_global, m.velocity_block);
+      velocity_block_constraints.distribute_local_to_global(A_uu,
+                                                            u_global,
+                                                            m.velocity_block);
       const FEValuesExtractors::Scalar pressure(2);
       FullMatrix<double>               M(p_local.size(), p_local.size()),
         K(p_local.size(), p_local.size());
@@ -174,9 +176,9 @@ namespace mbshell
             return true;
         return false;
       };
-      const bool        with_jacobian = matrices != nullptr;
-      const bool        with_blocks = with_jacobian && matrices->n_velocity > 0;
-      const QGauss<2>   quadrature(3);
+      const bool      with_jacobian = matrices != nullptr;
+      const bool      with_blocks = with_jacobian && matrices->assemble_blocks;
+      const QGauss<2> quadrature(3);
       const Mapping<2> &mapping = mesh.mapping();
       const auto       &mesh_fe = mesh.dof_handler().get_fe();
       FEValues<2>       fev(mapping,
@@ -267,9 +269,17 @@ namespace mbshell
               fields.w[q] = Tensor<1, 2>();
             if (data.mesh_velocity)
               {
-                const typename DoFHandler<2>::active_cell_iterator mesh_cell(
-                  &tria, cell->level(), cell->index(), &mesh.dof_handler());
-                mesh_cell->get_dof_indices(mesh_dof_indices);
+                // The global indices only where the local array cannot
+                // be read.
+                if (!mesh_local_indices)
+                  {
+                    const typename DoFHandler<2>::active_cell_iterator
+                      mesh_cell(&tria,
+                                cell->level(),
+                                cell->index(),
+                                &mesh.dof_handler());
+                    mesh_cell->get_dof_indices(mesh_dof_indices);
+                  }
                 CellLocalIndices::read(mesh_local_indices,
                                        *data.mesh_velocity,
                                        index,

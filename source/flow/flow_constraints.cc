@@ -4,6 +4,7 @@
 #include <mbshell/flow/exterior_mesh.h>
 #include <mbshell/flow/navier_stokes.h>
 
+#include <algorithm>
 #include <map>
 
 // The constraints of one step: hanging nodes, no slip on the interface
@@ -164,6 +165,23 @@ namespace mbshell
             *c,
             ComponentMask(std::vector<bool>{true, false, false}));
           c->close();
+        }
+      if (prm.linear_solver == LinearSolverType::block)
+        {
+          velocity_block_constraints.clear();
+          velocity_block_constraints.reinit(relevant);
+          for (const auto &line : homogeneous.get_lines())
+            {
+              velocity_block_constraints.add_line(line.index);
+              if (std::none_of(line.entries.begin(),
+                               line.entries.end(),
+                               [&](const auto &entry) {
+                                 return entry.first >= extra_offset();
+                               }))
+                velocity_block_constraints.add_entries(line.index,
+                                                       line.entries);
+            }
+          velocity_block_constraints.close();
         }
     }
   } // namespace flow

@@ -83,6 +83,12 @@ namespace mbshell
                     "contracts by about this factor, or by its own rate "
                     "if that is slower).",
                     Patterns::Double(1e-14, 0.5));
+      add_parameter(prm,
+                    "Block GMRES tolerance",
+                    block_gmres_tolerance,
+                    "With the block solver: the linear residual of each "
+                    "Newton update relative to the nonlinear residual.",
+                    Patterns::Double(1e-14, 0.5));
       add_selection(prm,
                     "Mesh motion",
                     mesh_motion,

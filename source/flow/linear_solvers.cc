@@ -223,14 +223,32 @@ namespace mbshell
       };
 
       /// GMRES with the block-triangular preconditioner (doc/flow.md),
-      /// with a factorisation as the fallback while it is not robust.
+      /// with a factorisation as the fallback while it is not robust. The
+      /// preconditioner (its AMG hierarchies, whose set-up costs several
+      /// times the iterations) is kept across Newton iterations and steps
+      /// and rebuilt from the current block matrices when the step changed
+      /// by more than 25 % or GMRES needed more than 1.5 times (plus five)
+      /// the iterations of the first solve after the last build.
       class BlockPreconditionedGMRES : public FactorisingStrategy
       {
       public:
         explicit BlockPreconditionedGMRES(const FlowParameters &p)
           : FactorisingStrategy(p)
           , max_iterations(std::max(p.max_gmres, 300u))
+          , tolerance(p.block_gmres_tolerance)
         {
+        }
+        void
+        new_step(const double a0) override
+        {
+          if ((fluid || coupled) &&
+              std::abs(a0 - built_a0) > 0.25 * std::abs(a0))
+            rebuild = true;
+        }
+        bool
+        needs_block_matrices() const override
+        {
+          return !(fluid || coupled) || rebuild;
         }
         unsigned int
         solve(const SystemMatrices &m,
@@ -238,23 +256,51 @@ namespace mbshell
               const Vector         &rhs,
               const double          a0) override
         {
-          const BlockSchurPreconditioner preconditioner(m.jacobian,
-                                                        m.velocity_block,
-                                                        m.pressure_mass,
-                                                        m.pressure_laplace,
-                                                        m.n_velocity,
-                                                        m.viscosity,
-                                                        a0,
-                                                        m.velocity_modes);
-          // Inexact Newton: 1e-8 relative is enough for the Newton update
-          // tolerance.
-          SolverControl control(max_iterations, 1e-8 * rhs.l2_norm());
-          return gmres_or_factorise(
-            control, 100, m, du, rhs, preconditioner, factorisation, a0);
+          const bool fresh = needs_block_matrices();
+          if (fresh)
+            {
+              fluid.reset();
+              coupled.reset();
+              auto P =
+                std::make_unique<BlockSchurPreconditioner>(m.jacobian,
+                                                           m.velocity_block,
+                                                           m.pressure_mass,
+                                                           m.pressure_laplace,
+                                                           m.n_velocity,
+                                                           m.viscosity,
+                                                           a0,
+                                                           m.velocity_modes);
+              if (m.n_extra > 0)
+                coupled =
+                  std::make_unique<CoupledBlockPreconditioner>(m.jacobian,
+                                                               std::move(P),
+                                                               m.n_extra);
+              else
+                fluid = std::move(P);
+              built_a0 = a0;
+              rebuild  = false;
+            }
+          SolverControl      control(max_iterations, tolerance * rhs.l2_norm());
+          const unsigned int iterations =
+            coupled ? gmres_or_factorise(
+                        control, 100, m, du, rhs, *coupled, factorisation, a0) :
+                      gmres_or_factorise(
+                        control, 100, m, du, rhs, *fluid, factorisation, a0);
+          if (fresh)
+            fresh_iterations = iterations;
+          else if (iterations > 1.5 * fresh_iterations + 5)
+            rebuild = true;
+          return iterations;
         }
 
       private:
-        const unsigned int max_iterations;
+        const unsigned int                          max_iterations;
+        const double                                tolerance;
+        std::unique_ptr<BlockSchurPreconditioner>   fluid;
+        std::unique_ptr<CoupledBlockPreconditioner> coupled;
+        double                                      built_a0         = 0.;
+        unsigned int                                fresh_iterations = 0;
+        bool                                        rebuild          = false;
       };
     } // namespace
 

@@ -55,11 +55,6 @@ namespace mbshell
       relevant.add_indices(relevant_fluid);
       if (coupling)
         {
-          if (prm.linear_solver == LinearSolverType::block)
-            throw BadParameter("Flow/Linear solver",
-                               "block",
-                               "direct or gmres for the coupled bubble (the "
-                               "block preconditioner has no shell block)");
           owns_extra = Utilities::MPI::this_mpi_process(comm) ==
                        Utilities::MPI::n_mpi_processes(comm) - 1;
           if (owns_extra)
@@ -174,7 +169,9 @@ namespace mbshell
               (fe.system_to_component_index(i).first < 2 ? u_indices :
                                                            p_indices)
                 .push_back(indices[i]);
-            homogeneous.add_entries_local_to_global(u_indices, dsp_u, false);
+            velocity_block_constraints.add_entries_local_to_global(u_indices,
+                                                                   dsp_u,
+                                                                   false);
             for (auto &i : p_indices)
               i -= matrices.n_velocity;
             for (const auto i : p_indices)
@@ -214,6 +211,7 @@ namespace mbshell
             matrices.velocity_modes[c][k++] = component.is_element(i);
         }
       matrices.viscosity = 2. / prm.Re;
+      matrices.n_extra   = coupling ? coupling->n_extra() : 0;
     }
 
     double
@@ -269,6 +267,7 @@ namespace mbshell
         {
           if (update_geometry)
             update_geometry(solution);
+          matrices.assemble_blocks = linear_solver->needs_block_matrices();
           {
             const auto scope = timed_section(timer, "flow assembly");
             assemble(data,

@@ -2,6 +2,7 @@
 #define mbshell_flow_block_preconditioner_h
 
 #include <deal.II/base/index_set.h>
+#include <deal.II/lac/lapack_full_matrix.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
@@ -48,6 +49,49 @@ namespace mbshell
       dealii::IndexSet                              owned_u, owned_p;
       dealii::TrilinosWrappers::PreconditionAMG     amg_A, amg_K;
       dealii::TrilinosWrappers::MPI::Vector         inverse_mass_diagonal;
+      /// Work vectors of vmult.
+      mutable dealii::TrilinosWrappers::MPI::Vector r_u, y_u, r_p, y_p, k, z,
+        Jz;
+    };
+
+    /**
+     * The block preconditioner of the coupled Jacobian
+     *   J = [F C; D S]
+     * (F the liquid's Taylor-Hood block, S the dense block of the n_extra
+     * coupling unknowns, C and D their couplings): block LU with P_f, the
+     * liquid preconditioner above, in place of F^-1,
+     *   w = P_f r_f,  y_e = S~^-1 (r_e - D w),  y_f = w - Z y_e,
+     * with Z = P_f C and the shell's Schur complement S~ = S - D Z, a dense
+     * matrix of order n_extra built once (n_extra applications of P_f).
+     * The liquid's load on the shell (its added mass) is in S~, so GMRES
+     * sees the shell as it is coupled, not as if it were alone.
+     */
+    class CoupledBlockPreconditioner
+    {
+    public:
+      CoupledBlockPreconditioner(
+        const dealii::TrilinosWrappers::SparseMatrix &J,
+        std::unique_ptr<BlockSchurPreconditioner>     fluid,
+        const unsigned int                            n_extra);
+      ~CoupledBlockPreconditioner();
+
+      void
+      vmult(dealii::TrilinosWrappers::MPI::Vector       &dst,
+            const dealii::TrilinosWrappers::MPI::Vector &src) const;
+
+    private:
+      const dealii::TrilinosWrappers::SparseMatrix   &J;
+      const std::unique_ptr<BlockSchurPreconditioner> fluid;
+      const unsigned int                              n_extra;
+      /// Owned entries of the liquid (the coupling unknowns follow them on
+      /// the rank that owns these).
+      std::size_t n_owned_fluid = 0;
+      bool        owns_extra    = false;
+      /// Z = P_f C, column by column, and the LU factors of S~ (on every
+      /// rank).
+      std::vector<dealii::TrilinosWrappers::MPI::Vector> Z;
+      std::unique_ptr<dealii::LAPACKFullMatrix<double>>  schur;
+      mutable dealii::TrilinosWrappers::MPI::Vector      w, Jw;
     };
   } // namespace flow
 } // namespace mbshell

@@ -60,6 +60,7 @@ namespace mbshell
       unsigned int max_newton       = 12;
       unsigned int max_gmres        = 30;    // refactorise above this count
       double       gmres_tolerance  = 1e-10; // relative to the Newton residual
+      double       block_gmres_tolerance = 1e-6; // the same, block solver
       double chord_contraction   = 0.2; // refactorise above this update ratio
       MeshMotionType mesh_motion = MeshMotionType::laplace;
       MeshSolves     mesh_solves = MeshSolves::every_newton_iteration;

@@ -23,7 +23,9 @@ namespace mbshell
     {
       dealii::TrilinosWrappers::SparseMatrix jacobian;
       /// 0 unless the block matrices are assembled.
-      unsigned int                           n_velocity = 0;
+      unsigned int n_velocity = 0;
+      /// The coupling unknowns after the fluid ones (the last rank's).
+      unsigned int                           n_extra = 0;
       dealii::TrilinosWrappers::SparseMatrix velocity_block, pressure_mass,
         pressure_laplace;
       /// Near null space of the velocity block (one constant per
@@ -31,6 +33,9 @@ namespace mbshell
       std::vector<std::vector<bool>> velocity_modes;
       /// 2/Re, the viscosity of the Schur-complement approximation.
       double viscosity = 0.;
+      /// Whether the next assembly fills the block matrices (set from
+      /// LinearSolverStrategy::needs_block_matrices before it).
+      bool assemble_blocks = false;
     };
 
     /**
@@ -55,6 +60,13 @@ namespace mbshell
       needs_jacobian() const
       {
         return true;
+      }
+      /// Whether the next solve needs the block matrices of the current
+      /// iterate (a strategy that keeps its preconditioner does not).
+      virtual bool
+      needs_block_matrices() const
+      {
+        return false;
       }
       /// Numeric factorisations of the Jacobian so far.
       virtual unsigned int

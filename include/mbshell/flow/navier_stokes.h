@@ -305,6 +305,10 @@ namespace mbshell
       dealii::IndexSet                  far_field_pressure_dofs;
       dealii::types::global_dof_index   pinned_pressure_dof = 0;
       dealii::AffineConstraints<double> boundary_values, homogeneous;
+      /// The homogeneous constraints of the velocity block (block solver):
+      /// the interface no-slip rows, which refer to the coupling unknowns,
+      /// as plain zero rows.
+      dealii::AffineConstraints<double> velocity_block_constraints;
       SystemMatrices                    matrices;
       /// The local indices of the cells' dofs in the flow vectors and in
       /// the mesh vectors (built by the first assembly).
