@@ -21,21 +21,19 @@ namespace mbshell
       const TrilinosWrappers::SparseMatrix &A,
       const TrilinosWrappers::SparseMatrix &M_p,
       const TrilinosWrappers::SparseMatrix &K_p,
-      const unsigned int                    n_velocity,
       const double                          nu,
       const double                          a0,
       const std::vector<std::vector<bool>> &velocity_modes)
       : J(J)
-      , n_u(n_velocity)
       , nu(nu)
       , a0(a0)
       , owned_u(A.locally_owned_range_indices())
       , owned_p(M_p.locally_owned_range_indices())
     {
       // Smoothed aggregation with a Chebyshev smoother of degree 4 before
-      // and after the coarse correction: ML's non-symmetric defaults (one
-      // post-smoothing step) let the GMRES iterations grow from 21 to 184
-      // over three refinements, these from 16 to 43 (doc/flow.md).
+      // and after the coarse correction: with ML's non-symmetric defaults
+      // (smoothing after it only) GMRES to 1e-8 took 184 iterations per
+      // Newton iteration at 47k unknowns, with these 62 (doc/flow.md).
       TrilinosWrappers::PreconditionAMG::AdditionalData velocity;
       velocity.elliptic              = true;
       velocity.higher_order_elements = true;
@@ -104,6 +102,8 @@ namespace mbshell
       , fluid(std::move(fluid_preconditioner))
       , n_extra(n_extra)
     {
+      if (n_extra == 0)
+        return;
       const MPI_Comm                comm    = J.get_mpi_communicator();
       const IndexSet               &owned   = J.locally_owned_range_indices();
       const types::global_dof_index n_fluid = owned.size() - n_extra;
@@ -150,6 +150,8 @@ namespace mbshell
     void
     CoupledBlockPreconditioner::vmult(Vector &dst, const Vector &src) const
     {
+      if (n_extra == 0)
+        return fluid->vmult(dst, src);
       const MPI_Comm comm = J.get_mpi_communicator();
       fluid->vmult(w, src); // w's coupling entries stay 0
       J.vmult(Jw, w);

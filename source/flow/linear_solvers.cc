@@ -241,14 +241,13 @@ namespace mbshell
         void
         new_step(const double a0) override
         {
-          if ((fluid || coupled) &&
-              std::abs(a0 - built_a0) > 0.25 * std::abs(a0))
+          if (preconditioner && std::abs(a0 - built_a0) > 0.25 * std::abs(a0))
             rebuild = true;
         }
         bool
         needs_block_matrices() const override
         {
-          return !(fluid || coupled) || rebuild;
+          return !preconditioner || rebuild;
         }
         unsigned int
         solve(const SystemMatrices &m,
@@ -259,33 +258,23 @@ namespace mbshell
           const bool fresh = needs_block_matrices();
           if (fresh)
             {
-              fluid.reset();
-              coupled.reset();
-              auto P =
+              preconditioner.reset();
+              preconditioner = std::make_unique<CoupledBlockPreconditioner>(
+                m.jacobian,
                 std::make_unique<BlockSchurPreconditioner>(m.jacobian,
                                                            m.velocity_block,
                                                            m.pressure_mass,
                                                            m.pressure_laplace,
-                                                           m.n_velocity,
                                                            m.viscosity,
                                                            a0,
-                                                           m.velocity_modes);
-              if (m.n_extra > 0)
-                coupled =
-                  std::make_unique<CoupledBlockPreconditioner>(m.jacobian,
-                                                               std::move(P),
-                                                               m.n_extra);
-              else
-                fluid = std::move(P);
+                                                           m.velocity_modes),
+                m.n_extra);
               built_a0 = a0;
               rebuild  = false;
             }
           SolverControl      control(max_iterations, tolerance * rhs.l2_norm());
-          const unsigned int iterations =
-            coupled ? gmres_or_factorise(
-                        control, 100, m, du, rhs, *coupled, factorisation, a0) :
-                      gmres_or_factorise(
-                        control, 100, m, du, rhs, *fluid, factorisation, a0);
+          const unsigned int iterations = gmres_or_factorise(
+            control, 100, m, du, rhs, *preconditioner, factorisation, a0);
           if (fresh)
             fresh_iterations = iterations;
           else if (iterations > 1.5 * fresh_iterations + 5)
@@ -296,8 +285,7 @@ namespace mbshell
       private:
         const unsigned int                          max_iterations;
         const double                                tolerance;
-        std::unique_ptr<BlockSchurPreconditioner>   fluid;
-        std::unique_ptr<CoupledBlockPreconditioner> coupled;
+        std::unique_ptr<CoupledBlockPreconditioner> preconditioner;
         double                                      built_a0         = 0.;
         unsigned int                                fresh_iterations = 0;
         bool                                        rebuild          = false;

@@ -33,7 +33,6 @@ namespace mbshell
         const dealii::TrilinosWrappers::SparseMatrix &A,
         const dealii::TrilinosWrappers::SparseMatrix &M_p,
         const dealii::TrilinosWrappers::SparseMatrix &K_p,
-        const unsigned int                            n_velocity,
         const double                                  nu,
         const double                                  a0,
         const std::vector<std::vector<bool>>         &velocity_modes);
@@ -44,7 +43,6 @@ namespace mbshell
 
     private:
       const dealii::TrilinosWrappers::SparseMatrix &J;
-      const unsigned int                            n_u;
       const double                                  nu, a0;
       dealii::IndexSet                              owned_u, owned_p;
       dealii::TrilinosWrappers::PreconditionAMG     amg_A, amg_K;
@@ -64,7 +62,8 @@ namespace mbshell
      * with Z = P_f C and the shell's Schur complement S~ = S - D Z, a dense
      * matrix of order n_extra built once (n_extra applications of P_f).
      * The liquid's load on the shell (its added mass) is in S~, so GMRES
-     * sees the shell as it is coupled, not as if it were alone.
+     * sees the shell as it is coupled, not as if it were alone. Without
+     * coupling unknowns (n_extra = 0) it is P_f.
      */
     class CoupledBlockPreconditioner
     {
