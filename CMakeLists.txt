@@ -6,7 +6,7 @@ deal_ii_initialize_cached_variables()
 project(mbshell CXX)
 
 # Library: every module's sources. Programs and tests link against it.
-file(GLOB MBSHELL_SOURCES
+file(GLOB MBSHELL_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/source/core/*.cc
   ${CMAKE_SOURCE_DIR}/source/shell/*.cc
   ${CMAKE_SOURCE_DIR}/source/statics/*.cc

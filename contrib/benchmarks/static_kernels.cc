@@ -27,7 +27,7 @@ main()
       shape.location = shell::ReferenceShapeParameters::Location::north;
       const statics::StaticScene scene(curve,
                                        scales,
-                                       shell::MooneyRivlin(),
+                                       {shell::MooneyRivlin()},
                                        shape);
       const auto                &problem = scene.problem;
       Vector<double>             R;

@@ -42,25 +42,6 @@ namespace mbshell
                   "Used by the viscous membrane law (dynamics only).",
                   Patterns::Double(0.));
     add_parameter(prm,
-                  "Bending Poisson ratio nu",
-                  poisson_nu,
-                  "Poisson ratio of the bending law.",
-                  Patterns::Double(-1., 1.));
-    add_parameter(prm,
-                  "Bending strain lambda k - k0",
-                  stretched_curvature,
-                  "true: the bending strains are lambda_s k_s - k_s0 and "
-                  "lambda_p k_p - k_p0 (model.md); false: k - k0, the "
-                  "change of curvature alone (a reading studied in "
-                  "doc/resonance.md).");
-    add_parameter(prm,
-                  "Bending energy per current area",
-                  bending_per_current_area,
-                  "false: the bending energy is per unit reference area "
-                  "(model.md); true: per unit current area, i.e. "
-                  "multiplied by lambda_s lambda_p (a reading, "
-                  "doc/readings.md).");
-    add_parameter(prm,
                   "Surface tension sigma (N/m)",
                   sigma,
                   "Gas-liquid surface tension.",
@@ -105,10 +86,7 @@ namespace mbshell
     Re_s = (p.mu_s > 0 ? p.rho * omega * std::pow(length, 3) / p.mu_s : 1e300);
     Re_sh =
       (p.mu_sh > 0 ? p.rho * omega * std::pow(length, 3) / p.mu_sh : 1e300);
-    P_st                     = p.p_st / pressure;
-    gamma                    = p.gamma;
-    poisson_nu               = p.poisson_nu;
-    stretched_curvature      = p.stretched_curvature;
-    bending_per_current_area = p.bending_per_current_area;
+    P_st  = p.p_st / pressure;
+    gamma = p.gamma;
   }
 } // namespace mbshell

@@ -26,7 +26,7 @@ namespace mbshell
     DynamicParameters::add_parameters(ParameterHandler &prm)
     {
       physical.add_parameters(prm);
-      membrane.add_parameters(prm);
+      shell_laws.add_parameters(prm);
       shape.add_parameters(prm, true);
       shell.add_parameters(prm);
       contact.add_parameters(prm);
@@ -127,7 +127,7 @@ namespace mbshell
     void
     DynamicParameters::check()
     {
-      membrane.check();
+      shell_laws.check();
       contact.check(Scales(physical));
       forcing.check();
       mesh.check();

@@ -45,7 +45,7 @@ namespace mbshell
       static_scene =
         std::make_unique<statics::StaticScene>(curve,
                                                sc,
-                                               prm.membrane.law(),
+                                               prm.shell_laws.laws(),
                                                prm.shape,
                                                prm.shell.n_quadrature,
                                                prm.contact);

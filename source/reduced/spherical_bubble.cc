@@ -1,6 +1,8 @@
 #include <mbshell/core/exceptions.h>
 #include <mbshell/reduced/spherical_bubble.h>
 
+#include <Sacado.hpp>
+
 #include <cmath>
 #include <sstream>
 
@@ -36,11 +38,24 @@ namespace mbshell
     }
 
     double
+    SphericalBubble::bending_pressure(const double R) const
+    {
+      // The uniformly dilated unit sphere: lambda = R, lambda k = k0 = 1.
+      using AD = Sacado::Fad::SFad<double, 1>;
+      const AD               lambda(1, 0, R);
+      shell::Deformation<AD> d{lambda, lambda, AD(1.), AD(1.), 1., 1.};
+      const auto             K = shell::bending_strains(mat.bending, d);
+      const AD               W =
+        shell::bending_energy(mat.bending, mat.K_B, lambda, lambda, K[0], K[1]);
+      return W.dx(0) / (R * R);
+    }
+
+    double
     SphericalBubble::wall_pressure(const double R, const double Rdot) const
     {
       return gas_pressure(R) -
              2. * (membrane_tension(R, Rdot) + mat.inv_We) / R -
-             4. * Rdot / (Re * R);
+             bending_pressure(R) - 4. * Rdot / (Re * R);
     }
 
     double

@@ -210,16 +210,14 @@ namespace mbshell
     ShellModel::point_energy_parts(const ReferencePoint     &r,
                                    const CurvePoint<Number> &p) const
     {
-      const Kinematics<Number> k =
-        compute_kinematics(p, r, mat.stretched_curvature);
-      const Number area_ratio = k.lambda_s * k.lambda_p;
-      const Number W_bending  = bending_energy(mat, k.K_s, k.K_p);
-      const double dA0        = 2. * numbers::PI * r.x0 * r.s0 * r.weight;
+      const Kinematics<Number> k   = compute_kinematics(p, r, mat.bending);
+      const double             dA0 = 2. * numbers::PI * r.x0 * r.s0 * r.weight;
       return {
         {membrane_energy(mat.membrane, mat.G, k.lambda_s, k.lambda_p) * dA0,
-         (mat.bending_per_current_area ? W_bending * area_ratio : W_bending) *
+         bending_energy(
+           mat.bending, mat.K_B, k.lambda_s, k.lambda_p, k.K_s, k.K_p) *
            dA0,
-         mat.inv_We * area_ratio * dA0}};
+         mat.inv_We * k.lambda_s * k.lambda_p * dA0}};
     }
 
     template <typename Number>
@@ -484,7 +482,7 @@ namespace mbshell
                                                    spline.element_length());
       return compute_kinematics(p,
                                 make_reference_point(p0, t, 0.),
-                                mat.stretched_curvature);
+                                mat.bending);
     }
 
     FullMatrix<double>

@@ -18,11 +18,11 @@ namespace mbshell
     StaticScene::StaticScene(
       const shell::BSplineCurve             &curve,
       const Scales                          &scales,
-      const shell::MembraneLaw              &membrane,
+      const shell::ShellLaws                &laws,
       const shell::ReferenceShapeParameters &shape_parameters,
       const unsigned int                     n_quadrature_points,
       const shell::ContactParameters        &contact)
-      : material(shell::material_from_scales(scales, membrane))
+      : material(shell::material_from_scales(scales, laws))
       , shape(shell::make_reference_shape(curve, shape_parameters))
       , contact_geometry(contact.make_barrier(curve, shape.q, scales))
       , model(with_contact(

@@ -31,7 +31,7 @@ namespace mbshell
     StaticStudyParameters::add_parameters(ParameterHandler &prm)
     {
       physical.add_parameters(prm);
-      membrane.add_parameters(prm);
+      shell_laws.add_parameters(prm);
       shape.add_parameters(prm);
       settings.add_parameters(prm);
       shell.add_parameters(prm);
@@ -94,7 +94,7 @@ namespace mbshell
     void
     StaticStudyParameters::check() const
     {
-      membrane.check();
+      shell_laws.check();
       contact.check(Scales(physical));
       settings.check();
       output.check();
@@ -277,7 +277,7 @@ namespace mbshell
         shape.location                        = where;
         return std::make_unique<const StaticScene>(curve,
                                                    scales,
-                                                   p.membrane.law(),
+                                                   p.shell_laws.laws(),
                                                    shape,
                                                    p.shell.n_quadrature,
                                                    p.contact);

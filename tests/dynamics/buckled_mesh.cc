@@ -109,9 +109,12 @@ main(int argc, char **argv)
       shell::ReferenceShapeParameters shape;
       shape.location = shell::ReferenceShapeParameters::Location::north;
       mesh_parameters.pole_grading = shape.pole_grading;
-      const Scales               sc(case_parameters(case_II));
-      const shell::BSplineCurve  curve(32);
-      const statics::StaticScene scene(curve, sc, shell::MooneyRivlin(), shape);
+      const Scales                  sc(case_parameters(case_II));
+      const shell::BSplineCurve     curve(32);
+      const statics::StaticScene    scene(curve,
+                                       sc,
+                                       {shell::MooneyRivlin()},
+                                       shape);
       statics::ContinuationSettings settings;
       settings.initial_step = 0.02;
       settings.max_step     = 0.02;

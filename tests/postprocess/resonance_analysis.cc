@@ -65,7 +65,7 @@ main()
   {
     const PhysicalParameters phys;
     const Scales             sc(phys);
-    const auto   mat  = shell::material_from_scales(sc, shell::MooneyRivlin());
+    const auto   mat = shell::material_from_scales(sc, {shell::MooneyRivlin()});
     const double P_G0 = sc.P_st + 2. / sc.We;
     const reduced::SphericalBubble bubble(mat, sc.Re, sc.gamma, P_G0);
     Forcing                        forcing;

@@ -56,7 +56,7 @@ main()
   PhysicalParameters phys;
   phys.frequency_MHz = 0.1;
   const Scales sc(phys);
-  const auto   mat = shell::material_from_scales(sc, shell::MooneyRivlin());
+  const auto   mat = shell::material_from_scales(sc, {shell::MooneyRivlin()});
   const reduced::SphericalBubble bubble(mat,
                                         sc.Re,
                                         sc.gamma,

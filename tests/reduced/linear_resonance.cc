@@ -75,7 +75,7 @@ main()
       const Scales        sc(phys);
       shell::MooneyRivlin law;
       law.softness_b = c.b;
-      auto mat       = shell::material_from_scales(sc, law);
+      auto mat       = shell::material_from_scales(sc, {law});
       if (c.mu_s == 0.)
         mat.inv_Re_s = mat.inv_Re_sh = 0.;
       const double                   P_G0 = sc.P_st + 2. / sc.We;

@@ -9,7 +9,12 @@
 //   k - k0 = 1/lambda - 1 in both directions:
 //   E_b = 4 pi (K_B/2) 2 (1 + nu) (1/lambda - 1)^2, times lambda^2 per
 //   current area; the strain lambda k - k0 vanishes there in both readings.
+//   The reduced spherical model's bending pressure dW_b/dR / R^2 (its own
+//   evaluation of the law on the sphere) equals dE_b/dlambda / (4 pi
+//   lambda^2) of the B-spline shell by central differences, and the
+//   closed form's derivative.
 
+#include <mbshell/reduced/spherical_bubble.h>
 #include <mbshell/shell/reference_shape.h>
 #include <mbshell/shell/shell_model.h>
 
@@ -66,8 +71,7 @@ main()
   std::ofstream out = golden_output(1e-6, 1e-9);
 
   shell::ShellMaterial mr;
-  mr.G  = 2.5;
-  mr.nu = 0.8;
+  mr.G = 2.5;
   shell::ShellMaterial hookean(mr);
   for (const double nu_m : {0.5, 0.8})
     {
@@ -138,9 +142,9 @@ main()
 
   // Bending alone: no membrane, no surface tension.
   shell::ShellMaterial bend;
-  bend.G   = 0.;
-  bend.K_B = 0.3;
-  bend.nu  = 0.8;
+  bend.G          = 0.;
+  bend.K_B        = 0.3;
+  const double nu = std::get<shell::QuadraticBending>(bend.bending).nu;
   const shell::BSplineCurve   curve(64);
   const shell::ReferenceShape sphere =
     shell::make_reference_shape(curve, shell::ReferenceShapeParameters());
@@ -151,13 +155,18 @@ main()
   q *= lambda;
   const double strain = 1. / lambda - 1.;
   const double E_ref =
-    4. * M_PI * 0.5 * bend.K_B * 2. * (1. + bend.nu) * strain * strain;
+    4. * M_PI * 0.5 * bend.K_B * 2. * (1. + nu) * strain * strain;
+  // dE_ref/dlambda, with d(strain)/dlambda = -1/lambda^2.
+  const double dE_ref =
+    4. * M_PI * bend.K_B * 2. * (1. + nu) * strain * (-1. / (lambda * lambda));
   for (const bool current : {false, true})
     for (const bool stretched : {false, true})
       {
+        shell::QuadraticBending law;
+        law.bending_per_current_area = current;
+        law.stretched_curvature      = stretched;
         shell::ShellMaterial m(bend);
-        m.bending_per_current_area = current;
-        m.stretched_curvature      = stretched;
+        m.bending = law;
         const shell::ShellModel model(curve, m, q_ref);
         const double            E = model.internal_energy(q);
         const double            expected =
@@ -167,5 +176,33 @@ main()
             << " area, strain " << (stretched ? "lambda k - k0" : "k - k0")
             << ": E_b = " << E << ", closed form " << expected << std::endl;
         MBSHELL_CHECK(err < 1e-6, "bending energy off by " << err);
+
+        // The reduced model against the shell's energy along the dilation.
+        const double   h = 1e-5;
+        Vector<double> qp(q_ref), qm(q_ref);
+        qp *= lambda + h;
+        qm *= lambda - h;
+        const double dE =
+          (model.internal_energy(qp) - model.internal_energy(qm)) / (2. * h);
+        const double dE_expected =
+          stretched ?
+            0. :
+            (current ? dE_ref * lambda * lambda + E_ref * 2. * lambda : dE_ref);
+        const double p_shell = dE / (4. * M_PI * lambda * lambda);
+        const double p_reduced =
+          reduced::SphericalBubble(m, 1., 1., 1.).bending_pressure(lambda);
+        const double p_scale = std::abs(dE_ref) / (4. * M_PI * lambda * lambda);
+        const double err_reduced = std::abs(p_reduced - p_shell) / p_scale;
+        const double err_closed =
+          std::abs(dE_expected / (4. * M_PI * lambda * lambda) - p_shell) /
+          p_scale;
+        out << "  reduced model's bending pressure " << p_reduced
+            << ", the shell's " << p_shell << ": within 1e-6 "
+            << (err_reduced < 1e-6) << ", closed form within 1e-6 "
+            << (err_closed < 1e-6) << std::endl;
+        MBSHELL_CHECK(err_reduced < 1e-6 && err_closed < 1e-6,
+                      "bending pressure off by " << err_reduced
+                                                 << " (reduced), " << err_closed
+                                                 << " (closed form)");
       }
 }

@@ -2,6 +2,7 @@
 // against central finite differences of the residual on a perfect sphere,
 // a dimpled shape and a strongly deformed (buckled-like) shape.
 
+#include <mbshell/shell/law_parameters.h>
 #include <mbshell/shell/reference_shape.h>
 #include <mbshell/statics/static_scene.h>
 
@@ -98,7 +99,7 @@ main()
       return 0.8 * (1. - 0.15 * P4 + 0.05 * P3) * c;
     });
 
-  const shell::MooneyRivlin  mooney_rivlin;
+  const shell::ShellLaws     mooney_rivlin{shell::MooneyRivlin()};
   const statics::StaticScene sphere(curve,
                                     scales,
                                     mooney_rivlin,
@@ -139,11 +140,11 @@ main()
 
   // The bending strain k - k0 (a reading of doc/readings.md) on the
   // strongly deformed shape, whose curvature differs from the reference's.
-  PhysicalParameters curvature_only(phys);
+  shell::QuadraticBending curvature_only;
   curvature_only.stretched_curvature = false;
   const statics::StaticScene k_minus_k0(curve,
-                                        Scales(curvature_only),
-                                        mooney_rivlin,
+                                        scales,
+                                        {shell::MooneyRivlin(), curvature_only},
                                         shell::ReferenceShapeParameters());
   const double               e5 = fd_error(k_minus_k0.problem, deformed, 1.5);
   out << "bending strain k - k0, strongly deformed shape: relative FD error "
@@ -163,15 +164,15 @@ main()
     {
       const statics::StaticScene scene(curve,
                                        scales,
-                                       law,
+                                       {law},
                                        shell::ReferenceShapeParameters());
       const double               e = fd_error(scene.problem, deformed, 1.5);
-      out << shell::membrane_law_name(law)
+      out << shell::law_name(law)
           << " membrane, strongly deformed shape: relative FD error below "
              "1e-6: "
           << (e < 1e-6) << std::endl;
-      std::cout << shell::membrane_law_name(law) << " " << e << std::endl;
+      std::cout << shell::law_name(law) << " " << e << std::endl;
       MBSHELL_CHECK(e < 1e-6,
-                    "Jacobian mismatch with " << shell::membrane_law_name(law));
+                    "Jacobian mismatch with " << shell::law_name(law));
     }
 }

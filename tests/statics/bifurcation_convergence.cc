@@ -35,7 +35,7 @@ main()
       const shell::BSplineCurve     curve(N);
       const statics::StaticScene    scene(curve,
                                        sc,
-                                       shell::MooneyRivlin(),
+                                       {shell::MooneyRivlin()},
                                        shell::ReferenceShapeParameters());
       statics::ContinuationSettings s;
       s.initial_step       = 0.05;

@@ -34,8 +34,9 @@ analytic(const shell::ShellMaterial &m,
          const unsigned int          n,
          double                      mu[2])
 {
-  const double L   = n * (n + 1.);
-  const double B   = m.K_B * L * (L - 1. + m.nu);
+  const double L = n * (n + 1.);
+  const double B =
+    m.K_B * L * (L - 1. + std::get<shell::QuadraticBending>(m.bending).nu);
   const double K11 = 4. * m.G + B + (L - 2.) * m.inv_We;
   const double K12 = -2. * m.G * L - B;
   const double K22 = m.G * L * L + S * L * (L - 2.) + B;
@@ -53,7 +54,7 @@ check_material(const PhysicalParameters &phys,
                std::ofstream            &out)
 {
   const Scales        sc(phys);
-  const auto          mat = shell::material_from_scales(sc, law);
+  const auto          mat = shell::material_from_scales(sc, {law});
   ConvergenceTable    table;
   std::vector<double> finest_error(2, 0.);
   for (const unsigned int N : {16u, 32u, 64u})
@@ -61,7 +62,7 @@ check_material(const PhysicalParameters &phys,
       const shell::BSplineCurve  curve(N);
       const statics::StaticScene scene(curve,
                                        sc,
-                                       law,
+                                       {law},
                                        shell::ReferenceShapeParameters());
       const auto                &model   = scene.model;
       const auto                &problem = scene.problem;

@@ -28,7 +28,7 @@ main()
   std::ofstream            out = golden_output(1e-6, 1e-10);
   const PhysicalParameters phys;
   const Scales             sc(phys);
-  const auto       mat = shell::material_from_scales(sc, shell::MooneyRivlin());
+  const auto mat = shell::material_from_scales(sc, {shell::MooneyRivlin()});
   ConvergenceTable table;
   double           finest = 0.;
   for (const unsigned int N : {16u, 32u, 64u})
@@ -36,7 +36,7 @@ main()
       const shell::BSplineCurve  curve(N);
       const statics::StaticScene scene(curve,
                                        sc,
-                                       shell::MooneyRivlin(),
+                                       {shell::MooneyRivlin()},
                                        shell::ReferenceShapeParameters());
       const auto                &model   = scene.model;
       const auto                &problem = scene.problem;

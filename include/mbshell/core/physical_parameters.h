@@ -16,26 +16,21 @@ namespace mbshell
    */
   struct PhysicalParameters
   {
-    double R0_um      = 3.996;    // equivalent radius (um)
-    double chi        = 2.0;      // area dilatation modulus (N/m)
-    double k_b        = 7.4e-14;  // bending modulus (N m)
-    double mu_s       = 3.144e-9; // shell dilatational viscosity (kg/s)
-    double mu_sh      = 3.144e-9; // shell shear viscosity (kg/s)
-    double poisson_nu = 0.8;      // bending Poisson ratio
-    // Bending strains lambda k - k0 (true) or k - k0 (doc/resonance.md).
-    bool stretched_curvature = true;
-    // Bending energy per reference area (model.md) or per current area.
-    bool   bending_per_current_area = false;
-    double sigma                    = 0.051;    // surface tension (N/m)
-    double rho                      = 1000.0;   // liquid density (kg/m^3)
-    double mu                       = 1.0e-3;   // liquid viscosity (Pa s)
-    double p_st                     = 101325.0; // ambient pressure (Pa)
-    double gamma                    = 1.07;     // polytropic exponent
-    double frequency_MHz = 1.0; // reference (forcing) frequency (MHz)
+    double R0_um         = 3.996;    // equivalent radius (um)
+    double chi           = 2.0;      // area dilatation modulus (N/m)
+    double k_b           = 7.4e-14;  // bending modulus (N m)
+    double mu_s          = 3.144e-9; // shell dilatational viscosity (kg/s)
+    double mu_sh         = 3.144e-9; // shell shear viscosity (kg/s)
+    double sigma         = 0.051;    // surface tension (N/m)
+    double rho           = 1000.0;   // liquid density (kg/m^3)
+    double mu            = 1.0e-3;   // liquid viscosity (Pa s)
+    double p_st          = 101325.0; // ambient pressure (Pa)
+    double gamma         = 1.07;     // polytropic exponent
+    double frequency_MHz = 1.0;      // reference (forcing) frequency (MHz)
 
     /// The Case subsection, bound to the members (read by parse_input). The
-    /// membrane law and its constants are the shell's
-    /// (shell::MembraneLawParameters, declared in the same subsection).
+    /// membrane and bending laws and their constants are the shell's
+    /// (shell::ShellLawParameters, declared in the same subsection).
     void
     add_parameters(dealii::ParameterHandler &prm);
   };
@@ -62,9 +57,6 @@ namespace mbshell
     double Re_sh;
     double P_st;
     double gamma;
-    double poisson_nu;
-    bool   stretched_curvature;
-    bool   bending_per_current_area;
   };
 } // namespace mbshell
 

@@ -10,7 +10,7 @@
 #include <mbshell/flow/flow_parameters.h>
 #include <mbshell/shell/contact_parameters.h>
 #include <mbshell/shell/discretisation.h>
-#include <mbshell/shell/membrane_law.h>
+#include <mbshell/shell/law_parameters.h>
 #include <mbshell/shell/reference_shape.h>
 #include <mbshell/time/bdf.h>
 
@@ -54,7 +54,7 @@ namespace mbshell
       static const SelectionNames<FlowFormat> flow_format_names;
 
       PhysicalParameters              physical;
-      shell::MembraneLawParameters    membrane;
+      shell::ShellLawParameters       shell_laws;
       shell::ReferenceShapeParameters shape;
       shell::ShellDiscretisation      shell;
       shell::ContactParameters        contact;

@@ -17,13 +17,16 @@ namespace mbshell
      * The spherical coated bubble (doc/theory/reduced-model.md): radius R(t)
      * of a shell whose stress-free state is the unit sphere, in an unbounded
      * incompressible liquid. The tensions come from the shell's own laws
-     * (shell/constitutive_laws.h) at the stretches lambda_s = lambda_p = R,
-     * where the bending strains vanish; the normal stress balance at the
-     * wall and the radial potential flow outside give the Rayleigh-Plesset
-     * equation
+     * (shell/constitutive_laws.h) at the stretches lambda_s = lambda_p = R
+     * and the stretched curvatures lambda k = 1; the normal stress balance at
+     * the wall and the radial potential flow outside give the
+     * Rayleigh-Plesset equation
      *   R R'' + 3/2 R'^2 = p_wall(R, R') - P_inf(t),
      *   p_wall = P_G0 R^(-3 gamma) - 2 (tau_el + tau_v + 1/We) / R
-     *            - 4 R' / (Re R).
+     *            - dW_b/dR / R^2 - 4 R' / (Re R),
+     * with W_b(R) the bending law's energy per reference area on the sphere
+     * (zero for the law of model.md, whose strains lambda k - k0 vanish
+     * under a uniform dilatation; not for its reading k - k0).
      */
     class SphericalBubble
     {
@@ -39,6 +42,10 @@ namespace mbshell
       /// Elastic plus viscous membrane tension (per current length).
       double
       membrane_tension(const double R, const double Rdot) const;
+
+      /// The bending law's share of the wall pressure, dW_b/dR / R^2.
+      double
+      bending_pressure(const double R) const;
 
       /// Liquid pressure at the wall.
       double

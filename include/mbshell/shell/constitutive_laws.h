@@ -2,57 +2,60 @@
 #define mbshell_shell_constitutive_laws_h
 
 #include <mbshell/core/physical_parameters.h>
+#include <mbshell/shell/bending_law.h>
 #include <mbshell/shell/membrane_law.h>
 
 #include <cmath>
+#include <utility>
 
 namespace mbshell
 {
   namespace shell
   {
+    /// The laws of a shell: its membrane and its bending.
+    struct ShellLaws
+    {
+      ShellLaws(MembraneLaw membrane = MooneyRivlin(),
+                BendingLaw  bending  = QuadraticBending())
+        : membrane(std::move(membrane))
+        , bending(std::move(bending))
+      {
+      }
+
+      MembraneLaw membrane;
+      BendingLaw  bending;
+    };
+
     /**
      * Shell material constants in dimensionless form (model.md §3).
-     * G is the area dilatation modulus of the membrane law; inv_Re_s and
-     * inv_Re_sh are 1/Re_s and 1/Re_sh (zero: inviscid shell).
+     * G is the area dilatation modulus of the membrane law, K_B the bending
+     * modulus of the bending law; inv_Re_s and inv_Re_sh are 1/Re_s and
+     * 1/Re_sh (zero: inviscid shell).
      */
     struct ShellMaterial
     {
       MembraneLaw membrane;
+      BendingLaw  bending;
       double      G         = 0.;
       double      K_B       = 0.;
-      double      nu        = 0.;
       double      inv_We    = 0.;
       double      inv_Re_s  = 0.;
       double      inv_Re_sh = 0.;
-      /// Bending strains lambda k - k0 (true) or k - k0 (false).
-      bool stretched_curvature = true;
-      /// Bending energy per current area (times lambda_s lambda_p).
-      bool bending_per_current_area = false;
     };
 
-    /// The dimensionless material of a physical case with its membrane law.
+    /// The dimensionless material of a physical case with its laws.
     inline ShellMaterial
-    material_from_scales(const Scales &s, const MembraneLaw &membrane)
+    material_from_scales(const Scales &s, const ShellLaws &laws)
     {
       ShellMaterial m;
-      m.membrane                 = membrane;
-      m.G                        = s.G;
-      m.K_B                      = s.K_B;
-      m.nu                       = s.poisson_nu;
-      m.inv_We                   = 1. / s.We;
-      m.inv_Re_s                 = 1. / s.Re_s;
-      m.inv_Re_sh                = 1. / s.Re_sh;
-      m.stretched_curvature      = s.stretched_curvature;
-      m.bending_per_current_area = s.bending_per_current_area;
+      m.membrane  = laws.membrane;
+      m.bending   = laws.bending;
+      m.G         = s.G;
+      m.K_B       = s.K_B;
+      m.inv_We    = 1. / s.We;
+      m.inv_Re_s  = 1. / s.Re_s;
+      m.inv_Re_sh = 1. / s.Re_sh;
       return m;
-    }
-
-    /// Bending energy per unit reference area.
-    template <typename Number>
-    Number
-    bending_energy(const ShellMaterial &m, const Number &Ks, const Number &Kp)
-    {
-      return 0.5 * m.K_B * (Ks * Ks + Kp * Kp + 2. * m.nu * Ks * Kp);
     }
 
     /**

@@ -1,22 +1,24 @@
-#ifndef mbshell_shell_membrane_laws_membrane_constant_h
-#define mbshell_shell_membrane_laws_membrane_constant_h
+#ifndef mbshell_shell_law_constant_h
+#define mbshell_shell_law_constant_h
 
 #include <limits>
 #include <string>
+#include <variant>
 
 namespace mbshell
 {
   namespace shell
   {
-    /// A dimensionless constant of a membrane law, read from its entry of
-    /// the Case subsection (shell/membrane_law.h declares it).
-    struct MembraneConstant
+    /// A constant of a shell law (a number or a switch), read from its entry
+    /// of the Case subsection (shell/law_parameters.h declares it). The
+    /// bounds apply to a number.
+    struct LawConstant
     {
-      std::string entry;
-      double     *value;
-      std::string documentation;
-      double      lower = -std::numeric_limits<double>::max();
-      double      upper = std::numeric_limits<double>::max();
+      std::string                    entry;
+      std::variant<double *, bool *> value;
+      std::string                    documentation;
+      double lower = -std::numeric_limits<double>::max();
+      double upper = std::numeric_limits<double>::max();
     };
   } // namespace shell
 } // namespace mbshell

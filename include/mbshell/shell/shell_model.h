@@ -33,7 +33,7 @@ namespace mbshell
     struct Kinematics
     {
       Number lambda_s, lambda_p; // stretches
-      Number K_s, K_p;           // bending strains
+      Number K_s, K_p;           // bending strains of the bending law
     };
 
     /// The stored energy of the shell by its parts (model.md §3, all with
@@ -240,31 +240,30 @@ namespace mbshell
       std::shared_ptr<const ContactBarrier>    barrier;
     };
 
-    /// Kinematics at a quadrature point, for any number type.
+    /// Kinematics at a quadrature point, for any number type: the
+    /// stretches and the bending strains of the law.
     template <typename Number>
     Kinematics<Number>
     compute_kinematics(const CurvePoint<Number> &p,
                        const ReferencePoint     &r,
-                       const bool                stretched_curvature = true)
+                       const BendingLaw         &bending)
     {
       using std::sqrt;
+      const Number        s = sqrt(p.x_xi * p.x_xi + p.z_xi * p.z_xi);
+      Deformation<Number> d;
+      d.lambda_s = s / r.s0;
+      d.lambda_p = p.x / r.x0;
+      // lambda_s k_s and lambda_p k_p written so that no 1/x appears.
+      d.lk_s = (p.z_xi * p.x_xixi - p.x_xi * p.z_xixi) / (s * s * r.s0);
+      d.lk_p = -p.z_xi / (s * r.x0);
+      d.k_s0 = r.k_s0;
+      d.k_p0 = r.k_p0;
+      const auto         K = bending_strains(bending, d);
       Kinematics<Number> k;
-      const Number       s = sqrt(p.x_xi * p.x_xi + p.z_xi * p.z_xi);
-      k.lambda_s           = s / r.s0;
-      k.lambda_p           = p.x / r.x0;
-      if (stretched_curvature)
-        {
-          // lambda_s k_s and lambda_p k_p written so that no 1/x appears.
-          k.K_s =
-            (p.z_xi * p.x_xixi - p.x_xi * p.z_xixi) / (s * s * r.s0) - r.k_s0;
-          k.K_p = -p.z_xi / (s * r.x0) - r.k_p0;
-        }
-      else
-        {
-          k.K_s =
-            (p.z_xi * p.x_xixi - p.x_xi * p.z_xixi) / (s * s * s) - r.k_s0;
-          k.K_p = -p.z_xi / (s * p.x) - r.k_p0;
-        }
+      k.lambda_s = d.lambda_s;
+      k.lambda_p = d.lambda_p;
+      k.K_s      = K[0];
+      k.K_p      = K[1];
       return k;
     }
   } // namespace shell

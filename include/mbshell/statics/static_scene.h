@@ -13,7 +13,7 @@ namespace mbshell
   {
     /**
      * One static case: the reference shape, the shell on it with the
-     * material of the physical case and the membrane law, and the static
+     * material of the physical case and the shell laws, and the static
      * problem with the initial gas pressure from mass balance with the
      * reference sphere. With Contact/Self-contact = barrier the shell's
      * stored energy holds the contact barrier.
@@ -22,7 +22,7 @@ namespace mbshell
     {
       StaticScene(const shell::BSplineCurve             &curve,
                   const Scales                          &scales,
-                  const shell::MembraneLaw              &membrane,
+                  const shell::ShellLaws                &laws,
                   const shell::ReferenceShapeParameters &shape_parameters,
                   const unsigned int              n_quadrature_points = 5,
                   const shell::ContactParameters &contact             = {});

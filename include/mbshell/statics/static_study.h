@@ -6,7 +6,7 @@
 #include <mbshell/core/program.h>
 #include <mbshell/shell/contact_parameters.h>
 #include <mbshell/shell/discretisation.h>
-#include <mbshell/shell/membrane_law.h>
+#include <mbshell/shell/law_parameters.h>
 #include <mbshell/shell/reference_shape.h>
 #include <mbshell/statics/continuation.h>
 
@@ -28,7 +28,7 @@ namespace mbshell
       using Location = shell::ReferenceShapeParameters::Location;
 
       PhysicalParameters              physical;
-      shell::MembraneLawParameters    membrane;
+      shell::ShellLawParameters       shell_laws;
       shell::ReferenceShapeParameters shape;
       ContinuationSettings            settings;
       shell::ShellDiscretisation      shell;

@@ -1,7 +1,7 @@
 #ifndef mbshell_shell_membrane_laws_hookean_h
 #define mbshell_shell_membrane_laws_hookean_h
 
-#include <mbshell/shell/membrane_laws/membrane_constant.h>
+#include <mbshell/shell/law_constant.h>
 
 #include <vector>
 
@@ -25,7 +25,7 @@ namespace mbshell
 
       double nu_m = 0.5;
 
-      std::vector<MembraneConstant>
+      std::vector<LawConstant>
       constants()
       {
         return {{"Membrane Poisson ratio nu_m",

@@ -1,7 +1,7 @@
 #ifndef mbshell_shell_membrane_laws_mooney_rivlin_h
 #define mbshell_shell_membrane_laws_mooney_rivlin_h
 
-#include <mbshell/shell/membrane_laws/membrane_constant.h>
+#include <mbshell/shell/law_constant.h>
 
 #include <vector>
 
@@ -24,7 +24,7 @@ namespace mbshell
 
       double softness_b = 0.;
 
-      std::vector<MembraneConstant>
+      std::vector<LawConstant>
       constants()
       {
         return {{"Mooney-Rivlin softness b",

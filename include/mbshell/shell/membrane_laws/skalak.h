@@ -1,7 +1,7 @@
 #ifndef mbshell_shell_membrane_laws_skalak_h
 #define mbshell_shell_membrane_laws_skalak_h
 
-#include <mbshell/shell/membrane_laws/membrane_constant.h>
+#include <mbshell/shell/law_constant.h>
 
 #include <vector>
 
@@ -27,7 +27,7 @@ namespace mbshell
 
       double C = 1.;
 
-      std::vector<MembraneConstant>
+      std::vector<LawConstant>
       constants()
       {
         return {{"Skalak constant C",
