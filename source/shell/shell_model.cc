@@ -210,14 +210,15 @@ namespace mbshell
     ShellModel::point_energy_parts(const ReferencePoint     &r,
                                    const CurvePoint<Number> &p) const
     {
-      const Kinematics<Number> k   = compute_kinematics(p, r, mat.bending);
+      const Kinematics<Number> k = compute_kinematics(p, r, mat.bending);
+      const Number             area_ratio = k.lambda_s * k.lambda_p;
       const double             dA0 = 2. * numbers::PI * r.x0 * r.s0 * r.weight;
       return {
         {membrane_energy(mat.membrane, mat.G, k.lambda_s, k.lambda_p) * dA0,
          bending_energy(
            mat.bending, mat.K_B, k.lambda_s, k.lambda_p, k.K_s, k.K_p) *
            dA0,
-         mat.inv_We * k.lambda_s * k.lambda_p * dA0}};
+         mat.inv_We * area_ratio * dA0}};
     }
 
     template <typename Number>
