@@ -137,9 +137,12 @@ def settling_table(csv_path, first, last):
     for r in results.rows(os.path.join(ROOT, csv_path)):
         run = "f%sMHz-eps%s" % (r["f_MHz"], r["eps"])
         # A sweep's output keeps periods.csv in the run's folder; a results
-        # folder may keep it beside sweep.csv as periods-RUN.csv.
+        # folder may keep it beside sweep.csv as periods-RUN.csv, or as
+        # periods.csv when it holds that one run.
         paths = [os.path.join(folder, run, "periods.csv"),
                  os.path.join(folder, "periods-%s.csv" % run)]
+        if len(results.rows(os.path.join(ROOT, csv_path))) == 1:
+            paths.append(os.path.join(folder, "periods.csv"))
         found = [path for path in paths if os.path.exists(path)]
         u = [float(p["u_mean_m_per_s"]) for p in results.rows(found[0])] \
             if found else []
@@ -208,11 +211,13 @@ def means_table(first, last, *runs):
     for run in runs:
         folder = os.path.join(ROOT, run)
         prm = os.path.join(folder, "parameters.prm")
+        # Runs committed before their folders kept parameters.prm: "–".
+        steps = str(steps_per_period(prm)) if os.path.exists(prm) else "–"
         p = results.rows(os.path.join(folder, "periods.csv"))
         mean, spread = window_mean_spread(
             [float(r["u_mean_m_per_s"]) for r in p], first, last)
-        lines.append("| %s | %d | %d | %s | %s | %s |" % (
-            os.path.basename(run), steps_per_period(prm), len(p), mean,
+        lines.append("| %s | %s | %d | %s | %s | %s |" % (
+            os.path.basename(run), steps, len(p), mean,
             spread, volume_range(p[first - 1:last])))
     return lines
 

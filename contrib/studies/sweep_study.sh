@@ -6,6 +6,8 @@
 # contrib/plot_sweep.py; the tables of STUDY/README.md are made again.
 # A killed sweep continues with the same command and the same WORK
 # (--resume). --collect WORK only gathers the results of a finished sweep.
+# RESULTS (default results) names the folder in STUDY, for a study of
+# several sweeps.
 # Usage: contrib/studies/sweep_study.sh PRM STUDY [WORK] | PRM STUDY --collect WORK
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -26,7 +28,7 @@ else
   work="$work/sweep"
 fi
 [ -f "$work/sweep.csv" ] || { echo "no finished sweep in $work (no sweep.csv)"; exit 1; }
-out="$here/results"
+out="$here/${RESULTS:-results}"
 rm -rf "$out"; mkdir -p "$out"
 cp "$work/sweep.csv" "$work/parameters.prm" "$out/"
 # Each run folder gets the run as one mbshell-dynamics file: the sweep's
