@@ -56,8 +56,18 @@ namespace mbshell
       add_parameter(prm,
                     "Direct solver",
                     direct_solver,
-                    "Trilinos Amesos package for the factorisation.",
-                    Patterns::Selection("Amesos_Klu|Amesos_Mumps"));
+                    "The sparse direct factorisation: a Trilinos Amesos "
+                    "package, or UMFPACK (called directly; one rank only).",
+                    Patterns::Selection("Amesos_Klu|Amesos_Mumps|UMFPACK"));
+      add_parameter(
+        prm,
+        "Mesh direct solver",
+        mesh_direct_solver,
+        "The factorisation of the mesh motion (the Laplace matrix, the "
+        "Winslow Hessian): same as flow, or its own package. On one rank "
+        "UMFPACK solves these symmetric systems faster than MUMPS "
+        "(doc/benchmarks.md).",
+        Patterns::Selection("same as flow|Amesos_Klu|Amesos_Mumps|UMFPACK"));
       add_parameter(
         prm,
         "Newton tolerance",

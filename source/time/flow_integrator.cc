@@ -106,7 +106,7 @@ namespace mbshell
       mesh = flow::make_mesh_motion(tria,
                                     flow_parameters.mesh_motion,
                                     flow_parameters.mesh_stiffening,
-                                    flow_parameters.direct_solver,
+                                    flow_parameters.mesh_factorisation(),
                                     flow_parameters.winslow_tolerance);
       if (following)
         mesh->follow(*following, Y0.size());

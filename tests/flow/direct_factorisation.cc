@@ -1,10 +1,10 @@
 // flow::DirectFactorisation keeps the symbolic analysis of a matrix and
 // recomputes only the numeric factors when the same matrix object changes
-// its values: for KLU and MUMPS, a tridiagonal matrix is factorised, its
-// values are changed (another diagonal and coupling), refactorised, and each
-// solve must leave a residual |A x - b| / |b| below 1e-12 with the matrix it
-// was factorised from; one analysis for two factorisations; a new matrix
-// object is analysed again.
+// its values: for KLU, MUMPS and UMFPACK, an unsymmetric tridiagonal matrix is
+// factorised, its values are changed (another diagonal and coupling),
+// refactorised, and each solve must leave a residual |A x - b| / |b| below
+// 1e-12 with the matrix it was factorised from; one analysis for two
+// factorisations; a new matrix object is analysed again.
 
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/mpi.h>
@@ -63,7 +63,7 @@ main(int argc, char **argv)
   for (unsigned int i = 0; i < n; ++i)
     for (unsigned int j = (i > 0 ? i - 1 : 0); j < std::min(n, i + 2); ++j)
       dsp.add(i, j);
-  for (const std::string package : {"Amesos_Klu", "Amesos_Mumps"})
+  for (const std::string package : {"Amesos_Klu", "Amesos_Mumps", "UMFPACK"})
     {
       // The matrices outlive the factorisation (Amesos refers to them).
       TrilinosWrappers::SparseMatrix A, B;

@@ -16,7 +16,8 @@ namespace mbshell
   {
     /**
      * A sparse direct factorisation (a Trilinos Amesos package: Amesos_Klu,
-     * Amesos_Mumps) of a matrix whose sparsity pattern does not change. The
+     * Amesos_Mumps; or UMFPACK, called directly, on one rank only) of a
+     * matrix whose sparsity pattern does not change. The
      * symbolic analysis (ordering, elimination tree) is made once for the
      * matrix object; a refactorisation of the same object with new values
      * recomputes only the numeric factors. Amesos refers to the matrix
@@ -59,7 +60,9 @@ namespace mbshell
       }
 
     private:
+      class Umfpack;
       const std::string                     package;
+      std::unique_ptr<Umfpack>              umfpack;
       const void                           *analysed = nullptr;
       std::unique_ptr<Epetra_LinearProblem> problem;
       std::unique_ptr<Amesos_BaseSolver>    solver;

@@ -54,18 +54,28 @@ namespace mbshell
       double            Re            = 100.;
       FarFieldCondition far_field     = FarFieldCondition::potential_correction;
       LinearSolverType  linear_solver = LinearSolverType::direct;
-      /// The Trilinos Amesos package name, handed to Trilinos as it is.
-      std::string  direct_solver    = "Amesos_Klu"; // | Amesos_Mumps
-      double       newton_tolerance = 1e-9;         // max-norm of the update
-      unsigned int max_newton       = 12;
-      unsigned int max_gmres        = 30;    // refactorise above this count
-      double       gmres_tolerance  = 1e-10; // relative to the Newton residual
+      /// An Amesos package name, handed to Trilinos as it is, or UMFPACK.
+      std::string direct_solver = "Amesos_Klu"; // | Amesos_Mumps | UMFPACK
+      /// The mesh motion's factorisation: a package, or "same as flow".
+      std::string  mesh_direct_solver = "same as flow";
+      double       newton_tolerance   = 1e-9; // max-norm of the update
+      unsigned int max_newton         = 12;
+      unsigned int max_gmres          = 30; // refactorise above this count
+      double       gmres_tolerance = 1e-10; // relative to the Newton residual
       double       block_gmres_tolerance = 1e-6; // the same, block solver
       double chord_contraction   = 0.2; // refactorise above this update ratio
       MeshMotionType mesh_motion = MeshMotionType::laplace;
       MeshSolves     mesh_solves = MeshSolves::every_newton_iteration;
       double winslow_tolerance   = 1e-10; // max-norm of the last update, R0
       double mesh_stiffening     = 1.; // cells weighted by |K_ref|^-stiffening
+
+      /// The package that factorises the mesh motion's matrices.
+      const std::string &
+      mesh_factorisation() const
+      {
+        return mesh_direct_solver == "same as flow" ? direct_solver :
+                                                      mesh_direct_solver;
+      }
 
       /// The Flow subsection, bound to the members.
       void
