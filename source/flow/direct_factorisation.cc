@@ -41,8 +41,8 @@ namespace mbshell
         double *values;
         A.ExtractCrsDataPointers(row_starts, columns, values);
         const int n = A.NumMyRows(), nnz = row_starts[n];
-        // Column arrays by counting: entry p of A's row arrays goes to
-        // position[p] of the column arrays, in ascending row order.
+        // Column arrays by counting, each column in ascending row order:
+        // its entry q holds A's row-array entry source[q].
         starts.assign(n + 1, 0);
         for (int p = 0; p < nnz; ++p)
           ++starts[A.ColMap().GID(columns[p]) + 1];
@@ -139,40 +139,36 @@ namespace mbshell
       const dealii::TrilinosWrappers::SparseMatrix &A)
     {
       const Epetra_CrsMatrix &matrix = A.trilinos_matrix();
-      if (package == "UMFPACK")
-        {
-          factorised = false;
-          if (analysed != &matrix)
-            {
-              umfpack.reset(); // its arrays are those of the old matrix
-              umfpack  = std::make_unique<Umfpack>(matrix);
-              analysed = &matrix;
-              ++n_analyses;
-            }
-          umfpack->factorise(matrix);
-          factorised = true;
-          ++n_factorisations;
-          return;
-        }
+      factorised                     = false;
       if (analysed != &matrix)
         {
-          solver.reset(); // it refers to the old problem
-          problem = std::make_unique<Epetra_LinearProblem>();
-          problem->SetOperator(const_cast<Epetra_CrsMatrix *>(&matrix));
-          Amesos factory;
-          solver.reset(factory.Create(package.c_str(), *problem));
-          AssertThrow(solver != nullptr,
-                      dealii::ExcMessage("Flow/Direct solver: the Amesos "
-                                         "package " +
-                                         package + " is not available"));
-          if (solver->SymbolicFactorization() != 0)
-            throw SolverFailure("the symbolic factorisation (" + package +
-                                ") failed");
+          // The factorisation of the old matrix refers to it; until the
+          // analysis below succeeds there is none.
+          solver.reset();
+          umfpack.reset();
+          analysed = nullptr;
+          if (package == "UMFPACK")
+            umfpack = std::make_unique<Umfpack>(matrix);
+          else
+            {
+              problem = std::make_unique<Epetra_LinearProblem>();
+              problem->SetOperator(const_cast<Epetra_CrsMatrix *>(&matrix));
+              Amesos factory;
+              solver.reset(factory.Create(package.c_str(), *problem));
+              AssertThrow(solver != nullptr,
+                          dealii::ExcMessage("Flow/Direct solver: the Amesos "
+                                             "package " +
+                                             package + " is not available"));
+              if (solver->SymbolicFactorization() != 0)
+                throw SolverFailure("the symbolic factorisation (" + package +
+                                    ") failed");
+            }
           analysed = &matrix;
           ++n_analyses;
         }
-      factorised = false;
-      if (solver->NumericFactorization() != 0)
+      if (umfpack)
+        umfpack->factorise(matrix);
+      else if (solver->NumericFactorization() != 0)
         throw SolverFailure("the numeric factorisation (" + package +
                             ") failed: the matrix may be singular");
       factorised = true;
