@@ -74,6 +74,16 @@ namespace mbshell
         newton_tolerance,
         "Bound on the error left by Newton, relative: max-norm of the update over max(1, max-norm of the iterate) in each block (velocity, pressure, shell) apart.",
         Patterns::Double(1e-15, 1e-3));
+      add_parameter(
+        prm,
+        "Bound the first update",
+        carry_contraction,
+        "Whether the first update of a time step is bounded by the "
+        "contraction measured at the end of the step before (as RADAU5 "
+        "does), so that a step whose predictor is within the tolerance "
+        "takes one iteration; otherwise the first update is its own bound "
+        "and every step takes two iterations or more.",
+        Patterns::Bool());
       add_parameter(prm,
                     "Maximum Newton iterations",
                     max_newton,

@@ -262,7 +262,8 @@ namespace mbshell
       boundary_values.distribute(u);
       solution = u;
       NewtonReport report;
-      NewtonStop   stop(prm.newton_tolerance);
+      NewtonStop   stop(prm.newton_tolerance,
+                      prm.carry_contraction ? carried_contraction : 1.);
       for (unsigned int it = 0; it < prm.max_newton; ++it)
         {
           if (update_geometry)
@@ -287,9 +288,12 @@ namespace mbshell
           homogeneous.distribute(du);
           scale_to_admissible(solution, du);
           u += du;
-          solution          = u;
-          report.iterations = it + 1;
-          if (stop.converged(relative_update(du, u)))
+          solution             = u;
+          report.iterations    = it + 1;
+          const bool converged = stop.converged(relative_update(du, u));
+          if (it > 0)
+            carried_contraction = stop.contraction();
+          if (converged)
             {
               report.converged = true;
               return report;

@@ -12,6 +12,14 @@
 // 1 / (1 - rho) factor, a ratio of the wrong updates, or one norm over both
 // blocks (the second block's error then reaches tolerance * 1e3) leaves
 // errors above the tolerance here.
+//
+// The same iterations with the contraction carried from a step before
+// (NewtonStop's first_contraction = |rho|, as the flow solver carries it):
+// the error left must stay below the bound, and for rho <= 0.1 from a
+// starting error of twice the tolerance the first update must be enough
+// (one iteration, where the test without a carried rate takes two). A first
+// bound without the 1 / (1 - rho) factor leaves errors above the tolerance at
+// rho = 0.6.
 
 #include <mbshell/flow/newton_stop.h>
 
@@ -38,7 +46,8 @@ namespace
   iterate(const double rho,
           const double start_error,
           const double size,
-          const double tolerance)
+          const double tolerance,
+          const double first_contraction = 1.)
   {
     // Blocks: {0, 1} of the given size, {2} of size 0.5.
     const std::vector<unsigned int> block{0, 0, 1};
@@ -46,7 +55,7 @@ namespace
     std::vector<double>             x(x_star.size());
     for (unsigned int i = 0; i < x.size(); ++i)
       x[i] = x_star[i] + start_error * (i == 1 ? -1. : 1.) * (1. + 0.3 * i);
-    NewtonStop stop(tolerance);
+    NewtonStop stop(tolerance, first_contraction);
     Outcome    o;
     for (unsigned int k = 0; k < 200; ++k)
       {
@@ -102,6 +111,30 @@ main()
               ++saved;
           }
   const Outcome diverging = iterate(1.2, 1., 1., tol);
+
+  // The contraction carried from the step before.
+  double       carried_worst     = 0.;
+  bool         carried_converged = true;
+  unsigned int one_iteration = 0, small_starts = 0;
+  for (const double rho : {0.01, 0.05, 0.1, 0.2, 0.3, 0.45, 0.6})
+    for (const double sign : {1., -1.})
+      for (const double start : {2e-6, 1e-2, 1., 10.})
+        for (const double size : {1e-3, 1., 1e3})
+          {
+            const Outcome o   = iterate(sign * rho, start, size, tol, rho);
+            carried_converged = carried_converged && o.converged;
+            carried_worst     = std::max(carried_worst, o.error_ratio);
+            if (start < 1e-5 && rho <= 0.1)
+              {
+                ++small_starts;
+                one_iteration +=
+                  o.iterations == 1 &&
+                  iterate(sign * rho, start, size, tol).iterations == 2;
+              }
+          }
+  std::cout << "carried contraction: largest error left / bound "
+            << carried_worst << "; " << one_iteration << " of " << small_starts
+            << " small starts stop after one update" << std::endl;
   std::cout << cases << " cases: largest error left / bound " << worst
             << "; an iteration saved in " << saved << " of them (rho <= 0.3)"
             << std::endl;
@@ -117,4 +150,16 @@ main()
   MBSHELL_CHECK(never_later, "stopped later than the plain update test");
   MBSHELL_CHECK(saved > 0, "no iteration saved");
   MBSHELL_CHECK(!diverging.converged, "a diverging iteration stopped");
+  out << "carried contraction: every case converged: " << carried_converged
+      << std::endl;
+  out << "carried contraction: error left below the tolerance: "
+      << (carried_worst < 1.) << std::endl;
+  out << "carried contraction: a start near the tolerance takes one update: "
+      << (one_iteration == small_starts) << std::endl;
+  MBSHELL_CHECK(carried_converged, "a contracting iteration did not stop");
+  MBSHELL_CHECK(carried_worst < 1.,
+                "error left above the tolerance with the carried contraction: "
+                  << carried_worst);
+  MBSHELL_CHECK(one_iteration == small_starts,
+                "a start near the tolerance did not stop one update earlier");
 }

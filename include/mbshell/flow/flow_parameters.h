@@ -57,11 +57,13 @@ namespace mbshell
       /// An Amesos package name, handed to Trilinos as it is, or UMFPACK.
       std::string direct_solver = "Amesos_Klu"; // | Amesos_Mumps | UMFPACK
       /// The mesh motion's factorisation: a package, or "same as flow".
-      std::string  mesh_direct_solver = "same as flow";
-      double       newton_tolerance   = 1e-9; // max-norm of the update
-      unsigned int max_newton         = 12;
-      unsigned int max_gmres          = 30; // refactorise above this count
-      double       gmres_tolerance = 1e-10; // relative to the Newton residual
+      std::string mesh_direct_solver = "same as flow";
+      double      newton_tolerance   = 1e-9; // max-norm of the update
+      /// Bound the first update of a step with the last step's contraction.
+      bool         carry_contraction = false;
+      unsigned int max_newton        = 12;
+      unsigned int max_gmres         = 30;    // refactorise above this count
+      double       gmres_tolerance   = 1e-10; // relative to the Newton residual
       double       block_gmres_tolerance = 1e-6; // the same, block solver
       double chord_contraction   = 0.2; // refactorise above this update ratio
       MeshMotionType mesh_motion = MeshMotionType::laplace;

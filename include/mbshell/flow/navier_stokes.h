@@ -317,7 +317,10 @@ namespace mbshell
       /// (far-field) boundary, in shifted pressure indices.
       dealii::AffineConstraints<double>     pressure_laplace_constraints;
       std::unique_ptr<LinearSolverStrategy> linear_solver;
-      dealii::TimerOutput                  *timer = nullptr;
+      /// The contraction of the last Newton iteration that measured one
+      /// (1: none yet), for the first update's bound of the next step.
+      double               carried_contraction = 1.;
+      dealii::TimerOutput *timer               = nullptr;
     };
   } // namespace flow
 } // namespace mbshell

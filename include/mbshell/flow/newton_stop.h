@@ -2,6 +2,7 @@
 #define mbshell_flow_newton_stop_h
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace mbshell
@@ -20,12 +21,21 @@ namespace mbshell
      * (relative_update below): an iteration contracting by less than 1/2
      * stops without one more update to confirm it, one contracting more
      * slowly goes on until the error left, not only the update, is small.
+     *
+     * With @p first_contraction < 1, the contraction measured at the end of
+     * the step before, the first update is bounded too, by
+     * |delta| (rho0 / (1 - rho0))^0.8 as in RADAU5 (Hairer & Wanner, IV.8:
+     * the power makes a small carried rate less trusted; for rho0 > 1/2 the
+     * bound of rho0 itself). A step whose
+     * predictor is already within the tolerance then takes one iteration.
      */
     class NewtonStop
     {
     public:
-      explicit NewtonStop(const double tolerance)
+      explicit NewtonStop(const double tolerance,
+                          const double first_contraction = 1.)
         : tolerance(tolerance)
+        , first_contraction(first_contraction)
       {
       }
 
@@ -33,15 +43,35 @@ namespace mbshell
       bool
       converged(const double update)
       {
-        const double rho   = previous > 0. ? update / previous : 1.;
-        const double bound = rho < 1. ? update * rho / (1. - rho) : update;
-        previous           = update;
+        double bound = update;
+        if (previous > 0.)
+          {
+            rho = update / previous;
+            if (rho < 1.)
+              bound = update * rho / (1. - rho);
+          }
+        else if (first_contraction < 1.)
+          {
+            // Never below the bound of the rate itself (rho0 > 1/2).
+            const double f = first_contraction / (1. - first_contraction);
+            bound          = update * std::max(f, std::pow(f, 0.8));
+          }
+        previous = update;
         return bound < tolerance;
+      }
+
+      /// The contraction of the last two updates (1 before the second).
+      double
+      contraction() const
+      {
+        return rho;
       }
 
     private:
       const double tolerance;
+      const double first_contraction;
       double       previous = 0.; // the update before, 0 before the first
+      double       rho      = 1.;
     };
 
     /**
