@@ -55,6 +55,11 @@ Generators:
                          (mean), the residual of the energy budget against
                          the work (largest and mean magnitude) and the
                          period of the largest
+  defect_fit FOLDER      a static study's defect-fit.csv and
+                         defect-fit-points.csv: the fitted theta0 and w0
+                         with their uncertainties and correlation, R0/R_sph,
+                         the rms residual and chi^2 per degree of freedom,
+                         then each point with the fitted branch there
   means FIRST LAST RUN...
                          run folders side by side: the steps per period of
                          their parameters.prm (Maximum step), the mean speed
@@ -158,6 +163,26 @@ def critical_table(csv_path):
         lines.append("| %s | %s | %s | %s | P%s |" % (
             r["branch"], r["type"], fixed(float(r["eps"]), 4),
             fixed(float(r["V_over_V0"]), 4), r["mode"]))
+    return lines
+
+
+def defect_fit_table(folder):
+    fit = results.rows(os.path.join(ROOT, folder, "defect-fit.csv"))[0]
+    f = {k: float(v) for k, v in fit.items() if k != "why"}
+    lines = ["| θ0 | w0 | correlation | R0/R_sph | rms residual | χ²/dof | iterations (branches) |",
+             "|---|---|---|---|---|---|---|",
+             "| %s ± %s | %s ± %s | %s | %s | %s | %s | %d (%d) |" % (
+                 fixed(f["theta0"], 4), fixed(f["sigma_theta0"], 4),
+                 fixed(f["w0"], 4), fixed(f["sigma_w0"], 4),
+                 fixed(f["correlation"], 3), fixed(f["R0_over_Rsph"], 5),
+                 fixed(f["rms_residual"], 4), significant(f["chi2_per_dof"]),
+                 f["iterations"], f["branches"]),
+             "", "| ε | V/V0 given | V/V0 of the fitted branch | residual |",
+             "|---|---|---|---|"]
+    for r in results.rows(os.path.join(ROOT, folder, "defect-fit-points.csv")):
+        lines.append("| %s | %s | %s | %s |" % (
+            fixed(float(r["eps"]), 2), fixed(float(r["V_over_V0"]), 2),
+            fixed(float(r["V_over_V0_fit"]), 4), fixed(float(r["residual"]), 4)))
     return lines
 
 
@@ -325,7 +350,7 @@ GENERATORS = {"branches": branches_table, "energy": energy_table, "contact": con
               "contact_runs": contact_runs_table, "sweep": sweep_table,
               "settling": settling_table, "critical": critical_table,
               "periods": periods_table, "means": means_table,
-              "resonance": resonance_table}
+              "resonance": resonance_table, "defect_fit": defect_fit_table}
 
 
 def rewrite(page):

@@ -34,6 +34,7 @@ namespace mbshell
       shell_laws.add_parameters(prm);
       shape.add_parameters(prm);
       settings.add_parameters(prm);
+      fit.add_parameters(prm);
       shell.add_parameters(prm);
       contact.add_parameters(prm);
       output.add_parameters(prm);
@@ -97,6 +98,7 @@ namespace mbshell
       shell_laws.check();
       contact.check(Scales(physical));
       settings.check();
+      fit.check();
       output.check();
       if (n_post > 0 && !spherical)
         throw BadParameter("Study/Number of post-buckling branches",
@@ -183,7 +185,7 @@ namespace mbshell
           for (const double target : p.shape_eps)
             {
               const auto &a = branch.points[i], &b = branch.points[i + 1];
-              if ((a.eps - target) * (b.eps - target) > 0. || b.eps == target)
+              if (!brackets(a, b, target))
                 continue;
               const BranchPoint x = point_at_eps(a, b, target);
               const std::string base =
@@ -196,6 +198,34 @@ namespace mbshell
             }
         shell::write_pvd(p.output.directory + "/shapes-" + name + ".pvd",
                          records);
+      }
+
+      void
+      write_defect_fit(const DefectFitResult       &fit,
+                       const StaticStudyParameters &p)
+      {
+        const std::string dir = p.output.directory;
+        std::ofstream csv(output_manifest::recorded(dir + "/defect-fit.csv"));
+        csv << "theta0,w0,R0_over_Rsph,sigma_theta0,sigma_w0,correlation,"
+               "rms_residual,chi2_per_dof,uncertainty,points,iterations,"
+               "branches,converged,why\n"
+            << std::setprecision(10) << fit.theta0 << ',' << fit.w0 << ','
+            << fit.ratio << ',' << fit.sigma_theta0 << ',' << fit.sigma_w0
+            << ',' << fit.correlation << ',' << fit.rms_residual << ','
+            << fit.chi2_per_dof << ',' << p.fit.uncertainty << ','
+            << p.fit.points.size() << ',' << fit.iterations << ','
+            << fit.branches << ',' << fit.converged << ",\"" << fit.why
+            << "\"\n";
+        check_written(csv, dir + "/defect-fit.csv");
+        std::ofstream points(
+          output_manifest::recorded(dir + "/defect-fit-points.csv"));
+        points << "eps,V_over_V0,V_over_V0_fit,residual\n"
+               << std::setprecision(10);
+        for (unsigned int k = 0; k < p.fit.points.size(); ++k)
+          points << p.fit.points[k].eps << ',' << p.fit.points[k].V_ratio << ','
+                 << fit.V_model[k] << ','
+                 << fit.V_model[k] - p.fit.points[k].V_ratio << '\n';
+        check_written(points, dir + "/defect-fit-points.csv");
       }
     } // namespace
 
@@ -212,7 +242,9 @@ namespace mbshell
               "shape-*.vtu",
               "shapes-*.pvd",
               "critical-points.csv",
-              "branches.csv"};
+              "branches.csv",
+              "defect-fit.csv",
+              "defect-fit-points.csv"};
     }
 
     bool
@@ -270,10 +302,51 @@ namespace mbshell
         check_written(branches, p.output.directory + "/branches.csv");
       };
 
-      // The scene of the study's shell with the reference shape's dimple
-      // (or none) at where.
+      // The defect of the dimpled branches: the Imperfection's, or the one
+      // fitted to Defect fit/Points.
+      shell::ReferenceShapeParameters defect = p.shape;
+      if (!p.fit.points.empty())
+        {
+          const NorthBranchModel          model(curve,
+                                       scales,
+                                       p.shell_laws.laws(),
+                                       p.shape,
+                                       p.shell.n_quadrature,
+                                       p.contact,
+                                       p.settings,
+                                       p.limits);
+          shell::ReferenceShapeParameters start = p.shape;
+          start.location = shell::ReferenceShapeParameters::Location::north;
+          const DefectFitResult fit =
+            fit_defect(model,
+                       p.fit.points,
+                       shell::make_reference_shape(curve, start).theta0,
+                       p.shape.w0,
+                       p.fit.uncertainty,
+                       p.fit.max_iterations);
+          write_defect_fit(fit, p);
+          std::cout << std::setprecision(6)
+                    << "defect fit: theta0 = " << fit.theta0 << " +- "
+                    << fit.sigma_theta0 << ", w0 = " << fit.w0 << " +- "
+                    << fit.sigma_w0 << " (correlation " << fit.correlation
+                    << "), R0/R_sph = " << fit.ratio << ", rms residual "
+                    << fit.rms_residual << ", chi2 per dof " << fit.chi2_per_dof
+                    << "; " << fit.iterations << " iterations, " << fit.branches
+                    << " branches: " << fit.why << std::endl;
+          if (!fit.converged)
+            {
+              std::cout << "defect fit did not converge: no dimpled branch "
+                           "followed"
+                        << std::endl;
+              return false;
+            }
+          defect = model.shape(fit.theta0, fit.w0);
+        }
+
+      // The scene of the study's shell with the defect's dimple (or none)
+      // at where.
       const auto scene_with = [&](const Location where) {
-        shell::ReferenceShapeParameters shape = p.shape;
+        shell::ReferenceShapeParameters shape = defect;
         shape.location                        = where;
         return std::make_unique<const StaticScene>(curve,
                                                    scales,

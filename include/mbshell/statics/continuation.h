@@ -80,6 +80,14 @@ namespace mbshell
       bool                       failed = false;
     };
 
+    /// Whether the step from a to b crosses eps = target. A point exactly
+    /// on target belongs to the step that starts there, so it counts once.
+    inline bool
+    brackets(const BranchPoint &a, const BranchPoint &b, const double target)
+    {
+      return (a.eps - target) * (b.eps - target) <= 0. && b.eps != target;
+    }
+
     /// Stop conditions of a branch.
     struct BranchLimits
     {

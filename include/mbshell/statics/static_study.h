@@ -9,6 +9,7 @@
 #include <mbshell/shell/law_parameters.h>
 #include <mbshell/shell/reference_shape.h>
 #include <mbshell/statics/continuation.h>
+#include <mbshell/statics/defect_fit.h>
 
 #include <string>
 #include <vector>
@@ -31,6 +32,7 @@ namespace mbshell
       shell::ShellLawParameters       shell_laws;
       shell::ReferenceShapeParameters shape;
       ContinuationSettings            settings;
+      DefectFitParameters             fit;
       shell::ShellDiscretisation      shell;
       shell::ContactParameters        contact;
       /// Follow the perfect sphere's spherical branch, and switch onto
@@ -57,11 +59,13 @@ namespace mbshell
      * case under a uniform overpressure (doc/theory/model.md §10.1). run()
      * follows the spherical branch (reduced radial model, stability of the
      * whole shell) and switches onto its first post-buckling branches, then
-     * follows the branch of each dimpled reference shape, writing into
+     * follows the branch of each dimpled reference shape (with Defect
+     * fit/Points, the defect fitted to them first), writing into
      * Output/Directory, as each branch ends, its branch-<name>.csv, the
      * shapes where it crosses the listed eps (shape-<name>-<i>.csv/.vtu,
      * shapes-<name>.pvd), its critical points (critical-points.csv) and
-     * why it ended (branches.csv). Serial.
+     * why it ended (branches.csv), and the fit (defect-fit.csv,
+     * defect-fit-points.csv). Serial.
      */
     class StaticStudy
     {
