@@ -27,20 +27,18 @@ namespace mbshell
     };
 
     /**
-     * Shell material constants in dimensionless form (model.md §3).
-     * G is the area dilatation modulus of the membrane law, K_B the bending
-     * modulus of the bending law; inv_Re_s and inv_Re_sh are 1/Re_s and
-     * 1/Re_sh (zero: inviscid shell).
+     * Shell material in dimensionless form (model.md §3): the two laws
+     * and the constants that scale them. G is the area dilatation modulus
+     * of the membrane law, K_B the bending modulus of the bending law;
+     * inv_Re_s and inv_Re_sh are 1/Re_s and 1/Re_sh (zero: inviscid shell).
      */
-    struct ShellMaterial
+    struct ShellMaterial : ShellLaws
     {
-      MembraneLaw membrane;
-      BendingLaw  bending;
-      double      G         = 0.;
-      double      K_B       = 0.;
-      double      inv_We    = 0.;
-      double      inv_Re_s  = 0.;
-      double      inv_Re_sh = 0.;
+      double G         = 0.;
+      double K_B       = 0.;
+      double inv_We    = 0.;
+      double inv_Re_s  = 0.;
+      double inv_Re_sh = 0.;
     };
 
     /// The dimensionless material of a physical case with its laws.
@@ -48,13 +46,12 @@ namespace mbshell
     material_from_scales(const Scales &s, const ShellLaws &laws)
     {
       ShellMaterial m;
-      m.membrane  = laws.membrane;
-      m.bending   = laws.bending;
-      m.G         = s.G;
-      m.K_B       = s.K_B;
-      m.inv_We    = 1. / s.We;
-      m.inv_Re_s  = 1. / s.Re_s;
-      m.inv_Re_sh = 1. / s.Re_sh;
+      static_cast<ShellLaws &>(m) = laws;
+      m.G                         = s.G;
+      m.K_B                       = s.K_B;
+      m.inv_We                    = 1. / s.We;
+      m.inv_Re_s                  = 1. / s.Re_s;
+      m.inv_Re_sh                 = 1. / s.Re_sh;
       return m;
     }
 
