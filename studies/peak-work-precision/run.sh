@@ -15,10 +15,13 @@ if [ "${1:-}" = --runs ]; then
   exec "$root/contrib/benchmarks/peak_work_precision.sh" "$@"
 fi
 R=$here/results
+# The reference: T/500 with 64 shell elements (within 0.25 % of 128 per
+# period, doc/benchmarks.md, "The shell at 64 elements").
 "$root/contrib/benchmarks/work_precision.py" --first 10 --late 21 30 \
-  "$R/T500-30periods" "$root/doc/results/settling/case-I-f1.7MHz-30periods" \
+  "$R/T500-64elements-30periods" "$R/T500-30periods" \
+  "$root/doc/results/settling/case-I-f1.7MHz-30periods" \
   "$R"/T250-*30periods "$R/T200-30periods" > "$root/doc/results/work-precision-peak.csv"
 /usr/bin/python3 "$root/contrib/benchmarks/plot_work_precision.py" --target-seconds 300 \
   "$root/doc/figures/work-precision-peak.png" \
-  "$root/doc/results/work-precision-peak.csv=dimpled Case I, 1.7 MHz, eps = 0.8, 30 periods, against T/500"
+  "$root/doc/results/work-precision-peak.csv=Case I, 1.7 MHz, eps = 0.8, 30 periods, vs T/500 at 64 elements"
 echo "doc/results/work-precision-peak.csv, doc/figures/work-precision-peak.png"

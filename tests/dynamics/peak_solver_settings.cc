@@ -7,7 +7,10 @@
 //  * the mesh solved once per step (Laplace-extended corrections);
 //  * + the chord iteration (residual-only assembly, lagged factorisation);
 //  * + the Winslow mesh to 1e-4, refactorisation when an update exceeds
-//    0.4 times the one before, Newton to 1e-5 (the peak prm's settings).
+//    0.4 times the one before, Newton to 1e-5;
+//  * + the first update of a step bounded by the last step's contraction
+//    (the peak prm's settings), which must not cost Newton iterations (at
+//    T/100 on this mesh it saves one in 349; the peak run saves 8 %).
 // Each setting must change V/V0, z_cm and the north pole's position by less
 // than a tenth of what halving the step (T/100 -> T/200) changes; the mesh
 // must stay on the shell (its enclosed volume as close to the shell's as
@@ -162,13 +165,23 @@ main(int argc, char **argv)
        p.flow.mesh_solves   = flow::MeshSolves::once_per_step;
        p.flow.linear_solver = flow::LinearSolverType::chord;
      }},
-    {"+ Winslow 1e-4, chord contraction 0.4, Newton 1e-5", [](auto &p) {
+    {"+ Winslow 1e-4, chord contraction 0.4, Newton 1e-5",
+     [](auto &p) {
        p.flow.mesh_solves       = flow::MeshSolves::once_per_step;
        p.flow.linear_solver     = flow::LinearSolverType::chord;
        p.flow.winslow_tolerance = 1e-4;
        p.flow.chord_contraction = 0.4;
        p.flow.newton_tolerance  = 1e-5;
+     }},
+    {"+ the first update bounded", [](auto &p) {
+       p.flow.mesh_solves       = flow::MeshSolves::once_per_step;
+       p.flow.linear_solver     = flow::LinearSolverType::chord;
+       p.flow.winslow_tolerance = 1e-4;
+       p.flow.chord_contraction = 0.4;
+       p.flow.newton_tolerance  = 1e-5;
+       p.flow.carry_contraction = true;
      }}};
+  unsigned int previous_newton = 0;
   for (const auto &s : settings)
     {
       auto p = tight_p;
@@ -193,5 +206,14 @@ main(int argc, char **argv)
           << ", mesh on the shell: " << on_shell
           << ", one mesh solve per step: " << one_solve_per_step << std::endl;
       MBSHELL_CHECK(below && on_shell && one_solve_per_step, s.name);
+      if (s.name == "+ the first update bounded")
+        {
+          out << s.name << ": no more Newton iterations: "
+              << (trace.newton <= previous_newton) << std::endl;
+          MBSHELL_CHECK(trace.newton <= previous_newton,
+                        trace.newton << " Newton iterations, "
+                                     << previous_newton << " without");
+        }
+      previous_newton = trace.newton;
     }
 }
