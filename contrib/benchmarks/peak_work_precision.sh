@@ -13,9 +13,9 @@
 # $FIGURES/work-precision-peak.png (default doc/figures).
 #
 # Usage: contrib/benchmarks/peak_work_precision.sh [name...]
-#   (default: every run below; at 30 periods the fast settings take about
-#   15 min a run, the settings before about 50 min, the reference
-#   (T/500) about 35 min.)
+#   (default: every run below; at 30 periods the fast settings (the peak
+#   prm: 64 shell elements) take 4-6 min a run, the settings before about
+#   50 min, the reference (T/500, 64 elements) about 11 min; doc/benchmarks.md.)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
 build=${BUILD:-$here/build-benchmark}
