@@ -276,11 +276,12 @@ namespace mbshell
                 {-(c * g[0] - b * g[1]) / det, -(a * g[1] - b * g[0]) / det}};
               const Pair          trial{{x[0] + dx[0], x[1] + dx[1]}};
               std::vector<double> Vt;
-              if (det > 0. && evaluate(trial, Vt) &&
-                  sum_of_squares(Vt, points) <= S)
+              const double        S_new = det > 0. && evaluate(trial, Vt) ?
+                                            sum_of_squares(Vt, points) :
+                                            std::numeric_limits<double>::infinity();
+              if (S_new <= S)
                 {
-                  const double S_new = sum_of_squares(Vt, points);
-                  accepted           = true;
+                  accepted = true;
                   result.converged =
                     (std::abs(dx[0]) < 1e-6 && std::abs(dx[1]) < 1e-6) ||
                     S - S_new <= 1e-10 * S;

@@ -7,6 +7,7 @@
 #include <mbshell/shell/reference_shape.h>
 #include <mbshell/statics/continuation.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -38,7 +39,7 @@ namespace mbshell
       std::vector<StaticPoint> points;
       /// Standard uncertainty of each V/V0: values rounded to two digits
       /// are uniform within +-0.005, so 0.01 / sqrt(12).
-      double       uncertainty    = 0.01 / 3.4641016151377544;
+      double       uncertainty    = 0.01 / std::sqrt(12.);
       unsigned int max_iterations = 40;
 
       void
