@@ -60,6 +60,9 @@ Generators:
                          with their uncertainties and correlation, R0/R_sph,
                          the rms residual and chi^2 per degree of freedom,
                          then each point with the fitted branch there
+  csv CSV [COLUMN...]    a CSV table as it is (its named columns, or all),
+                         the values as written (a CSV made by a study's
+                         script, such as studies/defects/results/defects.csv)
   means FIRST LAST RUN...
                          run folders side by side: the steps per period of
                          their parameters.prm (Maximum step), the mean speed
@@ -346,7 +349,17 @@ def energy_table(*runs):
     return lines
 
 
-GENERATORS = {"branches": branches_table, "energy": energy_table, "contact": contact_table,
+def csv_table(csv_path, *columns):
+    rows = results.rows(os.path.join(ROOT, csv_path))
+    names = list(columns) or list(rows[0].keys())
+    lines = ["| " + " | ".join(n.replace("_", " ") for n in names) + " |",
+             "|" + "---|" * len(names)]
+    for r in rows:
+        lines.append("| " + " | ".join(r[n] for n in names) + " |")
+    return lines
+
+
+GENERATORS = {"csv": csv_table, "branches": branches_table, "energy": energy_table, "contact": contact_table,
               "contact_runs": contact_runs_table, "sweep": sweep_table,
               "settling": settling_table, "critical": critical_table,
               "periods": periods_table, "means": means_table,

@@ -35,6 +35,8 @@ mbshell_program_test(flow_hdf5 ${_dynamics} ${_dimpled_prm}
   ${MBSHELL_SOURCE_DIR}/contrib/flow_ranges.py)
 mbshell_program_test(collapse_stress ${_dynamics} ${_sweep} ${_dimpled_prm})
 mbshell_program_test(output_directory ${_static} ${_quick_static_prm})
+mbshell_program_test(mode_spectra
+  ${MBSHELL_SOURCE_DIR}/contrib/studies/mode_spectra.py)
 mbshell_program_test(dynamic_contact ${_dynamics} ${_sweep}
   ${MBSHELL_SOURCE_DIR}/prm/dynamics-case-II-1.0MHz-contact.prm)
 mbshell_program_test(static_contact ${_static}
@@ -53,5 +55,6 @@ add_test(NAME programs/doc_tables
 set_tests_properties(programs/dynamics_coupled_contract PROPERTIES LABELS quick)
 set_tests_properties(programs/validate_prm programs/doc_tables programs/bad_inputs
   programs/dynamics_contract programs/resonance_contract
-  programs/sweep_contract programs/checkpoint_resume PROPERTIES LABELS quick)
+  programs/sweep_contract programs/checkpoint_resume programs/mode_spectra
+  PROPERTIES LABELS quick)
 set_tests_properties(programs/static_study_contract PROPERTIES LABELS convergence)

@@ -1,0 +1,189 @@
+#!/usr/bin/python3
+"""The table of the defect study (studies/defects/README.md): for each case
+and defect, the static branch's folds, the breathing resonances f_sf and
+f_c, the swimming optimum and its settled speed, from the committed results
+only. Writes STUDY/results/defects.csv and STUDY/results/settled-speeds.csv
+(every run's settled speed, the figure's points) and draws
+STUDY/results/speed-vs-frequency.png (the defects overlaid per case).
+
+The settled speed of a run is the mean of its per-period speeds over its
+last ten periods (an even number: whole cycles of a period-doubled
+response); its uncertainty is the spread (standard deviation) of the five
+two-period means in them. The run is settled when the means of the first
+and the last four of those ten periods differ by at most 3 % of the
+settled speed, or by 1 mm/s for slower runs (doc/sweeps.md, "Settling").
+At each frequency the longest run counts (the settling runs over the
+sweep's). The optimum is the ok run (not stopped by contact or a solver
+failure) of the largest settled speed.
+
+Usage: defects_table.py [ROOT]   (ROOT: the repository, default ../..)
+"""
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import mbshell_results as results  # noqa: E402
+
+DEFECTS = ["literal", "cusp", "wide-deep"]
+EPS_F = {"I": 0.8, "II": 0.6}
+WINDOW = 10       # periods of the settled speed
+BLOCK = 4         # periods of the settling check's first and last blocks
+TOLERANCE = 0.03  # relative, of the settled speed
+FLOOR = 1e-3      # m/s: the absolute tolerance of slow runs
+
+
+def folders(root, case, defect):
+    """(static, resonance stress-free, resonance compressed, [sweeps])."""
+    mine = os.path.join(root, "studies", "defects", "results", f"case-{case}-{defect}")
+    if defect == "literal":
+        res = os.path.join(root, "studies", "resonance", "results")
+        return (os.path.join(mine, "static"),
+                os.path.join(res, f"case-{case}-stress-free"),
+                os.path.join(res, f"case-{case}-compressed"),
+                [os.path.join(root, "studies", f"frequency-sweep-case-{case}", "results"),
+                 os.path.join(root, "studies", "settling", "results", f"case-{case}")])
+    return (os.path.join(mine, "static"), os.path.join(mine, "resonance-stress-free"),
+            os.path.join(mine, "resonance-compressed"),
+            [os.path.join(mine, "sweep"), os.path.join(mine, "settling")])
+
+
+def settled_speed(run):
+    """(u, spread, settled, periods, V_min, dominant modes) of a run folder
+    from its periods.csv."""
+    p = results.rows(os.path.join(run, "periods.csv"))
+    n = len(p) - len(p) % 2
+    last = p[max(0, n - WINDOW):n]
+    u = [float(r["u_mean_m_per_s"]) for r in last]
+    mean = sum(u) / len(u)
+    pairs = [0.5 * (u[i] + u[i + 1]) for i in range(0, len(u) - 1, 2)]
+    spread = math.sqrt(sum((x - mean) ** 2 for x in pairs) / max(1, len(pairs) - 1)) \
+        if len(pairs) > 1 else float("nan")
+    k = min(BLOCK, len(u) // 2)
+    change = abs(sum(u[-k:]) / k - sum(u[:k]) / k)
+    settled = len(u) >= 2 * BLOCK and change <= max(TOLERANCE * abs(mean), FLOOR)
+    v_min = min(float(r["V_min"]) for r in last)
+    amplitude = {m: max(max(abs(float(r[f"a{m}_min"])), abs(float(r[f"a{m}_max"]))) for r in last)
+                 for m in range(2, 7)}
+    modes = sorted(amplitude, key=amplitude.get, reverse=True)[:2]
+    return mean, spread, settled, len(p), v_min, modes
+
+
+def runs(sweeps, case):
+    """{f_MHz: (row of sweep.csv, run folder)}, the longest run at each f."""
+    best = {}
+    for d in sweeps:
+        if not os.path.exists(os.path.join(d, "sweep.csv")):
+            continue
+        for r in results.sweep(d):
+            if abs(float(r["eps"]) - EPS_F[case]) > 1e-12:
+                continue
+            f = float(r["f_MHz"])
+            folder = os.path.join(d, f"f{r['f_MHz']}MHz-eps{r['eps']}")
+            if f not in best or float(r["periods_run"]) >= float(best[f][0]["periods_run"]):
+                best[f] = (r, folder)
+    return best
+
+
+def defect_of(static):
+    """(theta0, w0, R0/R_sph) from the static run's parameters and log."""
+    prm = open(os.path.join(static, "parameters.prm")).read().splitlines()
+
+    def entry(name):
+        for line in prm:
+            s = line.strip()
+            if s.startswith("set " + name) and "=" in s:
+                return s.split("=", 1)[1].split("#")[0].strip()
+        raise SystemExit(f"{static}/parameters.prm has no {name}")
+    log = open(os.path.join(static, "static.log")).read()
+    theta0 = log.split("theta0 = ")[1].split(",")[0]
+    ratio = log.split("R0/R_sph = ")[1].split()[0]
+    return float(theta0), float(entry("Amplitude w0")), float(ratio)
+
+
+def folds(static):
+    """The north branch's limit points as 'eps/eps' (none: 'none')."""
+    rows = [r for r in results.rows(os.path.join(static, "critical-points.csv"))
+            if r["branch"] == "dimple-north" and r["type"] == "limit"]
+    return " / ".join(f"{float(r['eps']):.4f}" for r in rows) if rows else "none"
+
+
+def resonance(folder):
+    r = results.rows(os.path.join(folder, "resonance.csv"))[-1]
+    return float(r["f_fit_MHz"]) if r["fit_converged"] == "1" else float(r["f_fft_MHz"])
+
+
+def main():
+    root = sys.argv[1] if len(sys.argv) > 1 else \
+        os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+    out = os.path.join(root, "studies", "defects", "results")
+    table, points = [], []
+    for case in ["I", "II"]:
+        for defect in DEFECTS:
+            static, sf, c, sweeps = folders(root, case, defect)
+            if not os.path.exists(os.path.join(static, "static.log")):
+                continue
+            theta0, w0, ratio = defect_of(static)
+            row = {"case": case, "defect": defect, "theta0": f"{theta0:.4g}", "w0": f"{w0:g}",
+                   "R0_over_Rsph": f"{ratio:.6g}", "folds_eps": folds(static)}
+            f_sf = resonance(sf) if os.path.exists(os.path.join(sf, "resonance.csv")) else float("nan")
+            f_c = resonance(c) if os.path.exists(os.path.join(c, "resonance.csv")) else float("nan")
+            row.update({"f_sf_MHz": f"{f_sf:.4g}", "f_c_MHz": f"{f_c:.4g}",
+                        "f_sf_minus_f_c_MHz": f"{f_sf - f_c:.4g}"})
+            best = None
+            for f, (r, folder) in sorted(runs(sweeps, case).items()):
+                u, spread, settled, n, v_min, modes = settled_speed(folder)
+                points.append({"case": case, "defect": defect, "f_MHz": f"{f:g}", "periods": n,
+                               "u_settled_m_per_s": f"{u:.5g}", "u_spread_m_per_s": f"{spread:.3g}",
+                               "settled": int(settled), "status": r["status"],
+                               "V_min": f"{v_min:.4g}", "modes": "/".join(map(str, modes))})
+                if r["status"] == "ok" and (best is None or u > best[1]):
+                    best = (f, u, spread, settled, n, v_min, modes)
+            if best:
+                f, u, spread, settled, n, v_min, modes = best
+                row.update({"f_opt_MHz": f"{f:g}", "f_opt_over_f_sf": f"{f / f_sf:.3g}",
+                            "u_peak_m_per_s": f"{u:.4g}", "u_spread_m_per_s": f"{spread:.2g}",
+                            "periods": n, "settled": int(settled), "V_min_at_opt": f"{v_min:.3g}",
+                            "dominant_modes": "/".join(map(str, modes))})
+            table.append(row)
+    columns = ["case", "defect", "theta0", "w0", "R0_over_Rsph", "folds_eps", "f_sf_MHz", "f_c_MHz",
+               "f_sf_minus_f_c_MHz", "f_opt_MHz", "f_opt_over_f_sf", "u_peak_m_per_s",
+               "u_spread_m_per_s", "periods", "settled", "V_min_at_opt", "dominant_modes"]
+    write(os.path.join(out, "defects.csv"), columns, table)
+    write(os.path.join(out, "settled-speeds.csv"), list(points[0].keys()), points)
+    figure(points, os.path.join(out, "speed-vs-frequency.png"))
+
+
+def write(path, columns, rows):
+    with open(path, "w") as f:
+        f.write(",".join(columns) + "\n")
+        for r in rows:
+            f.write(",".join(str(r.get(c, "")) for c in columns) + "\n")
+    print(path)
+
+
+def figure(points, path):
+    plt = results.pyplot()
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    for ax, case in zip(axes, ["I", "II"]):
+        for defect, marker in zip(DEFECTS, "osd"):
+            p = [q for q in points if q["case"] == case and q["defect"] == defect]
+            if not p:
+                continue
+            f = [float(q["f_MHz"]) for q in p]
+            u = [float(q["u_settled_m_per_s"]) for q in p]
+            e = [float(q["u_spread_m_per_s"]) for q in p]
+            line = ax.errorbar(f, u, yerr=e, marker=marker, capsize=2, label=defect)
+            for q, x, y in zip(p, f, u):
+                if not q["settled"] or q["status"] != "ok":
+                    ax.plot(x, y, marker, mfc="white", mec=line[0].get_color())
+        ax.set_xlabel("drive frequency (MHz)")
+        ax.set_ylabel("settled speed toward the dimple (m/s)")
+        ax.set_title(f"Case {case}, eps = {EPS_F[case]} (open: not settled or stopped)")
+        ax.grid(alpha=0.3)
+        ax.legend()
+    results.finish(fig, path)
+
+
+if __name__ == "__main__":
+    main()
