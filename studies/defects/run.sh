@@ -22,9 +22,10 @@
 # Results: results/case-C-DEFECT/STAGE/. WORK (default a new temporary
 # folder) keeps the runs; a killed sweep continues with the same WORK.
 # Usage: studies/defects/run.sh STAGE C DEFECT [WORK] [F ...]
-#   C: I or II; DEFECT: cusp or wide-deep (or literal, for the static stage:
-#   its branch is that of studies/static-diagrams, run again here for its
-#   log with theta0 and R0/R_sph); F: frequencies (MHz).
+#   C: I or II; DEFECT: cusp or wide-deep, or literal for the static stage
+#   (its branch is that of studies/static-diagrams, run again here for its
+#   log with theta0 and R0/R_sph) and the resonance stage (the compressed
+#   step alone, for 14 periods); F: frequencies (MHz).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 usage() {
@@ -43,7 +44,7 @@ case $c-$defect in
   I-cusp) w0=0.165 ;;
   II-cusp) w0=0.105 ;;
   I-wide-deep | II-wide-deep) w0=0.2 ;;
-  I-literal | II-literal) [ "$stage" = static ] || usage ;;
+  I-literal | II-literal) [ "$stage" = static ] || [ "$stage" = resonance ] || usage ;;
   *) usage ;;
 esac
 [ "$defect" = literal ] && imperfection=() || imperfection=("Imperfection/Profile=exponential"
@@ -79,15 +80,22 @@ case $stage in
     ;;
   resonance)
     # Fourteen periods of 1 MHz for the compressed step: with a smooth
-    # transition it rings near 0.3 MHz (doc/readings.md).
-    variant resonance-case-$c-stress-free.prm $name-stress-free.prm \
-      "Output/Directory=$name-stress-free"
+    # transition it rings near 0.3 MHz (doc/readings.md), and the shape
+    # modes are resolved to 0.07 MHz. The literal defect's stress-free step
+    # is that of studies/resonance; its compressed step is run here for 14
+    # periods too, for its shape modes.
+    steps=(compressed)
     variant resonance-case-$c-compressed.prm $name-compressed.prm \
       "Forcing/Duration in periods=14" "Output/Directory=$name-compressed"
-    run_dynamics $name-stress-free.prm $name-stress-free &
+    if [ "$defect" != literal ]; then
+      steps+=(stress-free)
+      variant resonance-case-$c-stress-free.prm $name-stress-free.prm \
+        "Output/Directory=$name-stress-free"
+      run_dynamics $name-stress-free.prm $name-stress-free &
+    fi
     run_dynamics $name-compressed.prm $name-compressed
     wait
-    for s in stress-free compressed; do
+    for s in "${steps[@]}"; do
       rm -rf "$out/resonance-$s"; mkdir -p "$out/resonance-$s"
       cp "$work/$name-$s"/{parameters.prm,resonance.csv,spectrum.csv} "$out/resonance-$s/"
       /usr/bin/python3 "$root/contrib/plot_resonance.py" "$work/$name-$s" \
@@ -109,6 +117,12 @@ case $stage in
     fi
     RESULTS=results/$name/amplitude "$root/contrib/studies/sweep_study.sh" \
       "$work/$name-amplitude.prm" "$here" "$work/amplitude"
+    # The shells at maximum compression and expansion beside the static
+    # equilibria at the same eps (first, middle and last period).
+    for run in "$work"/amplitude/sweep/f*MHz-eps*/; do
+      /usr/bin/python3 "$root/contrib/plot_shapes.py" "$run" > /dev/null
+      cp "$run/extreme-shapes.png" "$out/amplitude/$(basename "$run")/"
+    done
     ;;
   sweep)
     if [ "$c" = I ]; then
