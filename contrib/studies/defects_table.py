@@ -2,8 +2,11 @@
 """The table of the defect study (studies/defects/README.md): for each case
 and defect, the static branch's folds, the breathing resonances f_sf and
 f_c, the swimming optimum and its settled speed, from the committed results
-only. Writes STUDY/results/defects.csv and STUDY/results/settled-speeds.csv
-(every run's settled speed, the figure's points) and draws
+only. Writes STUDY/results/defects.csv, STUDY/results/settled-speeds.csv (every
+run's settled speed, the figure's points) and STUDY/results/amplitude.csv
+(the 0.5 MHz amplitude runs: whether and from which period the shell
+buckles, largest |a_n| > BUCKLED, and V/V0 at maximum compression beside
+the static V/V0 at the same eps), and draws
 STUDY/results/speed-vs-frequency.png (the defects overlaid per case).
 
 The settled speed of a run is the mean of its per-period speeds over its
@@ -24,6 +27,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 import mbshell_results as results  # noqa: E402
+import mode_spectra  # noqa: E402
 
 DEFECTS = ["literal", "cusp", "wide-deep"]
 EPS_F = {"I": 0.8, "II": 0.6}
@@ -31,6 +35,7 @@ WINDOW = 10       # periods of the settled speed
 BLOCK = 4         # periods of the settling check's first and last blocks
 TOLERANCE = 0.03  # relative, of the settled speed
 FLOOR = 1e-3      # m/s: the absolute tolerance of slow runs
+BUCKLED = 0.1     # largest |a_n|, as Sweep/Buckling threshold
 
 
 def folders(root, case, defect):
@@ -85,6 +90,78 @@ def runs(sweeps, case):
     return best
 
 
+def branch_volumes(static, eps):
+    """V/V0 of the north-dimple branch where it crosses eps, in the order
+    of the branch (two or three values between its folds)."""
+    b = results.rows(os.path.join(static, "branch-dimple-north.csv"))
+    found = []
+    for p, q in zip(b, b[1:]):
+        e0, e1 = float(p["eps"]), float(q["eps"])
+        if (e0 - eps) * (e1 - eps) <= 0 and e0 != e1 and not (found and e0 == eps):
+            w = (eps - e0) / (e1 - e0)
+            found.append((1 - w) * float(p["V_over_V0"]) + w * float(q["V_over_V0"]))
+    return found
+
+
+def amplitude_runs(root, case, defect):
+    """The amplitude study's rows: one per eps."""
+    d = os.path.join(root, "studies", "amplitude-0.5MHz", "results") if defect == "literal" else \
+        os.path.join(root, "studies", "defects", "results", f"case-{case}-{defect}", "amplitude")
+    if not os.path.exists(os.path.join(d, "sweep.csv")) or \
+            results.sweep(d)[0]["case"] != case:
+        return []
+    rows = []
+    for r in results.sweep(d):
+        folder = os.path.join(d, f"f{r['f_MHz']}MHz-eps{r['eps']}")
+        p = results.rows(os.path.join(folder, "periods.csv"))
+        largest = [max(max(abs(float(q[f"a{m}_min"])), abs(float(q[f"a{m}_max"]))) for m in range(2, 7))
+                   for q in p]
+        first = next((q["period"] for q, a in zip(p, largest) if a > BUCKLED), "")
+        static = branch_volumes(os.path.join(root, "studies", "defects", "results",
+                                             f"case-{case}-{defect}", "static"), float(r["eps"]))
+        last = p[-4:]
+        rows.append({"case": case, "defect": defect, "f_MHz": r["f_MHz"], "eps": r["eps"],
+                     "periods": len(p), "max_abs_a_n": f"{max(largest):.3g}",
+                     "buckled": int(max(largest) > BUCKLED), "first_buckled_period": first,
+                     "V_min_last4": f"{min(float(q['V_min']) for q in last):.4f}",
+                     "V_static_at_eps": " / ".join(f"{v:.4f}" for v in static),
+                     "u_last4_mm_per_s": f"{1e3 * sum(float(q['u_mean_m_per_s']) for q in last) / len(last):.4g}"})
+    return rows
+
+
+def spectrum(path):
+    """A mode-spectra.csv as (f, {signal: amplitudes}, resolution): the
+    resolution is that of the record, the padding times the bin."""
+    import numpy as np
+    t = results.columns(path)
+    f = t["f_MHz"]
+    return f, {n: t[n] for n in mode_spectra.SIGNALS}, mode_spectra.PADDING * (f[1] - f[0])
+
+
+def shape_mode(path, f_c, n):
+    """The compressed shape's mode n ringing after the step, away from its
+    breathing: the frequency of the largest peak of a_n more than two
+    resolutions from f_c (MHz)."""
+    f, a, resolution = spectrum(path)
+    found = [fp for fp, _ in mode_spectra.peaks(f, a[f"a{n}"], count=8)
+             if abs(fp - f_c) > 2 * resolution]
+    return found[0] if found else float("nan")
+
+
+def subharmonic(path, f_ext):
+    """At the optimum: the shape mode n of the largest line at f_ext/2 (the
+    period-doubled response), its amplitude there and the amplitude of its
+    line at f_ext."""
+    import numpy as np
+    f, a, resolution = spectrum(path)
+
+    def line(x, at):
+        near = np.abs(f - at) <= 0.5 * resolution
+        return float(x[near].max())
+    n = max(range(2, 7), key=lambda m: line(a[f"a{m}"], 0.5 * f_ext))
+    return n, line(a[f"a{n}"], 0.5 * f_ext), line(a[f"a{n}"], f_ext)
+
+
 def defect_of(static):
     """(theta0, w0, R0/R_sph) from the static run's parameters and log."""
     prm = open(os.path.join(static, "parameters.prm")).read().splitlines()
@@ -117,13 +194,14 @@ def main():
     root = sys.argv[1] if len(sys.argv) > 1 else \
         os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
     out = os.path.join(root, "studies", "defects", "results")
-    table, points = [], []
+    table, points, amplitudes = [], [], []
     for case in ["I", "II"]:
         for defect in DEFECTS:
             static, sf, c, sweeps = folders(root, case, defect)
             if not os.path.exists(os.path.join(static, "static.log")):
                 continue
             theta0, w0, ratio = defect_of(static)
+            amplitudes += amplitude_runs(root, case, defect)
             row = {"case": case, "defect": defect, "theta0": f"{theta0:.4g}", "w0": f"{w0:g}",
                    "R0_over_Rsph": f"{ratio:.6g}", "folds_eps": folds(static)}
             f_sf = resonance(sf) if os.path.exists(os.path.join(sf, "resonance.csv")) else float("nan")
@@ -139,19 +217,33 @@ def main():
                                "V_min": f"{v_min:.4g}", "modes": "/".join(map(str, modes))})
                 if r["status"] == "ok" and (best is None or u > best[1]):
                     best = (f, u, spread, settled, n, v_min, modes)
+            mine = os.path.join(out, f"case-{case}-{defect}")
+            ringing = os.path.join(mine, "resonance-compressed", "mode-spectra.csv")
             if best:
                 f, u, spread, settled, n, v_min, modes = best
                 row.update({"f_opt_MHz": f"{f:g}", "f_opt_over_f_sf": f"{f / f_sf:.3g}",
                             "u_peak_m_per_s": f"{u:.4g}", "u_spread_m_per_s": f"{spread:.2g}",
                             "periods": n, "settled": int(settled), "V_min_at_opt": f"{v_min:.3g}",
                             "dominant_modes": "/".join(map(str, modes))})
+                at_opt = os.path.join(mine, f"mode-spectra-f{f:g}MHz.csv")
+                if os.path.exists(at_opt):
+                    m, half, whole = subharmonic(at_opt, f)
+                    row.update({"subharmonic_mode": m, "a_n_at_half_f": f"{half:.3g}",
+                                "a_n_at_f": f"{whole:.3g}"})
+                    if os.path.exists(ringing):
+                        f_n = shape_mode(ringing, f_c, m)
+                        row.update({"f_n_c_MHz": f"{f_n:.3g}", "two_f_n_c_MHz": f"{2 * f_n:.3g}"})
             table.append(row)
     columns = ["case", "defect", "theta0", "w0", "R0_over_Rsph", "folds_eps", "f_sf_MHz", "f_c_MHz",
                "f_sf_minus_f_c_MHz", "f_opt_MHz", "f_opt_over_f_sf", "u_peak_m_per_s",
-               "u_spread_m_per_s", "periods", "settled", "V_min_at_opt", "dominant_modes"]
+               "u_spread_m_per_s", "periods", "settled", "V_min_at_opt", "dominant_modes",
+               "subharmonic_mode", "a_n_at_half_f", "a_n_at_f", "f_n_c_MHz", "two_f_n_c_MHz"]
     write(os.path.join(out, "defects.csv"), columns, table)
     write(os.path.join(out, "settled-speeds.csv"), list(points[0].keys()), points)
+    if amplitudes:
+        write(os.path.join(out, "amplitude.csv"), list(amplitudes[0].keys()), amplitudes)
     figure(points, os.path.join(out, "speed-vs-frequency.png"))
+    spectra_figure(table, out, os.path.join(out, "mode-spectra.png"))
 
 
 def write(path, columns, rows):
@@ -182,6 +274,44 @@ def figure(points, path):
         ax.set_title(f"Case {case}, eps = {EPS_F[case]} (open: not settled or stopped)")
         ax.grid(alpha=0.3)
         ax.legend()
+    results.finish(fig, path)
+
+
+def spectra_figure(table, out, path):
+    """Per case and defect with a spectrum at the optimum: left, the
+    spectra of V/V0 and a2..a6 over the optimum's last ten periods against
+    f/f_opt; right, the shape modes ringing after the compressed step, with
+    f_c and f_opt/2 marked."""
+    rows = [r for r in table if r.get("f_opt_MHz") and os.path.exists(
+        os.path.join(out, f"case-{r['case']}-{r['defect']}", f"mode-spectra-f{r['f_opt_MHz']}MHz.csv"))]
+    if not rows:
+        return
+    plt = results.pyplot()
+    fig, axes = plt.subplots(len(rows), 2, figsize=(11, 2.6 * len(rows)), squeeze=False)
+    for (left, right), r in zip(axes, rows):
+        mine = os.path.join(out, f"case-{r['case']}-{r['defect']}")
+        f_opt, f_sf, f_c = float(r["f_opt_MHz"]), float(r["f_sf_MHz"]), float(r["f_c_MHz"])
+        f, a, _ = spectrum(os.path.join(mine, f"mode-spectra-f{r['f_opt_MHz']}MHz.csv"))
+        for name in mode_spectra.SIGNALS:
+            left.semilogy(f / f_opt, a[name], lw=0.9, label=name.replace("_over_", "/"))
+        for x, style, label in ((f_sf / f_opt, "k--", "f_sf"), (f_c / f_opt, "k:", "f_c")):
+            left.axvline(x, color="k", ls=style[1:], lw=0.8, label=label)
+        left.set_xlim(0, 3)
+        left.set_ylim(1e-4, 1)
+        left.set_xlabel("f / f_opt")
+        left.set_title(f"Case {r['case']}, {r['defect']}: at f_opt = {f_opt:g} MHz", fontsize=9)
+        left.legend(fontsize=6, ncol=2)
+        ringing = os.path.join(mine, "resonance-compressed", "mode-spectra.csv")
+        if os.path.exists(ringing):
+            f, a, _ = spectrum(ringing)
+            for name in mode_spectra.SIGNALS:
+                right.semilogy(f, a[name], lw=0.9, label=name.replace("_over_", "/"))
+            right.axvline(f_c, color="k", ls=":", lw=0.8, label="f_c")
+            right.axvline(0.5 * f_opt, color="r", ls="--", lw=0.8, label="f_opt / 2")
+            right.set_xlim(0, 4)
+            right.set_xlabel("f (MHz)")
+            right.set_title("compressed step: the shape ringing", fontsize=9)
+            right.legend(fontsize=6, ncol=2)
     results.finish(fig, path)
 
 
