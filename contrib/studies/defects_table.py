@@ -105,8 +105,8 @@ def branch_volumes(static, eps):
 
 def amplitude_runs(root, case, defect):
     """The amplitude study's rows: one per eps."""
-    d = os.path.join(root, "studies", "amplitude-0.5MHz", "results") if defect == "literal" else \
-        os.path.join(root, "studies", "defects", "results", f"case-{case}-{defect}", "amplitude")
+    d = os.path.join(root, "studies", "amplitude-0.5MHz", "results") if (case, defect) == ("I", "literal") \
+        else os.path.join(root, "studies", "defects", "results", f"case-{case}-{defect}", "amplitude")
     if not os.path.exists(os.path.join(d, "sweep.csv")) or \
             results.sweep(d)[0]["case"] != case:
         return []
@@ -138,14 +138,11 @@ def spectrum(path):
     return f, {n: t[n] for n in mode_spectra.SIGNALS}, mode_spectra.PADDING * (f[1] - f[0])
 
 
-def shape_mode(path, f_c, n):
-    """The compressed shape's mode n ringing after the step, away from its
-    breathing: the frequency of the largest peak of a_n more than two
-    resolutions from f_c (MHz)."""
-    f, a, resolution = spectrum(path)
-    found = [fp for fp, _ in mode_spectra.peaks(f, a[f"a{n}"], count=8)
-             if abs(fp - f_c) > 2 * resolution]
-    return found[0] if found else float("nan")
+def shape_mode(path, n):
+    """The compressed shape's mode n ringing after the step: the frequency
+    of the largest peak of a_n (MHz)."""
+    f, a, _ = spectrum(path)
+    return mode_spectra.peaks(f, a[f"a{n}"], count=1)[0][0]
 
 
 def subharmonic(path, f_ext):
@@ -231,7 +228,7 @@ def main():
                     row.update({"subharmonic_mode": m, "a_n_at_half_f": f"{half:.3g}",
                                 "a_n_at_f": f"{whole:.3g}"})
                     if os.path.exists(ringing):
-                        f_n = shape_mode(ringing, f_c, m)
+                        f_n = shape_mode(ringing, m)
                         row.update({"f_n_c_MHz": f"{f_n:.3g}", "two_f_n_c_MHz": f"{2 * f_n:.3g}"})
             table.append(row)
     columns = ["case", "defect", "theta0", "w0", "R0_over_Rsph", "folds_eps", "f_sf_MHz", "f_c_MHz",
@@ -268,7 +265,7 @@ def figure(points, path):
             line = ax.errorbar(f, u, yerr=e, marker=marker, capsize=2, label=defect)
             for q, x, y in zip(p, f, u):
                 if not q["settled"] or q["status"] != "ok":
-                    ax.plot(x, y, marker, mfc="white", mec=line[0].get_color())
+                    ax.plot(x, y, marker, mfc="white", mec=line[0].get_color(), zorder=5)
         ax.set_xlabel("drive frequency (MHz)")
         ax.set_ylabel("settled speed toward the dimple (m/s)")
         ax.set_title(f"Case {case}, eps = {EPS_F[case]} (open: not settled or stopped)")

@@ -24,8 +24,9 @@
 # Usage: studies/defects/run.sh STAGE C DEFECT [WORK] [F ...]
 #   C: I or II; DEFECT: cusp or wide-deep, or literal for the static stage
 #   (its branch is that of studies/static-diagrams, run again here for its
-#   log with theta0 and R0/R_sph) and the resonance stage (the compressed
-#   step alone, for 14 periods); F: frequencies (MHz).
+#   log with theta0 and R0/R_sph), the resonance stage (the compressed
+#   step alone, for 14 periods) and Case II's amplitude stage (Case I's is
+#   studies/amplitude-0.5MHz); F: frequencies (MHz).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 usage() {
@@ -44,7 +45,8 @@ case $c-$defect in
   I-cusp) w0=0.165 ;;
   II-cusp) w0=0.105 ;;
   I-wide-deep | II-wide-deep) w0=0.2 ;;
-  I-literal | II-literal) [ "$stage" = static ] || [ "$stage" = resonance ] || usage ;;
+  I-literal) [ "$stage" = static ] || [ "$stage" = resonance ] || usage ;;
+  II-literal) [ "$stage" = static ] || [ "$stage" = resonance ] || [ "$stage" = amplitude ] || usage ;;
   *) usage ;;
 esac
 [ "$defect" = literal ] && imperfection=() || imperfection=("Imperfection/Profile=exponential"
