@@ -47,10 +47,11 @@ def folders(root, case, defect):
                 os.path.join(res, f"case-{case}-stress-free"),
                 os.path.join(res, f"case-{case}-compressed"),
                 [os.path.join(root, "studies", f"frequency-sweep-case-{case}", "results"),
-                 os.path.join(root, "studies", "settling", "results", f"case-{case}")])
+                 os.path.join(root, "studies", "settling", "results", f"case-{case}"),
+                 os.path.join(mine, "peak")])
     return (os.path.join(mine, "static"), os.path.join(mine, "resonance-stress-free"),
             os.path.join(mine, "resonance-compressed"),
-            [os.path.join(mine, "sweep"), os.path.join(mine, "settling")])
+            [os.path.join(mine, "sweep"), os.path.join(mine, "settling"), os.path.join(mine, "peak")])
 
 
 def settled_speed(run):
@@ -105,8 +106,9 @@ def branch_volumes(static, eps):
 
 def amplitude_runs(root, case, defect):
     """The amplitude study's rows: one per eps."""
-    d = os.path.join(root, "studies", "amplitude-0.5MHz", "results") if (case, defect) == ("I", "literal") \
-        else os.path.join(root, "studies", "defects", "results", f"case-{case}-{defect}", "amplitude")
+    d = os.path.join(root, "studies", "defects", "results", f"case-{case}-{defect}", "amplitude")
+    if not os.path.exists(d) and (case, defect) == ("I", "literal"):
+        d = os.path.join(root, "studies", "amplitude-0.5MHz", "results")
     if not os.path.exists(os.path.join(d, "sweep.csv")) or \
             results.sweep(d)[0]["case"] != case:
         return []
@@ -120,7 +122,7 @@ def amplitude_runs(root, case, defect):
         static = branch_volumes(os.path.join(root, "studies", "defects", "results",
                                              f"case-{case}-{defect}", "static"), float(r["eps"]))
         last = p[-4:]
-        rows.append({"case": case, "defect": defect, "f_MHz": r["f_MHz"], "eps": r["eps"],
+        rows.append({"folder": folder, "case": case, "defect": defect, "f_MHz": r["f_MHz"], "eps": r["eps"],
                      "periods": len(p), "max_abs_a_n": f"{max(largest):.3g}",
                      "buckled": int(max(largest) > BUCKLED), "first_buckled_period": first,
                      "V_min_last4": f"{min(float(q['V_min']) for q in last):.4f}",
@@ -238,9 +240,10 @@ def main():
     write(os.path.join(out, "defects.csv"), columns, table)
     write(os.path.join(out, "settled-speeds.csv"), list(points[0].keys()), points)
     if amplitudes:
-        write(os.path.join(out, "amplitude.csv"), list(amplitudes[0].keys()), amplitudes)
+        write(os.path.join(out, "amplitude.csv"), list(amplitudes[0].keys())[1:], amplitudes)
     figure(points, os.path.join(out, "speed-vs-frequency.png"))
     spectra_figure(table, out, os.path.join(out, "mode-spectra.png"))
+    shapes_figure(amplitudes, out, os.path.join(out, "amplitude-shapes.png"))
 
 
 def write(path, columns, rows):
@@ -309,6 +312,59 @@ def spectra_figure(table, out, path):
             right.set_xlabel("f (MHz)")
             right.set_title("compressed step: the shape ringing", fontsize=9)
             right.legend(fontsize=6, ncol=2)
+    results.finish(fig, path)
+
+
+def static_shapes(static, eps):
+    """The static shells where the north-dimple branch crosses eps, as
+    (V/V0, x, z) arrays: the shapes of Study/Shape eps values, each found
+    by its arclength (shapes-dimple-north.pvd) on the branch."""
+    import re
+    import numpy as np
+    pvd = open(os.path.join(static, "shapes-dimple-north.pvd")).read()
+    b = results.columns(os.path.join(static, "branch-dimple-north.csv"))
+    found = []
+    for s, name in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)\.vtu"', pvd):
+        e = np.interp(float(s), b["arclength"], b["eps"])
+        if abs(e - eps) < 5e-3:  # the arclength interpolated on the table
+            v = np.interp(float(s), b["arclength"], b["V_over_V0"])
+            c = results.columns(os.path.join(static, name + ".csv"))
+            found.append((v, c["x_um"], c["z_um"]))
+    return found
+
+
+def shapes_figure(amplitudes, out, path):
+    """The 0.5 MHz amplitude runs: the shell at the last period's maximum
+    compression (solid) beside the static shells at the same eps (dashed),
+    each about its poles' midpoint; a row per case and defect."""
+    import numpy as np
+    runs = [a for a in amplitudes
+            if os.path.exists(os.path.join(a["folder"], "compression-last-period.csv"))]
+    keys = sorted({(a["case"], a["defect"]) for a in runs}, key=lambda k: (k[0], DEFECTS.index(k[1])))
+    if not keys:
+        return
+    eps = {k: [a for a in runs if (a["case"], a["defect"]) == k] for k in keys}
+    columns = max(len(v) for v in eps.values())
+    plt = results.pyplot()
+    fig, axes = plt.subplots(len(keys), columns, figsize=(3.2 * columns, 3.3 * len(keys)), squeeze=False)
+
+    def draw(ax, x, z, style, label):
+        z = z - 0.5 * (z[0] + z[-1])
+        ax.plot(x, z, style, lw=1, label=label)
+        ax.plot(-x, z, style, lw=1)
+    for row, k in zip(axes, keys):
+        for ax, a in zip(row, eps[k]):
+            c = results.columns(os.path.join(a["folder"], "compression-last-period.csv"))
+            draw(ax, c["x_um"], c["z_um"], "r-", f"period {a['periods']}, V/V0 = {a['V_min_last4']}")
+            static = os.path.join(out, f"case-{k[0]}-{k[1]}", "static")
+            for v, x, z in static_shapes(static, float(a["eps"])):
+                draw(ax, x, z, "k--", f"static, V/V0 = {v:.3f}")
+            ax.set_aspect("equal")
+            ax.set_title(f"Case {k[0]}, {k[1]}, eps = {a['eps']}", fontsize=8)
+            ax.legend(fontsize=5, loc="lower center")
+            ax.tick_params(labelsize=6)
+        for ax in row[len(eps[k]):]:
+            ax.axis("off")
     results.finish(fig, path)
 
 

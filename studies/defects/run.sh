@@ -8,6 +8,7 @@
 #   sweep      the frequency sweep, 20 (Case I) or 10 (Case II) periods
 #   settle F.. the sweep's runs at the frequencies F continued to 30 periods
 #              from their checkpoints (needs the sweep's WORK)
+#   peak F..   runs at the frequencies F between the sweep's, 30 periods
 #   spectra F  the mode spectra of the run at F over its last ten periods
 #              (contrib/studies/mode_spectra.py; needs the run's WORK)
 # Each stage's prm file is the project's prm file of that study
@@ -25,8 +26,9 @@
 #   C: I or II; DEFECT: cusp or wide-deep, or literal for the static stage
 #   (its branch is that of studies/static-diagrams, run again here for its
 #   log with theta0 and R0/R_sph), the resonance stage (the compressed
-#   step alone, for 14 periods) and Case II's amplitude stage (Case I's is
-#   studies/amplitude-0.5MHz); F: frequencies (MHz).
+#   step alone, for 14 periods), the peak stage and the amplitude stage
+#   (Case I's runs are those of studies/amplitude-0.5MHz, made again here
+#   for their shapes); F: frequencies (MHz).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 usage() {
@@ -45,8 +47,8 @@ case $c-$defect in
   I-cusp) w0=0.165 ;;
   II-cusp) w0=0.105 ;;
   I-wide-deep | II-wide-deep) w0=0.2 ;;
-  I-literal) [ "$stage" = static ] || [ "$stage" = resonance ] || usage ;;
-  II-literal) [ "$stage" = static ] || [ "$stage" = resonance ] || [ "$stage" = amplitude ] || usage ;;
+  I-literal) [[ $stage =~ ^(static|resonance|amplitude|peak)$ ]] || usage ;;
+  II-literal) [[ $stage =~ ^(static|resonance|amplitude|peak)$ ]] || usage ;;
   *) usage ;;
 esac
 [ "$defect" = literal ] && imperfection=() || imperfection=("Imperfection/Profile=exponential"
@@ -76,7 +78,8 @@ case $stage in
       "Study/Shape eps values=$amplitudes, $eps_step" "Output/Directory=$name-static"
     (cd "$work" && OMP_NUM_THREADS=1 "$root/build/mbshell-static" $name-static.prm > $name-static.log)
     rm -rf "$out/static"; mkdir -p "$out/static"
-    cp "$work/$name-static"/{parameters.prm,*.csv} "$out/static/"
+    # (shapes-dimple-north.pvd: each shape's arclength on the branch)
+    cp "$work/$name-static"/{parameters.prm,*.csv,shapes-dimple-north.pvd} "$out/static/"
     cp "$work/$name-static.log" "$out/static/static.log" # R0/R_sph
     grep -h north "$out/static/critical-points.csv" || echo "$name: no folds"
     ;;
@@ -124,6 +127,11 @@ case $stage in
     for run in "$work"/amplitude/sweep/f*MHz-eps*/; do
       /usr/bin/python3 "$root/contrib/plot_shapes.py" "$run" > /dev/null
       cp "$run/extreme-shapes.png" "$out/amplitude/$(basename "$run")/"
+      # The shell at the last period's maximum compression (the figure of
+      # contrib/studies/defects_table.py).
+      last=$(tail -n 1 "$run/periods.csv" | cut -d, -f1)
+      awk -F, -v p="$last" 'NR == 1 || ($1 == p && $2 == "compression" && $3 == "dynamic")' \
+        "$run/extreme-shapes.csv" > "$out/amplitude/$(basename "$run")/compression-last-period.csv"
     done
     ;;
   sweep)
@@ -152,9 +160,18 @@ case $stage in
     RESULTS=results/$name/settling "$root/contrib/studies/sweep_study.sh" \
       "$work/$name-settle.prm" "$here" "$work/settle"
     ;;
+  peak)
+    [ $# -gt 0 ] || usage
+    list=$(echo "$@" | sed 's/ /, /g')
+    variant sweep-case-$c-frequency.prm $name-peak.prm "Sweep/Frequencies (MHz)=$list" \
+      "Forcing/Duration in periods=30"
+    RESULTS=results/$name/peak "$root/contrib/studies/sweep_study.sh" \
+      "$work/$name-peak.prm" "$here" "$work/peak"
+    ;;
   spectra)
     [ $# -eq 1 ] || usage
     run=$work/settle/sweep/f${1}MHz-eps$eps_f
+    [ -d "$run" ] || run=$work/peak/sweep/f${1}MHz-eps$eps_f
     [ -d "$run" ] || run=$work/sweep/sweep/f${1}MHz-eps$eps_f
     periods=$(tail -n 1 "$run/periods.csv" | cut -d, -f1)
     from=$(/usr/bin/python3 -c "print(($periods - 10) / $1)")
