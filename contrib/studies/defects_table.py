@@ -2,7 +2,8 @@
 """The table of the defect study (studies/defects/README.md): for each case
 and defect, the static branch's folds, the breathing resonances f_sf and
 f_c, the swimming optimum and its settled speed, from the committed results
-only. Writes STUDY/results/defects.csv, STUDY/results/settled-speeds.csv (every
+only. Writes STUDY/results/defects.csv, STUDY/results/rules.csv (the candidate
+rules' predictions of the optimum against it), STUDY/results/settled-speeds.csv (every
 run's settled speed, the figure's points) and STUDY/results/amplitude.csv
 (the 0.5 MHz amplitude runs: whether and from which period the shell
 buckles, largest |a_n| > BUCKLED, and V/V0 at maximum compression beside
@@ -140,25 +141,35 @@ def spectrum(path):
     return f, {n: t[n] for n in mode_spectra.SIGNALS}, mode_spectra.PADDING * (f[1] - f[0])
 
 
-def shape_mode(path, n):
-    """The compressed shape's mode n ringing after the step: the frequency
-    of the largest peak of a_n (MHz)."""
-    f, a, _ = spectrum(path)
-    return mode_spectra.peaks(f, a[f"a{n}"], count=1)[0][0]
+def shape_mode(path, n, share=0.05):
+    """The compressed shape's mode n ringing after the step (MHz): the
+    largest peak of a_n apart from the breathing line (the largest peak of
+    V/V0, more than two resolutions away) if it has at least share of the
+    largest a_n peak; else the breathing line itself (the mode rings with
+    the volume, as at a smooth transition)."""
+    f, a, resolution = spectrum(path)
+    breathing = mode_spectra.peaks(f, a["V_over_V0"], count=1)[0][0]
+    peaks = mode_spectra.peaks(f, a[f"a{n}"], count=8)
+    top = max(h for _, h in peaks)
+    apart = [(fp, h) for fp, h in peaks if abs(fp - breathing) > 2 * resolution and h >= share * top]
+    return max(apart, key=lambda p: p[1])[0] if apart else breathing
 
 
-def subharmonic(path, f_ext):
-    """At the optimum: the shape mode n of the largest line at f_ext/2 (the
-    period-doubled response), its amplitude there and the amplitude of its
-    line at f_ext."""
-    import numpy as np
+def response(path, f_ext):
+    """At the optimum: period-2 if the largest shape-mode line at f_ext/2
+    is at least half the largest at f_ext (a period-doubled response),
+    else period-1; its mode n (of the largest line at f_ext/2, or at f_ext)
+    and the amplitudes of a_n at f_ext/2 and f_ext."""
     f, a, resolution = spectrum(path)
 
     def line(x, at):
-        near = np.abs(f - at) <= 0.5 * resolution
+        near = abs(f - at) <= 0.5 * resolution
         return float(x[near].max())
-    n = max(range(2, 7), key=lambda m: line(a[f"a{m}"], 0.5 * f_ext))
-    return n, line(a[f"a{n}"], 0.5 * f_ext), line(a[f"a{n}"], f_ext)
+    half = {m: line(a[f"a{m}"], 0.5 * f_ext) for m in range(2, 7)}
+    whole = {m: line(a[f"a{m}"], f_ext) for m in range(2, 7)}
+    doubled = max(half.values()) >= 0.5 * max(whole.values())
+    n = max(half, key=half.get) if doubled else max(whole, key=whole.get)
+    return ("period-2" if doubled else "period-1"), n, half[n], whole[n]
 
 
 def defect_of(static):
@@ -185,8 +196,14 @@ def folds(static):
 
 
 def resonance(folder):
+    """The step response's frequency (the fit of a damped sinusoid to R_eq,
+    doc/resonance.md, or the FFT peak where the fit failed) and its damping
+    ratio delta / sqrt(delta^2 + omega^2) (above 0.7: hardly an
+    oscillation, an overdamped creep)."""
     r = results.rows(os.path.join(folder, "resonance.csv"))[-1]
-    return float(r["f_fit_MHz"]) if r["fit_converged"] == "1" else float(r["f_fft_MHz"])
+    f = float(r["f_fit_MHz"]) if r["fit_converged"] == "1" else float(r["f_fft_MHz"])
+    delta = float(r["damping_per_us"])
+    return f, delta / math.hypot(delta, 2 * math.pi * f)
 
 
 def main():
@@ -203,9 +220,16 @@ def main():
             amplitudes += amplitude_runs(root, case, defect)
             row = {"case": case, "defect": defect, "theta0": f"{theta0:.4g}", "w0": f"{w0:g}",
                    "R0_over_Rsph": f"{ratio:.6g}", "folds_eps": folds(static)}
-            f_sf = resonance(sf) if os.path.exists(os.path.join(sf, "resonance.csv")) else float("nan")
-            f_c = resonance(c) if os.path.exists(os.path.join(c, "resonance.csv")) else float("nan")
+            nothing = (float("nan"), float("nan"))
+            f_sf = (resonance(sf) if os.path.exists(os.path.join(sf, "resonance.csv")) else nothing)[0]
+            # The literal defect's compressed step: the 14-period run here
+            # where it is made, else that of studies/resonance.
+            longer = os.path.join(out, f"case-{case}-{defect}", "resonance-compressed")
+            if os.path.exists(os.path.join(longer, "resonance.csv")):
+                c = longer
+            f_c, zeta_c = resonance(c) if os.path.exists(os.path.join(c, "resonance.csv")) else nothing
             row.update({"f_sf_MHz": f"{f_sf:.4g}", "f_c_MHz": f"{f_c:.4g}",
+                        "f_c_damping_ratio": f"{zeta_c:.2g}",
                         "f_sf_minus_f_c_MHz": f"{f_sf - f_c:.4g}"})
             best = None
             for f, (r, folder) in sorted(runs(sweeps, case).items()):
@@ -226,24 +250,56 @@ def main():
                             "dominant_modes": "/".join(map(str, modes))})
                 at_opt = os.path.join(mine, f"mode-spectra-f{f:g}MHz.csv")
                 if os.path.exists(at_opt):
-                    m, half, whole = subharmonic(at_opt, f)
-                    row.update({"subharmonic_mode": m, "a_n_at_half_f": f"{half:.3g}",
-                                "a_n_at_f": f"{whole:.3g}"})
+                    kind, m, half, whole = response(at_opt, f)
+                    row.update({"response": kind, "response_mode": m,
+                                "a_n_at_half_f": f"{half:.3g}", "a_n_at_f": f"{whole:.3g}"})
                     if os.path.exists(ringing):
+                        # The mode's resonance: the principal parametric one
+                        # (f = 2 f_n) for a period-doubled response, the
+                        # direct one (f = f_n) for a period-1 response.
                         f_n = shape_mode(ringing, m)
-                        row.update({"f_n_c_MHz": f"{f_n:.3g}", "two_f_n_c_MHz": f"{2 * f_n:.3g}"})
+                        row.update({"f_n_c_MHz": f"{f_n:.3g}",
+                                    "mode_resonance_MHz": f"{(2 if kind == 'period-2' else 1) * f_n:.3g}"})
+                    free = os.path.join(mine, "resonance-stress-free", "mode-spectra.csv")
+                    if os.path.exists(free):
+                        row["f_n_sf_MHz"] = f"{shape_mode(free, m):.3g}"
             table.append(row)
     columns = ["case", "defect", "theta0", "w0", "R0_over_Rsph", "folds_eps", "f_sf_MHz", "f_c_MHz",
-               "f_sf_minus_f_c_MHz", "f_opt_MHz", "f_opt_over_f_sf", "u_peak_m_per_s",
+               "f_c_damping_ratio", "f_sf_minus_f_c_MHz", "f_opt_MHz", "f_opt_over_f_sf", "u_peak_m_per_s",
                "u_spread_m_per_s", "periods", "settled", "V_min_at_opt", "dominant_modes",
-               "subharmonic_mode", "a_n_at_half_f", "a_n_at_f", "f_n_c_MHz", "two_f_n_c_MHz"]
+               "response", "response_mode", "a_n_at_half_f", "a_n_at_f", "f_n_c_MHz",
+               "mode_resonance_MHz", "f_n_sf_MHz"]
     write(os.path.join(out, "defects.csv"), columns, table)
     write(os.path.join(out, "settled-speeds.csv"), list(points[0].keys()), points)
+    write_rules(table, os.path.join(out, "rules.csv"))
     if amplitudes:
         write(os.path.join(out, "amplitude.csv"), list(amplitudes[0].keys())[1:], amplitudes)
     figure(points, os.path.join(out, "speed-vs-frequency.png"))
     spectra_figure(table, out, os.path.join(out, "mode-spectra.png"))
     shapes_figure(amplitudes, out, os.path.join(out, "amplitude-shapes.png"))
+
+
+def write_rules(table, path):
+    """Each candidate rule's prediction of f_opt and its error (MHz): the
+    reference study's f_sf - f_c; a fixed fraction of f_sf (the mean of
+    f_opt/f_sf over the rows: one number for all); twice the compressed
+    shape's ringing of the subharmonic mode (the principal parametric
+    resonance f = 2 f_n)."""
+    rows = [r for r in table if r.get("f_opt_MHz")]
+    k = sum(float(r["f_opt_over_f_sf"]) for r in rows) / len(rows)
+    out = []
+    for r in rows:
+        f_opt, f_sf = float(r["f_opt_MHz"]), float(r["f_sf_MHz"])
+        rules = {"f_sf_minus_f_c": float(r["f_sf_minus_f_c_MHz"]),
+                 "fraction_of_f_sf": k * f_sf,
+                 "mode_resonance": float(r.get("mode_resonance_MHz") or "nan")}
+        q = {"case": r["case"], "defect": r["defect"], "f_opt_MHz": r["f_opt_MHz"],
+             "fraction": f"{k:.3f}"}
+        for name, f in rules.items():
+            q[name + "_MHz"] = f"{f:.3g}"
+            q[name + "_error_MHz"] = f"{f - f_opt:+.2f}" if f == f else ""
+        out.append(q)
+    write(path, list(out[0].keys()), out)
 
 
 def write(path, columns, rows):
