@@ -5,6 +5,8 @@
 #include <mbshell/core/parameters.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace mbshell
 {
@@ -56,17 +58,92 @@ namespace mbshell
                   "Overpressure of the static initial state (used with "
                   "Initial state = static).",
                   Double(-0.99, 10.));
+    // A number or "until settled": declared as text, read by the action.
+    prm.declare_entry(
+      "Duration in periods",
+      until_settled ? "until settled" : exact_text(periods),
+      dealii::Patterns::Anything(),
+      "Simulated time in forcing periods 1/f, or 'until settled': the run "
+      "stops at the end of the first period at which its speed has settled "
+      "by the rule of the Settling subsection, or at its Maximum periods "
+      "(doc/sweeps.md, 'Settling').");
+    prm.add_action("Duration in periods", [this](const std::string &text) {
+      const auto        first = text.find_first_not_of(" \t");
+      const auto        last  = text.find_last_not_of(" \t");
+      const std::string t =
+        first == std::string::npos ? "" : text.substr(first, last - first + 1);
+      if (t == "until settled")
+        {
+          until_settled = true;
+          return;
+        }
+      std::size_t used = 0;
+      double      value;
+      try
+        {
+          value = std::stod(t, &used);
+        }
+      catch (const std::logic_error &)
+        {
+          used = 0;
+        }
+      if (used == 0 || used != t.size() || !(value > 0.))
+        throw BadParameter("Forcing/Duration in periods",
+                           text,
+                           "a positive number of periods or 'until settled'");
+      until_settled = false;
+      periods       = value;
+    });
+    prm.enter_subsection("Settling");
     add_parameter(prm,
-                  "Duration in periods",
-                  periods,
-                  "Simulated time in forcing periods 1/f.",
+                  "Two-period means",
+                  settling.two_period_means,
+                  "k: the speed has settled when the k two-period means of "
+                  "the last 2k periods agree within the tolerances.",
+                  dealii::Patterns::Integer(1, 50));
+    add_parameter(prm,
+                  "Tolerance",
+                  settling.tolerance,
+                  "The largest range of those means, relative to their "
+                  "mean.",
+                  Double(0., 1.));
+    add_parameter(prm,
+                  "Absolute tolerance (m/s)",
+                  settling.absolute_tolerance,
+                  "The largest range of those means for a slow run.",
                   Double(0.));
+    add_parameter(prm,
+                  "Minimum periods",
+                  settling.minimum_periods,
+                  "A run does not stop as settled before this many periods "
+                  "(a transient can look steady for a while).",
+                  Double(1.));
+    add_parameter(prm,
+                  "Maximum periods",
+                  settling.maximum_periods,
+                  "The duration of a run that has not settled.",
+                  Double(1.));
+    prm.leave_subsection();
     prm.leave_subsection();
   }
 
   void
-  Forcing::check() const
+  Forcing::check()
   {
+    if (until_settled)
+      {
+        if (settling.minimum_periods > settling.maximum_periods)
+          throw BadParameter("Forcing/Settling/Minimum periods",
+                             format(settling.minimum_periods),
+                             "at most Maximum periods (" +
+                               format(settling.maximum_periods) + ")");
+        if (2. * settling.two_period_means > settling.maximum_periods + 1e-9)
+          throw BadParameter("Forcing/Settling/Two-period means",
+                             std::to_string(settling.two_period_means),
+                             "at most half the Maximum periods (" +
+                               format(settling.maximum_periods) + ")");
+        periods = settling.maximum_periods;
+      }
     if (!(periods > 0.))
       throw BadParameter("Forcing/Duration in periods",
                          format(periods),

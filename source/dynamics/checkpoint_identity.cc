@@ -33,13 +33,16 @@ namespace mbshell
       /// The parsed parameters, printed in the canonical form of the
       /// parameter handler (ShortPRM text, every number exact), with the
       /// entries a resumed run may change held at their defaults: the
-      /// duration, the checkpoint interval, the output directory and the
-      /// test mode. first_difference() compares two of them entry by entry.
+      /// duration (but whether it is a number or until settled), the
+      /// settling rule, the checkpoint interval, the output directory and
+      /// the test mode. first_difference() compares two of them entry by
+      /// entry.
       std::string
       identity_of(DynamicParameters p)
       {
         const DynamicParameters defaults;
         p.forcing.periods     = defaults.forcing.periods;
+        p.forcing.settling    = defaults.forcing.settling;
         p.checkpoint_interval = defaults.checkpoint_interval;
         p.output.directory    = defaults.output.directory;
         p.output.test_mode    = defaults.output.test_mode;
@@ -181,9 +184,10 @@ namespace mbshell
           throw std::runtime_error(
             "the checkpoint " + file + " was written with other parameters (" +
             difference +
-            "); a resumed run may change only Forcing/Duration in periods, "
-            "Output/Checkpoint interval in periods, Output/Directory and "
-            "Output/Test mode");
+            "); a resumed run may change only Forcing/Duration in periods "
+            "(a number for a number; an until-settled run its "
+            "Forcing/Settling entries), Output/Checkpoint interval in "
+            "periods, Output/Directory and Output/Test mode");
         if (ranks != Utilities::MPI::n_mpi_processes(comm))
           throw std::runtime_error(
             "the checkpoint " + file + " was written by " +

@@ -10,6 +10,7 @@
 
 #include "checkpoint_identity.h"
 #include "run_scenes.h"
+#include "settling_monitor.h"
 
 #include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
@@ -42,6 +43,10 @@ namespace mbshell
       if (prm.output.resume && !std::filesystem::exists(checkpoint_file()))
         throw std::runtime_error("no checkpoint " + checkpoint_file() +
                                  " to resume from");
+      // Until settled: the criterion first, so that it sees every state
+      // (and holds the first place in the checkpoints).
+      if (prm.forcing.until_settled)
+        postprocessors.push_back(make_settling_monitor(*this));
       static_scene =
         std::make_unique<statics::StaticScene>(curve,
                                                sc,
@@ -340,35 +345,57 @@ namespace mbshell
           counters.next_checkpoint = checkpoint_interval;
           notify(nullptr);
         }
+      // A postprocessor's termination criterion ends the time loop by
+      // this exception, after the step and the postprocessors' view of it.
+      struct Finished
+      {
+      };
+      auto finished = [&]() {
+        return std::any_of(postprocessors.begin(),
+                           postprocessors.end(),
+                           [](const auto &p) { return p->finished(); });
+      };
       const checkpoint::StopRequestHandler stop_requests;
-      model->advance(
-        t_end,
-        [&]() { return counters.n_output * interval; },
-        [&](const time::StepReport &r) {
-          ++counters.n_steps;
-          counters.n_rejected += r.rejections;
-          notify(&r);
-          // Every rank stops after the same step.
-          const int signal =
-            Utilities::MPI::max(checkpoint::StopRequestHandler::signal(), comm);
-          if (signal != 0 || model->time() >= counters.next_checkpoint -
-                                                1e-9 * checkpoint_interval)
-            checkpoint_now();
-          if (signal != 0)
-            {
-              std::ostringstream what;
-              what << "stopped by signal " << signal
-                   << " at t = " << std::setprecision(6) << model->time()
-                   << " (" << model->time() * sc.time * 1e6
-                   << " us) after step " << counters.n_steps << "; "
-                   << (checkpoint_interval > 0. ?
-                         "the checkpoint " + checkpoint_file() +
-                           " holds this state: continue with --resume" :
-                         std::string("no checkpoint (Output/Checkpoint "
-                                     "interval in periods = 0)"));
-              throw checkpoint::Interrupted(signal, what.str());
-            }
-        });
+      try
+        {
+          // A resumed run that had already finished takes no more steps.
+          if (!finished())
+            model->advance(
+              t_end,
+              [&]() { return counters.n_output * interval; },
+              [&](const time::StepReport &r) {
+                ++counters.n_steps;
+                counters.n_rejected += r.rejections;
+                notify(&r);
+                // Every rank stops after the same step.
+                const int signal =
+                  Utilities::MPI::max(checkpoint::StopRequestHandler::signal(),
+                                      comm);
+                if (signal != 0 ||
+                    model->time() >=
+                      counters.next_checkpoint - 1e-9 * checkpoint_interval)
+                  checkpoint_now();
+                if (signal != 0)
+                  {
+                    std::ostringstream what;
+                    what << "stopped by signal " << signal
+                         << " at t = " << std::setprecision(6) << model->time()
+                         << " (" << model->time() * sc.time * 1e6
+                         << " us) after step " << counters.n_steps << "; "
+                         << (checkpoint_interval > 0. ?
+                               "the checkpoint " + checkpoint_file() +
+                                 " holds this state: continue with --resume" :
+                               std::string("no checkpoint (Output/Checkpoint "
+                                           "interval in periods = 0)"));
+                    throw checkpoint::Interrupted(signal, what.str());
+                  }
+                if (finished())
+                  throw Finished();
+              });
+        }
+      catch (const Finished &)
+        {
+        }
       if (counters.last_checkpoint < model->time())
         checkpoint_now();
       for (const auto &p : postprocessors)

@@ -188,6 +188,17 @@ namespace mbshell
       const double t_run = t_last - t_first;
       r.contact_fraction = t_run > 0. ? time_in_contact / t_run : 0.;
       r.min_gap_um       = min_gap * scales.length * 1e6;
+      std::vector<double> u;
+      for (const auto &p : periods)
+        u.push_back(speed(p));
+      const Forcing &forcing = run.parameters().forcing;
+      const auto     v       = settling_verdict(u, forcing.settling);
+      r.settled              = v.settled;
+      r.u_settled            = v.u;
+      r.u_uncertainty        = v.uncertainty;
+      r.stop                 = !forcing.until_settled ? "duration" :
+                               v.settled              ? "settled" :
+                                                        "max periods";
       return r;
     }
 
@@ -253,6 +264,7 @@ namespace mbshell
              "u_last_m_per_s,z_total_um,V_min,V_max,max_abs_a2,max_abs_a3,"
              "max_abs_a4,max_abs_a5,max_abs_a6,dominant_mode,buckled,status,"
              "stopped_at_periods,wall_s,contact_fraction,min_gap_um,"
+             "settled,stop,u_settled_m_per_s,u_uncertainty_m_per_s,"
              "diagnosis\n";
       for (const SweepRow &r : rows)
         {
@@ -265,8 +277,9 @@ namespace mbshell
             out << ',' << a;
           out << ',' << r.dominant_mode << ',' << r.buckled << ',' << r.status
               << ',' << r.stopped_at_periods << ',' << r.wall_s << ','
-              << r.contact_fraction << ',' << r.min_gap_um << ','
-              << quoted_field(r.diagnosis) << '\n';
+              << r.contact_fraction << ',' << r.min_gap_um << ',' << r.settled
+              << ',' << r.stop << ',' << r.u_settled << ',' << r.u_uncertainty
+              << ',' << quoted_field(r.diagnosis) << '\n';
         }
       check_written(out, filename);
     }
@@ -282,10 +295,11 @@ namespace mbshell
       for (unsigned int number = 2; std::getline(in, line); ++number)
         {
           const std::vector<std::string> f = csv_fields(line);
-          if (f.size() != 23 && f.size() != 21 && f.size() != 19)
+          if (f.size() != 27 && f.size() != 23 && f.size() != 21 &&
+              f.size() != 19)
             throw std::runtime_error(
               filename + ", line " + std::to_string(number) + ": " +
-              std::to_string(f.size()) + " columns instead of 23");
+              std::to_string(f.size()) + " columns instead of 27");
           SweepRow r;
           try
             {
@@ -309,12 +323,19 @@ namespace mbshell
                   r.wall_s             = std::stod(f[19]);
                   r.diagnosis          = f.back();
                 }
-              if (f.size() == 23)
+              if (f.size() >= 23)
                 {
                   r.contact_fraction = std::stod(f[20]);
                   r.min_gap_um       = std::stod(f[21]);
                 }
-              else
+              if (f.size() == 27)
+                {
+                  r.settled       = std::stoi(f[22]) != 0;
+                  r.stop          = f[23];
+                  r.u_settled     = std::stod(f[24]);
+                  r.u_uncertainty = std::stod(f[25]);
+                }
+              if (f.size() == 19)
                 r.wall_s = std::stod(f[18]);
             }
           catch (const std::logic_error &)

@@ -35,9 +35,9 @@ namespace mbshell
                       ExcMessage(row_file + " is not the row of " + r.name));
           // A finished run is kept, unless the sweep is now longer: then it
           // continues from its last checkpoint (a failed run is kept as it
-          // failed).
+          // failed, a settled one as it settled).
           const bool longer =
-            rows[0].status == "ok" &&
+            rows[0].status == "ok" && rows[0].stop != "settled" &&
             rows[0].periods_run + 1e-9 <
               std::floor(r.parameters.forcing.periods + 1e-9) &&
             std::filesystem::exists(folder + "/checkpoint.bin");
@@ -95,7 +95,9 @@ namespace mbshell
           row           = s.row();
           row.status    = status;
           row.diagnosis = diagnosis;
-          stopped_at    = run.time();
+          if (status != "ok")
+            row.stop = "failed";
+          stopped_at = run.time();
         }
       catch (const checkpoint::Interrupted &)
         {
@@ -108,6 +110,7 @@ namespace mbshell
       catch (const std::exception &e)
         {
           row.status    = "error";
+          row.stop      = "failed";
           row.diagnosis = e.what();
           std::cerr << r.name << ": error: " << e.what() << std::endl;
         }

@@ -60,8 +60,9 @@ namespace
                   << " solver, "
                   << selection_name(p.forcing.type, Forcing::type_names)
                   << " forcing eps = " << p.forcing.amplitude << " at "
-                  << p.physical.frequency_MHz << " MHz, " << p.forcing.periods
-                  << " periods" << std::endl;
+                  << p.physical.frequency_MHz << " MHz, "
+                  << (p.forcing.until_settled ? "until settled, at most " : "")
+                  << p.forcing.periods << " periods" << std::endl;
       if (run_communicator() == MPI_COMM_SELF &&
           dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
         return 0;

@@ -35,6 +35,8 @@ mbshell_program_test(flow_hdf5 ${_dynamics} ${_dimpled_prm}
   ${MBSHELL_SOURCE_DIR}/contrib/flow_ranges.py)
 mbshell_program_test(collapse_stress ${_dynamics} ${_sweep} ${_dimpled_prm})
 mbshell_program_test(output_directory ${_static} ${_quick_static_prm})
+mbshell_program_test(until_settled ${_dynamics} ${_sweep} ${_sphere_prm}
+  ${_dimpled_prm})
 mbshell_program_test(mode_spectra
   ${MBSHELL_SOURCE_DIR}/contrib/studies/mode_spectra.py)
 mbshell_program_test(dynamic_contact ${_dynamics} ${_sweep}

@@ -21,7 +21,7 @@ make_prm one "0.5, 1.5" > one.prm
 make_prm two "0.5, 1.5" > two.prm
 "$exe" one.prm > one.log 2>&1 || { cat one.log; fail "one-rank sweep failed"; }
 mpirun -np 2 "$exe" two.prm > two.log 2>&1 || { cat two.log; fail "two-rank sweep failed"; }
-header='case,f_MHz,eps,periods_run,u_mean_m_per_s,u_std_m_per_s,u_last_m_per_s,z_total_um,V_min,V_max,max_abs_a2,max_abs_a3,max_abs_a4,max_abs_a5,max_abs_a6,dominant_mode,buckled,status,stopped_at_periods,wall_s,contact_fraction,min_gap_um,diagnosis'
+header='case,f_MHz,eps,periods_run,u_mean_m_per_s,u_std_m_per_s,u_last_m_per_s,z_total_um,V_min,V_max,max_abs_a2,max_abs_a3,max_abs_a4,max_abs_a5,max_abs_a6,dominant_mode,buckled,status,stopped_at_periods,wall_s,contact_fraction,min_gap_um,settled,stop,u_settled_m_per_s,u_uncertainty_m_per_s,diagnosis'
 [ "$(head -1 one/sweep.csv)" = "$header" ] || fail "header: $(head -1 one/sweep.csv)"
 [ "$(tail -n +2 one/sweep.csv | cut -d, -f2,3 | tr '\n' ' ')" = "0.5,0.1 0.5,0.3 1.5,0.1 1.5,0.3 " ] || fail "rows: $(cut -d, -f2,3 one/sweep.csv | tr '\n' ' ')"
 [ "$(cut -d, -f1-18 one/sweep.csv)" = "$(cut -d, -f1-18 two/sweep.csv)" ] || fail "two ranks differ from one"

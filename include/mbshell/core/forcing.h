@@ -2,6 +2,7 @@
 #define mbshell_core_forcing_h
 
 #include <mbshell/core/selection.h>
+#include <mbshell/core/settling.h>
 
 #include <string>
 
@@ -39,6 +40,10 @@ namespace mbshell
     InitialState initial_state = InitialState::stress_free;
     double       initial_eps   = 0.; // eps_0 of a static start
     double       periods       = 3.; // duration in forcing periods
+    /// Duration in periods = until settled: the run stops once its speed
+    /// has settled by the rule (or at its Maximum periods, then periods).
+    bool         until_settled = false;
+    SettlingRule settling;
 
     /// P_inf(t) for t > 0.
     double
@@ -59,9 +64,10 @@ namespace mbshell
     /// The Forcing subsection, bound to the members.
     void
     add_parameters(dealii::ParameterHandler &prm);
-    /// Cross-checks after reading (throws BadParameter).
+    /// Cross-checks after reading (throws BadParameter); an until-settled
+    /// run's duration becomes its Maximum periods.
     void
-    check() const;
+    check();
   };
 } // namespace mbshell
 

@@ -36,10 +36,19 @@ namespace mbshell
              const unsigned int /*index*/)
       {
       }
-      /// After the last state of a run that reached its end.
+      /// After the last state of a run that reached its end (or that a
+      /// postprocessor ended, below).
       virtual void
       finish()
       {
+      }
+      /// A termination criterion: true ends the run after this state (the
+      /// same on every rank). The run then writes its checkpoint and
+      /// finishes as at the end of its duration.
+      virtual bool
+      finished() const
+      {
+        return false;
       }
       /// What the postprocessor has gathered so far, into a checkpoint
       /// (rank 0), and back on resuming (every rank, after construction).

@@ -69,7 +69,15 @@ namespace mbshell
       double wall_s             = 0.;
       /// The fraction of the run's time with two pieces of the shell
       /// within the contact gap d_hat, and their smallest distance (um).
-      double      contact_fraction = 0., min_gap_um = 0.;
+      double contact_fraction = 0., min_gap_um = 0.;
+      /// The settling rule of Forcing/Settling over the run's periods
+      /// (core/settling.h): whether it holds at the end, the settled speed
+      /// and its uncertainty (m/s, NaN before 2k periods), and why an ok
+      /// run stopped: "duration" (a number of periods), "settled" or
+      /// "max periods" (until settled); "failed" otherwise.
+      bool        settled   = false;
+      double      u_settled = 0., u_uncertainty = 0.;
+      std::string stop;
       std::string diagnosis;
 
       /// For the gather of the rows to rank 0.
@@ -79,7 +87,8 @@ namespace mbshell
       {
         ar &f_MHz &eps &periods_run &u_mean &u_std &u_last &z_total_um &V_min
           &V_max &max_abs_a &dominant_mode &buckled &status &stopped_at_periods
-            &wall_s &contact_fraction &min_gap_um &diagnosis;
+            &wall_s &contact_fraction &min_gap_um &settled &u_settled
+              &u_uncertainty &stop &diagnosis;
       }
     };
 
@@ -125,8 +134,9 @@ namespace mbshell
                       const std::vector<SweepRow> &rows);
     /// The rows of a table write_sweep_table wrote (throws naming the file
     /// and the line if it is not one); tables of earlier builds are read
-    /// too: 21 columns (no contact_fraction and min_gap_um) and 19 (nor
-    /// stopped_at_periods and diagnosis).
+    /// too: 23 columns (no settled, stop, u_settled and u_uncertainty), 21
+    /// (nor contact_fraction and min_gap_um) and 19 (nor stopped_at_periods
+    /// and diagnosis).
     std::vector<SweepRow>
     read_sweep_table(const std::string &filename);
   } // namespace dynamics
