@@ -10,12 +10,14 @@ buckles, largest |a_n| > BUCKLED, and V/V0 at maximum compression beside
 the static V/V0 at the same eps), and draws
 STUDY/results/speed-vs-frequency.png (the defects overlaid per case).
 
-The settled speed of a run is the mean of its per-period speeds over its
-last ten periods (an even number: whole cycles of a period-doubled
-response); its uncertainty is the spread (standard deviation) of the five
-two-period means in them. The run is settled when the means of the first
-and the last four of those ten periods differ by at most 3 % of the
-settled speed, or by 1 mm/s for slower runs (doc/sweeps.md, "Settling").
+The settled speed of a run, its uncertainty and whether it has settled
+are the settling rule of the programs (core/settling.h, doc/sweeps.md,
+"Run until settled") with k = 5 two-period means: the last ten periods
+counted back from the last (whole cycles of a period-doubled response),
+their mean, half the range of the five two-period means, and settled when
+that range is at most 2 % of the mean (or 1 mm/s) after at least ten
+periods. Runs of fewer periods give the mean of the whole cycles they
+have, and are not settled.
 At each frequency the longest run counts (the settling runs over the
 sweep's). The optimum is the ok run (not stopped by contact or a solver
 failure) of the largest settled speed.
@@ -32,10 +34,10 @@ import mode_spectra  # noqa: E402
 
 DEFECTS = ["literal", "cusp", "wide-deep"]
 EPS_F = {"I": 0.8, "II": 0.6}
-WINDOW = 10       # periods of the settled speed
-BLOCK = 4         # periods of the settling check's first and last blocks
-TOLERANCE = 0.03  # relative, of the settled speed
+PAIRS = 5         # k: two-period means over the last 2k periods
+TOLERANCE = 0.02  # relative, of their mean
 FLOOR = 1e-3      # m/s: the absolute tolerance of slow runs
+MINIMUM = 10      # periods
 BUCKLED = 0.1     # largest |a_n|, as Sweep/Buckling threshold
 
 
@@ -56,24 +58,22 @@ def folders(root, case, defect):
 
 
 def settled_speed(run):
-    """(u, spread, settled, periods, V_min, dominant modes) of a run folder
-    from its periods.csv."""
+    """(u, uncertainty, settled, periods, V_min, dominant modes) of a run
+    folder from its periods.csv, by the settling rule (above)."""
     p = results.rows(os.path.join(run, "periods.csv"))
-    n = len(p) - len(p) % 2
-    last = p[max(0, n - WINDOW):n]
+    k = min(PAIRS, len(p) // 2)
+    last = p[len(p) - 2 * k:]
     u = [float(r["u_mean_m_per_s"]) for r in last]
-    mean = sum(u) / len(u)
-    pairs = [0.5 * (u[i] + u[i + 1]) for i in range(0, len(u) - 1, 2)]
-    spread = math.sqrt(sum((x - mean) ** 2 for x in pairs) / max(1, len(pairs) - 1)) \
-        if len(pairs) > 1 else float("nan")
-    k = min(BLOCK, len(u) // 2)
-    change = abs(sum(u[-k:]) / k - sum(u[:k]) / k)
-    settled = len(u) >= 2 * BLOCK and change <= max(TOLERANCE * abs(mean), FLOOR)
+    pairs = [0.5 * (u[i] + u[i + 1]) for i in range(0, len(u), 2)]
+    mean = sum(pairs) / len(pairs)
+    uncertainty = 0.5 * (max(pairs) - min(pairs))
+    settled = len(p) >= max(MINIMUM, 2 * PAIRS) and \
+        max(pairs) - min(pairs) <= max(TOLERANCE * abs(mean), FLOOR)
     v_min = min(float(r["V_min"]) for r in last)
     amplitude = {m: max(max(abs(float(r[f"a{m}_min"])), abs(float(r[f"a{m}_max"]))) for r in last)
                  for m in range(2, 7)}
     modes = sorted(amplitude, key=amplitude.get, reverse=True)[:2]
-    return mean, spread, settled, len(p), v_min, modes
+    return mean, uncertainty, settled, len(p), v_min, modes
 
 
 def runs(sweeps, case):
@@ -235,7 +235,7 @@ def main():
             for f, (r, folder) in sorted(runs(sweeps, case).items()):
                 u, spread, settled, n, v_min, modes = settled_speed(folder)
                 points.append({"case": case, "defect": defect, "f_MHz": f"{f:g}", "periods": n,
-                               "u_settled_m_per_s": f"{u:.5g}", "u_spread_m_per_s": f"{spread:.3g}",
+                               "u_settled_m_per_s": f"{u:.5g}", "u_uncertainty_m_per_s": f"{spread:.3g}",
                                "settled": int(settled), "status": r["status"],
                                "V_min": f"{v_min:.4g}", "modes": "/".join(map(str, modes))})
                 if r["status"] == "ok" and (best is None or u > best[1]):
@@ -245,7 +245,7 @@ def main():
             if best:
                 f, u, spread, settled, n, v_min, modes = best
                 row.update({"f_opt_MHz": f"{f:g}", "f_opt_over_f_sf": f"{f / f_sf:.3g}",
-                            "u_peak_m_per_s": f"{u:.4g}", "u_spread_m_per_s": f"{spread:.2g}",
+                            "u_peak_m_per_s": f"{u:.4g}", "u_uncertainty_m_per_s": f"{spread:.2g}",
                             "periods": n, "settled": int(settled), "V_min_at_opt": f"{v_min:.3g}",
                             "dominant_modes": "/".join(map(str, modes))})
                 at_opt = os.path.join(mine, f"mode-spectra-f{f:g}MHz.csv")
@@ -266,7 +266,7 @@ def main():
             table.append(row)
     columns = ["case", "defect", "theta0", "w0", "R0_over_Rsph", "folds_eps", "f_sf_MHz", "f_c_MHz",
                "f_c_damping_ratio", "f_sf_minus_f_c_MHz", "f_opt_MHz", "f_opt_over_f_sf", "u_peak_m_per_s",
-               "u_spread_m_per_s", "periods", "settled", "V_min_at_opt", "dominant_modes",
+               "u_uncertainty_m_per_s", "periods", "settled", "V_min_at_opt", "dominant_modes",
                "response", "response_mode", "a_n_at_half_f", "a_n_at_f", "f_n_c_MHz",
                "mode_resonance_MHz", "f_n_sf_MHz"]
     write(os.path.join(out, "defects.csv"), columns, table)
@@ -320,7 +320,7 @@ def figure(points, path):
                 continue
             f = [float(q["f_MHz"]) for q in p]
             u = [float(q["u_settled_m_per_s"]) for q in p]
-            e = [float(q["u_spread_m_per_s"]) for q in p]
+            e = [float(q["u_uncertainty_m_per_s"]) for q in p]
             line = ax.errorbar(f, u, yerr=e, marker=marker, capsize=2, label=defect)
             for q, x, y in zip(p, f, u):
                 if not q["settled"] or q["status"] != "ok":
