@@ -99,8 +99,9 @@ namespace mbshell
                   "Two-period means",
                   settling.two_period_means,
                   "k: the speed has settled when the k two-period means of "
-                  "the last 2k periods agree within the tolerances.",
-                  dealii::Patterns::Integer(1, 50));
+                  "the last 2k periods agree within the tolerances (at "
+                  "least two means, so that there is something to compare).",
+                  dealii::Patterns::Integer(2, 50));
     add_parameter(prm,
                   "Tolerance",
                   settling.tolerance,

@@ -88,9 +88,9 @@ main()
       << std::endl;
 
   SettlingRule two     = rule;
-  two.two_period_means = 1; // the last two periods alone
+  two.two_period_means = 2; // the last four periods
   two.minimum_periods  = 2.;
-  MBSHELL_CHECK(first_settled(doubled, two) == 2, "k = 1");
-  out << "k = 1: settled at " << first_settled(doubled, two) << std::endl;
+  MBSHELL_CHECK(first_settled(doubled, two) == 4, "k = 2");
+  out << "k = 2: settled at " << first_settled(doubled, two) << std::endl;
   return 0;
 }

@@ -6,9 +6,10 @@
 #   four rows, the last at four periods) and says so, and the sweep's row
 #   says settled, stop = settled, u_settled = 0 within the floor;
 # * the dimpled Case I bubble on the coarse coupled mesh with tolerances 0
-#   never settles: it runs to Maximum periods = 2 and its row says
-#   max periods; --resume with Maximum periods = 3 continues it to three
-#   periods, and leaves the settled sphere's run as it was;
+#   and k = 2 never settles: it runs to Maximum periods = 4 and its row
+#   says max periods; --resume with Maximum periods = 5 continues it to
+#   five periods; a sweep of the settled sphere resumed with a longer
+#   maximum leaves its run as it was;
 # * a Minimum periods above the Maximum periods is refused, naming the
 #   entry, before anything is written.
 set -u
@@ -28,15 +29,15 @@ settling() { # minimum maximum k tolerance absolute
 grep -q "settled after 4 periods" sphere.log || fail "sphere: $(grep -i settled sphere.log)"
 grep -q "until settled, at most 10 periods" sphere.log || fail "sphere: the opening line"
 
-{ cat "$dimpled"; coarse_coupled_settings; settling 1 2 1 0 0
+{ cat "$dimpled"; coarse_coupled_settings; settling 4 4 2 0 0
   printf 'subsection Output\n  set Directory = sweep\n  set Test mode = true\n  set Interval in periods = 0.5\nend\n'
   printf 'subsection Sweep\n  set Case label = I\nend\n'; } > dimpled.prm
 "$sweep" dimpled.prm > dimpled.log 2>&1 || { cat dimpled.log; fail "the dimpled sweep"; }
 row() { /usr/bin/python3 -c "import csv,sys; r=list(csv.DictReader(open('$1')))[0]; print(r['periods_run'], r['settled'], r['stop'])"; }
-[ "$(row sweep/sweep.csv)" = "2 0 max periods" ] || fail "dimpled: $(row sweep/sweep.csv)"
-sed 's/Maximum periods = 2/Maximum periods = 3/' dimpled.prm > dimpled3.prm
+[ "$(row sweep/sweep.csv)" = "4 0 max periods" ] || fail "dimpled: $(row sweep/sweep.csv)"
+sed 's/Maximum periods = 4/Maximum periods = 5/' dimpled.prm > dimpled3.prm
 "$sweep" --resume dimpled3.prm > dimpled3.log 2>&1 || { cat dimpled3.log; fail "the resumed sweep"; }
-[ "$(row sweep/sweep.csv)" = "3 0 max periods" ] || fail "resumed: $(row sweep/sweep.csv)"
+[ "$(row sweep/sweep.csv)" = "5 0 max periods" ] || fail "resumed: $(row sweep/sweep.csv)"
 grep -q "resuming from" dimpled3.log || fail "the dimpled run was not resumed"
 
 { cat "$sphere"; settling 4 10 2 0.02 1e-6
