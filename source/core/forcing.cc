@@ -1,4 +1,5 @@
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
 
 #include <mbshell/core/exceptions.h>
 #include <mbshell/core/forcing.h>
@@ -68,31 +69,18 @@ namespace mbshell
       "by the rule of the Settling subsection, or at its Maximum periods "
       "(doc/sweeps.md, 'Settling').");
     prm.add_action("Duration in periods", [this](const std::string &text) {
-      const auto        first = text.find_first_not_of(" \t");
-      const auto        last  = text.find_last_not_of(" \t");
-      const std::string t =
-        first == std::string::npos ? "" : text.substr(first, last - first + 1);
+      const std::string t = dealii::Utilities::trim(text);
       if (t == "until settled")
         {
           until_settled = true;
           return;
         }
-      std::size_t used = 0;
-      double      value;
-      try
-        {
-          value = std::stod(t, &used);
-        }
-      catch (const std::logic_error &)
-        {
-          used = 0;
-        }
-      if (used == 0 || used != t.size() || !(value > 0.))
+      if (!dealii::Patterns::Double(0.).match(t) || !(std::stod(t) > 0.))
         throw BadParameter("Forcing/Duration in periods",
                            text,
                            "a positive number of periods or 'until settled'");
       until_settled = false;
-      periods       = value;
+      periods       = std::stod(t);
     });
     prm.enter_subsection("Settling");
     add_parameter(prm,
