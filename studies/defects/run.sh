@@ -71,6 +71,14 @@ run_dynamics() { # prm in WORK, its folder
   (cd "$work" && OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 \
     "$root/build/mbshell-dynamics" "$1" > "$2.log")
 }
+# The frequency sweep at the frequencies LIST for 30 periods, in WORK/STAGE
+# (resumed where it holds runs), its results into results/NAME/FOLDER.
+thirty_periods() { # stage list folder
+  variant sweep-case-$c-frequency.prm $name-$1.prm "Sweep/Frequencies (MHz)=$2" \
+    "Forcing/Duration in periods=30"
+  RESULTS=results/$name/$3 "$root/contrib/studies/sweep_study.sh" \
+    "$work/$name-$1.prm" "$here" "$work/$1"
+}
 case $stage in
   static)
     variant static-case-$c.prm $name-static.prm "Study/Spherical branch=false" \
@@ -155,18 +163,11 @@ case $stage in
       cp -r "$work/sweep/sweep/f${f}MHz-eps$eps_f" "$work/settle/sweep/"
       list="${list:+$list, }$f"
     done
-    variant sweep-case-$c-frequency.prm $name-settle.prm "Sweep/Frequencies (MHz)=$list" \
-      "Forcing/Duration in periods=30"
-    RESULTS=results/$name/settling "$root/contrib/studies/sweep_study.sh" \
-      "$work/$name-settle.prm" "$here" "$work/settle"
+    thirty_periods settle "$list" settling
     ;;
   peak)
     [ $# -gt 0 ] || usage
-    list=$(echo "$@" | sed 's/ /, /g')
-    variant sweep-case-$c-frequency.prm $name-peak.prm "Sweep/Frequencies (MHz)=$list" \
-      "Forcing/Duration in periods=30"
-    RESULTS=results/$name/peak "$root/contrib/studies/sweep_study.sh" \
-      "$work/$name-peak.prm" "$here" "$work/peak"
+    thirty_periods peak "$(echo "$@" | sed 's/ /, /g')" peak
     ;;
   spectra)
     [ $# -eq 1 ] || usage
