@@ -6,6 +6,7 @@ and set up matplotlib.
     import mbshell_results as results
     ts = results.timeseries(run)        # ts["t_us"], len(ts), ts.dtype.names
     for r in results.sweep(directory):  # dicts of strings, as csv gives them
+    results.write_rows(path, ["a", "b"], [{"a": 1, "b": "x, y"}])
     plt = results.pyplot()
     ...
     results.finish(fig, path)
@@ -19,6 +20,19 @@ def rows(path):
     sweep.csv's diagnosis, read whole)."""
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
+
+
+def write_rows(path, columns, table):
+    """Writes the dicts of table as a CSV table of the given columns (a
+    missing or None value as an empty field; a field with a comma or a
+    quote, such as a diagnosis, quoted as csv reads it back) and prints
+    the path."""
+    with open(path, "w", newline="") as f:
+        out = csv.writer(f, lineterminator="\n")
+        out.writerow(columns)
+        for r in table:
+            out.writerow(["" if r.get(c) is None else r.get(c) for c in columns])
+    print(path)
 
 
 def columns(path):

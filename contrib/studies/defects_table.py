@@ -269,11 +269,12 @@ def main():
                "u_uncertainty_m_per_s", "periods", "settled", "V_min_at_opt", "dominant_modes",
                "response", "response_mode", "a_n_at_half_f", "a_n_at_f", "f_n_c_MHz",
                "mode_resonance_MHz", "f_n_sf_MHz"]
-    write(os.path.join(out, "defects.csv"), columns, table)
-    write(os.path.join(out, "settled-speeds.csv"), list(points[0].keys()), points)
+    results.write_rows(os.path.join(out, "defects.csv"), columns, table)
+    results.write_rows(os.path.join(out, "settled-speeds.csv"), list(points[0].keys()), points)
     write_rules(table, os.path.join(out, "rules.csv"))
     if amplitudes:
-        write(os.path.join(out, "amplitude.csv"), list(amplitudes[0].keys())[1:], amplitudes)
+        results.write_rows(os.path.join(out, "amplitude.csv"), list(amplitudes[0].keys())[1:],
+                           amplitudes)
     figure(points, os.path.join(out, "speed-vs-frequency.png"))
     spectra_figure(table, out, os.path.join(out, "mode-spectra.png"))
     shapes_figure(amplitudes, out, os.path.join(out, "amplitude-shapes.png"))
@@ -299,15 +300,7 @@ def write_rules(table, path):
             q[name + "_MHz"] = f"{f:.3g}"
             q[name + "_error_MHz"] = f"{f - f_opt:+.2f}" if f == f else ""
         out.append(q)
-    write(path, list(out[0].keys()), out)
-
-
-def write(path, columns, rows):
-    with open(path, "w") as f:
-        f.write(",".join(columns) + "\n")
-        for r in rows:
-            f.write(",".join(str(r.get(c, "")) for c in columns) + "\n")
-    print(path)
+    results.write_rows(path, list(out[0].keys()), out)
 
 
 def figure(points, path):

@@ -86,12 +86,7 @@ def main():
                         "max_area_stretch": r.get("max_area_stretch", "nan"),
                         "run_status": r["status"], "diagnosis": r["diagnosis"]})
     path = os.path.join(study, "results", "map.csv")
-    with open(path, "w") as f:
-        f.write(",".join(COLUMNS) + "\n")
-        for r in out:
-            f.write(",".join('"%s"' % r[c].replace('"', '""') if c == "diagnosis" else str(r[c])
-                             for c in COLUMNS) + "\n")
-    print(path)
+    results.write_rows(path, COLUMNS, out)
     for case in sorted({r["case"] for r in out}):
         figure([r for r in out if r["case"] == case], case,
                os.path.join(study, "results", f"map-case-{case}.png"))

@@ -118,16 +118,19 @@ def main():
                "f_parabola_MHz", "f_indistinct_MHz", "runs_to_0.1_MHz", "runs_to_0.05_MHz",
                "dense_runs", "dense_periods", "dense_f_opt_MHz", "dense_u_opt_m_per_s",
                "dense_u_uncertainty_m_per_s", "f_best_minus_dense_MHz"]
-    write(os.path.join(study, "results", "searches.csv"), columns, table)
-    write(os.path.join(study, "results", "common-frequencies.csv"),
-          ["case", "defect", "f_MHz", "search_status", "search_periods", "search_u_m_per_s",
-           "search_uncertainty_m_per_s", "dense_status", "dense_periods", "dense_u_m_per_s",
-           "dense_uncertainty_m_per_s", "within_uncertainties"], common)
-    write(os.path.join(study, "results", "resolution.csv"),
-          ["case", "defect", "f_MHz", "elements", "status", "periods_run", "settled",
-           "u_settled_m_per_s", "u_uncertainty_m_per_s", "min_gap_um", "max_area_stretch",
-           "search_elements", "search_u_m_per_s", "search_uncertainty_m_per_s",
-           "relative_difference"], resolution(study))
+    results.write_rows(os.path.join(study, "results", "searches.csv"), columns, table)
+    common_columns = ["case", "defect", "f_MHz", "search_status", "search_periods",
+                      "search_u_m_per_s", "search_uncertainty_m_per_s", "dense_status",
+                      "dense_periods", "dense_u_m_per_s", "dense_uncertainty_m_per_s",
+                      "within_uncertainties"]
+    results.write_rows(os.path.join(study, "results", "common-frequencies.csv"), common_columns,
+                       common)
+    resolution_columns = ["case", "defect", "f_MHz", "elements", "status", "periods_run",
+                          "settled", "u_settled_m_per_s", "u_uncertainty_m_per_s", "min_gap_um",
+                          "max_area_stretch", "search_elements", "search_u_m_per_s",
+                          "search_uncertainty_m_per_s", "relative_difference"]
+    results.write_rows(os.path.join(study, "results", "resolution.csv"), resolution_columns,
+                       resolution(study))
     figure(curves, os.path.join(study, "results", "search-vs-sweep.png"))
 
 
@@ -170,14 +173,6 @@ def resolution(study):
                         "relative_difference": f"{(u - us) / us:+.3f}" if us > 0 else "nan",
                     })
     return out
-
-
-def write(path, columns, rows):
-    with open(path, "w") as f:
-        f.write(",".join(columns) + "\n")
-        for r in rows:
-            f.write(",".join("" if r.get(c) is None else str(r.get(c)) for c in columns) + "\n")
-    print(path)
 
 
 def figure(curves, path):

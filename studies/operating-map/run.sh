@@ -30,9 +30,7 @@ if [ "$stage" = design ]; then
   f=$1 eps=$2; shift 2
 fi
 source "$here/../../contrib/studies/study_setup.sh" "${1:-}"
-settling=("Forcing/Duration in periods=until settled" "Forcing/Settling/Two-period means=5"
-  "Forcing/Settling/Tolerance=0.02" "Forcing/Settling/Minimum periods=10"
-  "Forcing/Settling/Maximum periods=30")
+source "$here/../../contrib/studies/settling_entries.sh"
 variant() { # prm in WORK, entries
   local prm=$1; shift
   /usr/bin/python3 "$root/contrib/benchmarks/prm_variant.py" "$root/prm/sweep-case-$c-frequency.prm" \

@@ -27,6 +27,7 @@ c=$1 defect=$2; shift 2
 case $c in I) bracket="1.2, 2.2" ;; II) bracket="0.6, 1.3" ;; *) usage ;; esac
 source "$here/../../contrib/studies/defect_entries.sh"
 defect_entries "$c" "$defect" || usage
+source "$here/../../contrib/studies/settling_entries.sh"
 source "$here/../../contrib/studies/study_setup.sh" "${1:-}"
 name=case-$c-$defect
 search=("Sweep/Frequencies (MHz)=" "Sweep/Mode=optimum" "Sweep/Search/Bracket (MHz)=$bracket"
@@ -36,8 +37,5 @@ if [ -n "${ELEMENTS:-}" ]; then
   search=("Sweep/Frequencies (MHz)=$FREQUENCIES" "Shell/Number of elements=$ELEMENTS")
 fi
 /usr/bin/python3 "$root/contrib/benchmarks/prm_variant.py" "$root/prm/sweep-case-$c-frequency.prm" \
-  "$work/$name.prm" ${imperfection[@]+"${imperfection[@]}"} "${search[@]}" \
-  "Forcing/Duration in periods=until settled" "Forcing/Settling/Two-period means=5" \
-  "Forcing/Settling/Tolerance=0.02" "Forcing/Settling/Minimum periods=10" \
-  "Forcing/Settling/Maximum periods=30" > /dev/null
+  "$work/$name.prm" ${imperfection[@]+"${imperfection[@]}"} "${search[@]}" "${settling[@]}" > /dev/null
 RESULTS=results/$name "$root/contrib/studies/sweep_study.sh" "$work/$name.prm" "$here" "$work"
