@@ -4,7 +4,8 @@
 #             frequency x amplitude, one grid sweep (mbshell-sweep, two
 #             ranks), every run until settled (five two-period means
 #             within 2 %, 10 to 30 periods):
-#               Case I:  0.8-2.4 MHz in 0.2 steps x eps 0.3-1.5 in 0.3 steps
+#               Case I:  0.7-2.5 MHz in 0.2 steps x eps 0.3, 0.6, 0.8, 1.0,
+#                        1.2, 1.5
 #               Case II: 0.5-1.6 MHz in 0.1 steps x eps 0.2-1.0 in 0.2 steps
 #   design C F EPS
 #             at the drive F (MHz), EPS: the settled speed against the
@@ -39,7 +40,8 @@ variant() { # prm in WORK, entries
 case $stage in
   map)
     if [ "$c" = I ]; then
-      frequencies="0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0, 2.2, 2.4" amplitudes="0.3, 0.6, 0.9, 1.2, 1.5"
+      frequencies="0.7, 0.9, 1.1, 1.3, 1.5, 1.7, 1.9, 2.1, 2.3, 2.5"
+      amplitudes="0.3, 0.6, 0.8, 1.0, 1.2, 1.5"
     else
       frequencies="0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6"
       amplitudes="0.2, 0.4, 0.6, 0.8, 1.0"
