@@ -22,8 +22,16 @@ al. 2005, J. Acoust. Soc. Am. 118:3499): 0.072/chi, 3.6 % for chi = 2
 N/m. The shell law of the model stays elastic beyond it; a run marked
 ruptured is one whose shell a real lipid coat would not have kept.
 The settled speed and its uncertainty are the runs' own (Forcing/Settling).
+The column `sweep` names the results folder a row comes from.
 
-Usage: map_table.py STUDY   (the study's folder)
+The map's runs of the literal defect at the amplitude and shell of the
+dense sweeps (studies/defects: Case I at eps = 0.8, Case II at 0.6) and at
+one of their frequencies are written beside the dense sweeps' runs to
+STUDY/results/map-vs-dense.csv, with whether the two settled speeds agree
+within the sum of their settling uncertainties.
+
+Usage: map_table.py STUDY [ROOT]   (the study's folder; ROOT the
+       repository, default the one of this script)
 """
 import math
 import os
@@ -31,13 +39,15 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 import mbshell_results as results  # noqa: E402
+from defects_table import EPS_F  # noqa: E402
+from search_table import beside_dense, dense  # noqa: E402
 
 RUPTURE_AREA_STRAIN = 0.05
 INERTIAL_VOLUME = 8.0
 COLUMNS = ["case", "f_MHz", "eps", "chi_N_per_m", "kb_N_m", "periods_run",
            "u_settled_m_per_s", "u_uncertainty_m_per_s", "settled", "status",
            "ruptured", "V_min", "V_max", "min_area_stretch", "max_area_stretch",
-           "run_status", "diagnosis"]
+           "run_status", "diagnosis", "sweep"]
 
 
 def entry(prm, name):
@@ -48,6 +58,57 @@ def entry(prm, name):
             if s.startswith("set ") and s[4:].split("=")[0].strip() == name:
                 return s.split("=", 1)[1].strip()
     raise SystemExit(f"{prm}: no entry {name}")
+
+
+def imperfection(prm):
+    """The entries of the subsection Imperfection of a prm file, a dict."""
+    entries, inside = {}, False
+    with open(prm) as f:
+        for line in f:
+            s = line.split("#")[0].strip()
+            if s == "subsection Imperfection":
+                inside = True
+            elif inside and s == "end":
+                break
+            elif inside and s.startswith("set "):
+                key, value = s[4:].split("=", 1)
+                entries[key.strip()] = value.strip()
+    return entries
+
+
+def same_defect(run, reference):
+    """Whether a run's Imperfection entries have the values of every entry
+    the reference prm file sets."""
+    return all(run.get(key) == value for key, value in reference.items())
+
+
+def write_against_dense(root, rows, path):
+    """The map's rows at the dense sweeps' amplitude, shell and defect (the
+    Imperfection and Case entries of prm/sweep-case-C-frequency.prm), at a
+    frequency they ran, beside their runs (map-vs-dense.csv)."""
+    out = []
+    for case in sorted({r["case"] for r in rows}):
+        reference = os.path.join(root, "prm", f"sweep-case-{case}-frequency.prm")
+        if case not in EPS_F or not os.path.exists(reference):
+            continue
+        shell = (float(entry(reference, "Area dilatation modulus chi (N/m)")),
+                 float(entry(reference, "Bending modulus kb (N m)")))
+        literal = imperfection(reference)
+        by_f = {float(g["f_MHz"]): g for g in dense(root, case, "literal")}
+        for r in rows:
+            f = float(r["f_MHz"])
+            if r["case"] != case or not same_defect(r["imperfection"], literal) or f not in by_f or \
+                    abs(float(r["eps"]) - EPS_F[case]) > 1e-12 or \
+                    (float(r["chi_N_per_m"]), float(r["kb_N_m"])) != shell:
+                continue
+            out.append(beside_dense(
+                {"case": case, "f_MHz": r["f_MHz"], "eps": r["eps"], "status": r["status"],
+                 "periods_run": r["periods_run"]}, "map", abs(float(r["u_settled_m_per_s"])),
+                float(r["u_uncertainty_m_per_s"]), by_f[f]))
+    results.write_rows(path, ["case", "f_MHz", "eps", "map_status", "map_periods",
+                              "map_u_m_per_s", "map_uncertainty_m_per_s", "dense_status",
+                              "dense_periods", "dense_u_m_per_s", "dense_uncertainty_m_per_s",
+                              "within_uncertainties"], out)
 
 
 def status(row):
@@ -64,9 +125,11 @@ def ruptured(row):
 
 
 def main():
-    if len(sys.argv) != 2:
+    if len(sys.argv) not in (2, 3):
         sys.exit(__doc__)
     study = os.path.abspath(sys.argv[1])
+    root = os.path.abspath(sys.argv[2] if len(sys.argv) == 3 else
+                           os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
     out = []
     for name in sorted(os.listdir(os.path.join(study, "results"))):
         folder = os.path.join(study, "results", name)
@@ -84,9 +147,11 @@ def main():
                         "V_min": r["V_min"],
                         "V_max": r["V_max"], "min_area_stretch": r.get("min_area_stretch", "nan"),
                         "max_area_stretch": r.get("max_area_stretch", "nan"),
-                        "run_status": r["status"], "diagnosis": r["diagnosis"]})
+                        "run_status": r["status"], "diagnosis": r["diagnosis"],
+                        "sweep": name, "imperfection": imperfection(prm)})
     path = os.path.join(study, "results", "map.csv")
     results.write_rows(path, COLUMNS, out)
+    write_against_dense(root, out, os.path.join(study, "results", "map-vs-dense.csv"))
     for case in sorted({r["case"] for r in out}):
         figure([r for r in out if r["case"] == case], case,
                os.path.join(study, "results", f"map-case-{case}.png"))

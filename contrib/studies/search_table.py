@@ -56,6 +56,21 @@ def dense(root, case, defect):
     return [r for r in results.rows(path) if r["case"] == case and r["defect"] == defect]
 
 
+def beside_dense(row, prefix, u, du, dense_row):
+    """row extended by a run of a study (prefix_status, _periods, _u_m_per_s,
+    _uncertainty_m_per_s from its sweep.csv row) and the dense sweeps' run
+    at its frequency, and whether their settled speeds (magnitudes) agree
+    within the sum of their settling uncertainties."""
+    u_d, du_d = abs(float(dense_row["u_settled_m_per_s"])), float(dense_row["u_uncertainty_m_per_s"])
+    row.update({
+        f"{prefix}_status": row.pop("status"), f"{prefix}_periods": row.pop("periods_run"),
+        f"{prefix}_u_m_per_s": f"{u:.5g}", f"{prefix}_uncertainty_m_per_s": f"{du:.2g}",
+        "dense_status": dense_row["status"], "dense_periods": dense_row["periods"],
+        "dense_u_m_per_s": f"{u_d:.5g}", "dense_uncertainty_m_per_s": f"{du_d:.2g}",
+        "within_uncertainties": int(abs(u - u_d) <= du + du_d + 1e-12)})
+    return row
+
+
 def main():
     root = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else
                            os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
@@ -100,17 +115,11 @@ def main():
             for r in search:
                 f = float(r["f_MHz"])
                 if f in by_f:
-                    s, g = r, by_f[f]
-                    u_s, du_s = float(s["u_objective_m_per_s"]), float(s["u_uncertainty_m_per_s"])
-                    u_d, du_d = abs(float(g["u_settled_m_per_s"])), float(g["u_uncertainty_m_per_s"])
-                    common.append({
-                        "case": case, "defect": defect, "f_MHz": s["f_MHz"],
-                        "search_status": s["status"], "search_periods": s["periods_run"],
-                        "search_u_m_per_s": f"{u_s:.5g}", "search_uncertainty_m_per_s": f"{du_s:.2g}",
-                        "dense_status": g["status"], "dense_periods": g["periods"],
-                        "dense_u_m_per_s": f"{u_d:.5g}", "dense_uncertainty_m_per_s": f"{du_d:.2g}",
-                        "within_uncertainties": int(abs(u_s - u_d) <= du_s + du_d + 1e-12),
-                    })
+                    common.append(beside_dense(
+                        {"case": case, "defect": defect, "f_MHz": r["f_MHz"],
+                         "status": r["status"], "periods_run": r["periods_run"]}, "search",
+                        float(r["u_objective_m_per_s"]), float(r["u_uncertainty_m_per_s"]),
+                        by_f[f]))
             curves.append((case, defect, d, search, bracket(folder)))
     columns = ["case", "defect", "state", "bracket_MHz", "runs", "rounds", "periods",
                "settled_runs", "failed_runs", "f_best_MHz", "u_best_m_per_s",

@@ -9,9 +9,17 @@
 # * a 27-column row of an earlier build: ruptured is nan.
 # Every row is in map.csv with the shell's chi and k_b from the sweep's
 # parameters.prm, and the contour figure is drawn.
+# map-vs-dense.csv, against a hand-made repository (ROOT: its
+# prm/sweep-case-I-frequency.prm and dense sweeps' settled-speeds.csv):
+# of the Case I rows only those at the dense sweeps' eps = 0.8, shell and
+# defect and at a frequency they ran are compared, 1.7 MHz agreeing within
+# the uncertainties (|0.86 - 0.85| <= 0.002 + 0.01), 1.9 MHz not (|-0.3| vs
+# 0.2); eps = 0.6, a frequency the dense sweeps did not run, another
+# defect (w0 = 0.2) and another shell (chi = 1) are left out.
 set -u
 script=$1; dir=$2
-rm -rf "$dir"; mkdir -p "$dir/results/case-X" "$dir/results/case-Y"; cd "$dir"
+rm -rf "$dir"; mkdir -p "$dir/results/case-X" "$dir/results/case-Y" "$dir/results/case-I" \
+  "$dir/results/design-I" "$dir/root/prm" "$dir/root/studies/defects/results"; cd "$dir"
 fail() { echo "FAILED: $*"; exit 1; }
 printf 'subsection Case\n  set Area dilatation modulus chi (N/m) = 2 # default: 1\n  set Bending modulus kb (N m) = 7.4e-14\nend\n' \
   | tee results/case-X/parameters.prm > results/case-Y/parameters.prm
@@ -29,19 +37,47 @@ row() { # f eps V_max status stop u area_max diagnosis
 } > results/case-X/sweep.csv
 { echo "$head,diagnosis"; echo "Y,1,0.5,20,0.1,0,0.1,1,0.6,1.5,0.1,0.1,0,0,0,2,1,ok,20,1,0,1,1,settled,0.1,0.001,\"\""; } \
   > results/case-Y/sweep.csv
-/usr/bin/python3 "$script" . > map.log 2>&1 || { cat map.log; fail "map_table.py"; }
+shell() { printf 'subsection Case\n  set Area dilatation modulus chi (N/m) = %s\n  set Bending modulus kb (N m) = 3e-14\nend\n' "$1"; }
+defect() { printf 'subsection Imperfection\n  # the depth\n  set Amplitude w0    = %s # default: 0.1\n  set Profile = exponential\nend\n' "$1"; }
+{ shell 0.5; defect 0.1; } > root/prm/sweep-case-I-frequency.prm
+{ shell 0.5; defect 0.1; echo "subsection Sweep"; echo "  set Mode = grid"; echo "end"; } > results/case-I/parameters.prm
+{ shell 1; defect 0.1; } > results/design-I/parameters.prm
+printf 'case,defect,f_MHz,periods,u_settled_m_per_s,u_uncertainty_m_per_s,settled,status,V_min,modes\nI,literal,1.7,30,0.85,0.01,1,ok,0.5,4/5\nI,literal,1.9,30,0.2,0.01,0,ok,0.6,4/5\nI,cusp,1.5,30,0.4,0.01,1,ok,0.6,4/5\n' \
+  > root/studies/defects/results/settled-speeds.csv
+{ echo "$head,min_area_stretch,max_area_stretch,diagnosis"
+  row 1.7 0.8 1.5 ok settled 0.86 1.3 "" | sed 's/^X/I/'
+  row 1.9 0.8 1.5 ok settled -0.3 1.3 "" | sed 's/^X/I/'
+  row 1.7 0.6 1.5 ok settled 0.5 1.3 "" | sed 's/^X/I/'
+  row 1.5 0.8 1.5 ok settled 0.4 1.3 "" | sed 's/^X/I/'
+} > results/case-I/sweep.csv
+{ echo "$head,min_area_stretch,max_area_stretch,diagnosis"
+  row 1.7 0.8 1.5 ok settled 0.1 1.3 "" | sed 's/^X/I/'; } > results/design-I/sweep.csv
+mkdir -p results/case-I-cusp
+{ shell 0.5; defect 0.2; } > results/case-I-cusp/parameters.prm
+cp results/design-I/sweep.csv results/case-I-cusp/
+/usr/bin/python3 "$script" . root > map.log 2>&1 || { cat map.log; fail "map_table.py"; }
 /usr/bin/python3 - <<'PY' || fail "map.csv"
 import csv
 rows = list(csv.DictReader(open("results/map.csv")))
-got = [(r["case"], r["f_MHz"], r["eps"], r["status"], r["ruptured"], r["chi_N_per_m"], r["kb_N_m"]) for r in rows]
+got = [(r["case"], r["f_MHz"], r["eps"], r["status"], r["ruptured"], r["chi_N_per_m"], r["kb_N_m"]) for r in rows
+       if r["case"] != "I"]
 want = [("X", "1.0", "0.4", "ok", "0", "2", "7.4e-14"), ("X", "1.2", "0.4", "ok", "1", "2", "7.4e-14"),
         ("X", "1.0", "0.8", "collapse", "1", "2", "7.4e-14"), ("X", "1.2", "0.8", "contact", "1", "2", "7.4e-14"),
         ("X", "1.4", "0.4", "mesh", "1", "2", "7.4e-14"), ("X", "1.4", "0.8", "solver failure", "1", "2", "7.4e-14"),
         ("Y", "1", "0.5", "ok", "nan", "2", "7.4e-14")]
 assert got == want, "\n".join(map(str, got))
 assert all(r[c] != "" for r in rows for c in ("periods_run", "u_settled_m_per_s", "u_uncertainty_m_per_s", "settled"))
-assert rows[3]["diagnosis"] == "shell self-contact, at t = 1", rows[3]["diagnosis"]
+contact = [r for r in rows if r["case"] == "X"][3]
+assert contact["diagnosis"] == "shell self-contact, at t = 1", contact["diagnosis"]
+assert [(r["sweep"], r["f_MHz"], r["eps"]) for r in rows if r["case"] == "I"] == \
+    [("case-I", "1.7", "0.8"), ("case-I", "1.9", "0.8"), ("case-I", "1.7", "0.6"), ("case-I", "1.5", "0.8"),
+     ("case-I-cusp", "1.7", "0.8"), ("design-I", "1.7", "0.8")]
 print("map.csv: %d rows as the rule says" % len(rows))
+against = list(csv.DictReader(open("results/map-vs-dense.csv")))
+got = [(r["f_MHz"], r["eps"], r["map_u_m_per_s"], r["dense_u_m_per_s"], r["within_uncertainties"]) for r in against]
+assert got == [("1.7", "0.8", "0.86", "0.85", "1"), ("1.9", "0.8", "0.3", "0.2", "0")], got
+print("map-vs-dense.csv: the two comparable runs")
 PY
-[ -s results/map-case-X.png ] && [ -s results/map-case-Y.png ] || fail "the figures"
+[ -s results/map-case-X.png ] && [ -s results/map-case-Y.png ] && [ -s results/map-case-I.png ] ||
+  fail "the figures"
 echo "map_table: ok"
