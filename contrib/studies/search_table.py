@@ -71,56 +71,66 @@ def beside_dense(row, prefix, u, du, dense_row):
     return row
 
 
+def searches(study):
+    """(case, defect, folder) of every search in STUDY/results: the
+    case's bracket (case-C-DEFECT) and others (case-C-DEFECT-bracketLO-HI),
+    in the order of the cases and defects."""
+    folders = sorted(os.listdir(os.path.join(study, "results")))
+    for case in ("I", "II"):
+        for defect in DEFECTS:
+            base = f"case-{case}-{defect}"
+            for name in folders:
+                if (name == base or name.startswith(base + "-bracket")) and \
+                        os.path.exists(os.path.join(study, "results", name, "optimum.csv")):
+                    yield case, defect, os.path.join(study, "results", name)
+
+
 def main():
     root = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else
                            os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
     study = os.path.join(root, "studies", "optimum-search")
     table, common, curves = [], [], []
-    for case in ("I", "II"):
-        for defect in DEFECTS:
-            folder = os.path.join(study, "results", f"case-{case}-{defect}")
-            if not os.path.exists(os.path.join(folder, "optimum.csv")):
-                continue
-            opt = results.rows(os.path.join(folder, "optimum.csv"))[0]
-            search = results.rows(os.path.join(folder, "search.csv"))
-            sweep = results.rows(os.path.join(folder, "sweep.csv"))
-            d = dense(root, case, defect)
-            ok = [r for r in d if r["status"] == "ok"]
-            fastest = max(ok, key=lambda r: abs(float(r["u_settled_m_per_s"])))
-            f_best = float(opt["f_best_MHz"])
-            table.append({
-                "case": case, "defect": defect, "state": opt["state"],
-                "bracket_MHz": "%g-%g" % bracket(folder),
-                "runs": opt["runs"], "rounds": opt["rounds"],
-                "periods": sum(int(r["periods_run"]) for r in sweep),
-                "settled_runs": sum(int(r["settled"]) for r in sweep),
-                "failed_runs": sum(r["status"] != "ok" for r in sweep),
-                "f_best_MHz": opt["f_best_MHz"],
-                "u_best_m_per_s": f"{float(opt['u_best_m_per_s']):.4g}",
-                "u_uncertainty_m_per_s": f"{float(opt['u_uncertainty_m_per_s']):.2g}",
-                "best_settled": opt["settled"],
-                "lower_MHz": opt["lower_MHz"], "upper_MHz": opt["upper_MHz"],
-                "f_parabola_MHz": f"{float(opt['f_parabola_MHz']):.3f}",
-                "f_indistinct_MHz": f"{opt['f_indistinct_lower_MHz']}-{opt['f_indistinct_upper_MHz']}",
-                "runs_to_0.1_MHz": runs_to_bound(search, 0.1),
-                "runs_to_0.05_MHz": runs_to_bound(search, 0.05),
-                "dense_runs": len(d),
-                "dense_periods": sum(int(r["periods"]) for r in d),
-                "dense_f_opt_MHz": fastest["f_MHz"],
-                "dense_u_opt_m_per_s": f"{float(fastest['u_settled_m_per_s']):.4g}",
-                "dense_u_uncertainty_m_per_s": f"{float(fastest['u_uncertainty_m_per_s']):.2g}",
-                "f_best_minus_dense_MHz": f"{f_best - float(fastest['f_MHz']):+.3f}",
-            })
-            by_f = {float(r["f_MHz"]): r for r in d}
-            for r in search:
-                f = float(r["f_MHz"])
-                if f in by_f:
-                    common.append(beside_dense(
-                        {"case": case, "defect": defect, "f_MHz": r["f_MHz"],
-                         "status": r["status"], "periods_run": r["periods_run"]}, "search",
-                        float(r["u_objective_m_per_s"]), float(r["u_uncertainty_m_per_s"]),
-                        by_f[f]))
-            curves.append((case, defect, d, search, bracket(folder)))
+    for case, defect, folder in searches(study):
+        opt = results.rows(os.path.join(folder, "optimum.csv"))[0]
+        search = results.rows(os.path.join(folder, "search.csv"))
+        sweep = results.rows(os.path.join(folder, "sweep.csv"))
+        d = dense(root, case, defect)
+        ok = [r for r in d if r["status"] == "ok"]
+        fastest = max(ok, key=lambda r: abs(float(r["u_settled_m_per_s"])))
+        f_best = float(opt["f_best_MHz"])
+        table.append({
+            "case": case, "defect": defect, "state": opt["state"],
+            "bracket_MHz": "%g-%g" % bracket(folder),
+            "runs": opt["runs"], "rounds": opt["rounds"],
+            "periods": sum(int(r["periods_run"]) for r in sweep),
+            "settled_runs": sum(int(r["settled"]) for r in sweep),
+            "failed_runs": sum(r["status"] != "ok" for r in sweep),
+            "f_best_MHz": opt["f_best_MHz"],
+            "u_best_m_per_s": f"{float(opt['u_best_m_per_s']):.4g}",
+            "u_uncertainty_m_per_s": f"{float(opt['u_uncertainty_m_per_s']):.2g}",
+            "best_settled": opt["settled"],
+            "lower_MHz": opt["lower_MHz"], "upper_MHz": opt["upper_MHz"],
+            "f_parabola_MHz": f"{float(opt['f_parabola_MHz']):.3f}",
+            "f_indistinct_MHz": f"{opt['f_indistinct_lower_MHz']}-{opt['f_indistinct_upper_MHz']}",
+            "runs_to_0.1_MHz": runs_to_bound(search, 0.1),
+            "runs_to_0.05_MHz": runs_to_bound(search, 0.05),
+            "dense_runs": len(d),
+            "dense_periods": sum(int(r["periods"]) for r in d),
+            "dense_f_opt_MHz": fastest["f_MHz"],
+            "dense_u_opt_m_per_s": f"{float(fastest['u_settled_m_per_s']):.4g}",
+            "dense_u_uncertainty_m_per_s": f"{float(fastest['u_uncertainty_m_per_s']):.2g}",
+            "f_best_minus_dense_MHz": f"{f_best - float(fastest['f_MHz']):+.3f}",
+        })
+        by_f = {float(r["f_MHz"]): r for r in d}
+        for r in search:
+            f = float(r["f_MHz"])
+            if f in by_f:
+                common.append(beside_dense(
+                    {"case": case, "defect": defect, "f_MHz": r["f_MHz"],
+                     "status": r["status"], "periods_run": r["periods_run"]}, "search",
+                    float(r["u_objective_m_per_s"]), float(r["u_uncertainty_m_per_s"]),
+                    by_f[f]))
+        curves.append((case, defect, d, search, bracket(folder)))
     columns = ["case", "defect", "state", "bracket_MHz", "runs", "rounds", "periods",
                "settled_runs", "failed_runs", "f_best_MHz", "u_best_m_per_s",
                "u_uncertainty_m_per_s", "best_settled", "lower_MHz", "upper_MHz",
@@ -223,7 +233,7 @@ def figure(curves, path):
                 ax.plot(f, 0, "x", color="C3")
         best = search[-1]
         ax.axvspan(float(best["lower_MHz"]), float(best["upper_MHz"]), color="C0", alpha=0.15)
-        ax.set_title(f"Case {case}, {defect}")
+        ax.set_title(f"Case {case}, {defect}, {lo:g}-{hi:g} MHz")
         ax.set_xlabel("f (MHz)")
         ax.set_ylabel("settled speed (m/s)")
         ax.set_xlim(lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo))

@@ -13,7 +13,10 @@
 # With ELEMENTS=N and FREQUENCIES="F1, F2, ..." in the environment, the
 # runs of the search at those frequencies again with N shell elements (a
 # grid sweep of the same runs, the resolution check of the optimum),
-# results in results/case-C-DEFECT-Nel/.
+# results in results/case-C-DEFECT-Nel/. With BRACKET="LO, HI" the search
+# over that bracket instead of the case's, results in
+# results/case-C-DEFECT-bracketLO-HI/ (a second search of one island of ok
+# runs where runs between islands reach self-contact).
 # Usage: studies/optimum-search/run.sh C DEFECT [WORK]
 #   C: I or II; DEFECT: literal, cusp or wide-deep
 set -euo pipefail
@@ -30,6 +33,10 @@ defect_entries "$c" "$defect" || usage
 source "$here/../../contrib/studies/settling_entries.sh"
 source "$here/../../contrib/studies/study_setup.sh" "${1:-}"
 name=case-$c-$defect
+if [ -n "${BRACKET:-}" ]; then
+  bracket=$BRACKET
+  name=$name-bracket$(echo "$BRACKET" | tr -d ' ' | tr , -)
+fi
 search=("Sweep/Frequencies (MHz)=" "Sweep/Mode=optimum" "Sweep/Search/Bracket (MHz)=$bracket"
   "Sweep/Search/Tolerance (MHz)=0.02" "Sweep/Search/Runs per round=2" "Sweep/Search/Maximum runs=20")
 if [ -n "${ELEMENTS:-}" ]; then
