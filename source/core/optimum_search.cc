@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 namespace mbshell
@@ -75,15 +76,67 @@ namespace mbshell
     return b;
   }
 
+  std::vector<OptimumSearch::Bracket>
+  OptimumSearch::islands() const
+  {
+    std::vector<Bracket> found;
+    const double         lowest = -std::numeric_limits<double>::infinity();
+    for (auto v = values.begin(); v != values.end();)
+      {
+        if (v->second == lowest)
+          {
+            ++v;
+            continue;
+          }
+        // The island from v on; its largest value, of equal ones the first.
+        auto best = v;
+        for (; v != values.end() && v->second != lowest; ++v)
+          if (v->second > best->second)
+            best = v;
+        Bracket b;
+        b.best  = best->first;
+        b.value = best->second;
+        b.lower =
+          best == values.begin() ? settings.lower : std::prev(best)->first;
+        b.upper = std::next(best) == values.end() ? settings.upper :
+                                                    std::next(best)->first;
+        found.push_back(b);
+      }
+    return found;
+  }
+
+  bool
+  OptimumSearch::resolved(const Bracket &b) const
+  {
+    // Half a grid step of slack for the rounding of the points.
+    return std::max(b.best - b.lower, b.upper - b.best) <=
+           settings.tolerance + 0.5 * grid;
+  }
+
   bool
   OptimumSearch::converged() const
   {
     if (!feasible())
       return false;
-    const Bracket b = bracket();
-    // Half a grid step of slack for the rounding of the points.
-    return std::max(b.best - b.lower, b.upper - b.best) <=
-           settings.tolerance + 0.5 * grid;
+    if (!settings.every_island)
+      return resolved(bracket());
+    const auto all = islands();
+    return std::all_of(all.begin(), all.end(), [this](const Bracket &b) {
+      return resolved(b);
+    });
+  }
+
+  OptimumSearch::Bracket
+  OptimumSearch::target() const
+  {
+    const Bracket best = bracket();
+    if (!settings.every_island || !resolved(best))
+      return best;
+    std::optional<Bracket> next;
+    for (const Bracket &b : islands())
+      if (!resolved(b) && (!next || b.value > next->value))
+        next = b;
+    return next.value_or(best);
   }
 
   std::string
@@ -118,7 +171,7 @@ namespace mbshell
       {
         if (state() != "searching")
           return {};
-        const Bracket b     = bracket();
+        const Bracket b     = target();
         const double  left  = b.best - b.lower;
         const double  right = b.upper - b.best;
         if (n == 1)

@@ -148,7 +148,7 @@ namespace mbshell
           << "case,eps,state,runs,rounds,f_best_MHz,u_best_m_per_s,"
              "u_uncertainty_m_per_s,settled,lower_MHz,upper_MHz,"
              "f_parabola_MHz,f_indistinct_lower_MHz,"
-             "f_indistinct_upper_MHz\n";
+             "f_indistinct_upper_MHz,islands\n";
       for (const Search &s : searches)
         {
           const auto b = s.search.bracket();
@@ -160,7 +160,7 @@ namespace mbshell
             });
           if (best == s.records.end())
             {
-              out << "nan,nan,nan,0,nan,nan,nan,nan,nan\n";
+              out << "nan,nan,nan,0,nan,nan,nan,nan,nan,0\n";
               continue;
             }
           // The runs whose speed is within the two uncertainties of the
@@ -177,7 +177,7 @@ namespace mbshell
               << best->row.u_uncertainty << ',' << best->row.settled << ','
               << exact_text(b.lower) << ',' << exact_text(b.upper) << ','
               << s.search.parabolic_estimate() << ',' << exact_text(lo) << ','
-              << exact_text(hi) << '\n';
+              << exact_text(hi) << ',' << s.search.islands().size() << '\n';
         }
       check_written(out, filename);
     }

@@ -27,6 +27,8 @@ namespace mbshell
 
     const SelectionNames<SweepParameters::Mode> SweepParameters::mode_names =
       {{Mode::grid, "grid"}, {Mode::optimum, "optimum"}};
+    const SelectionNames<bool> SweepParameters::islands_names =
+      {{false, "best"}, {true, "every"}};
 
     void
     SweepParameters::add_parameters(ParameterHandler &prm)
@@ -92,6 +94,14 @@ namespace mbshell
                     search.maximum_runs,
                     "Optimum mode: the runs of one search at most.",
                     Patterns::Integer(2, 1000));
+      add_selection(prm,
+                    "Islands",
+                    search.every_island,
+                    islands_names,
+                    "Optimum mode: where failed runs cut the ok runs into "
+                    "islands, best: the maximum of the fastest run's island "
+                    "alone; every: of each island seen, the fastest first "
+                    "(doc/sweeps.md, 'Islands').");
       prm.leave_subsection();
       prm.leave_subsection();
     }

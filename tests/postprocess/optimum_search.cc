@@ -7,7 +7,17 @@
 // * a rise up to a cliff at 1.5 (infeasible above): the best point lies
 //   within the tolerance below the cliff;
 // * a monotone rise: the best point within the tolerance of the upper end;
-// * no feasible point: the search ends after its seed.
+// * no feasible point: the search ends after its seed;
+// * two islands of feasible points: a slow rise to a cliff at 1.4 below
+//   an infeasible band [1.4, 1.7) and a faster hump at 1.95 above it
+//   (infeasible from 2.2), the cliff's edge the highest: the seed lands
+//   on the hump, and the search of the best island converges there
+//   (within the tolerance of 1.95); with every island it goes on to the
+//   cliff and ends within the tolerance below 1.4 (two runs a round; the
+//   golden seed lands in the band and on the hump, no run of it below
+//   the band, so that island is never seen and both searches end on the
+//   hump). On the objectives of one island every island makes the same
+//   runs as the best island.
 // The number of runs is bounded by hand: with two runs a round the seed's
 // sides are W/3 and every round halves them, so ceil(log2(W/(3 tol))) = 5
 // rounds after the seed, 12 runs; golden section (one run a round) leaves
@@ -20,6 +30,8 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "../tests.h"
 
@@ -31,13 +43,14 @@ namespace
   {
     OptimumSearch::Bracket bracket;
     double                 estimate = 0.;
-    std::size_t            runs = 0, rounds = 0;
+    std::size_t            runs = 0, rounds = 0, islands = 0;
     std::string            state;
   };
 
   Outcome
   search(const std::function<double(double)> &objective,
-         const unsigned int                   runs_per_round)
+         const unsigned int                   runs_per_round,
+         const bool                           every_island = false)
   {
     OptimumSearch::Settings s;
     s.lower          = 0.8;
@@ -45,6 +58,7 @@ namespace
     s.tolerance      = 0.02;
     s.runs_per_round = runs_per_round;
     s.maximum_runs   = 40;
+    s.every_island   = every_island;
     OptimumSearch search(s);
     Outcome       o;
     for (auto round = search.next_round(); !round.empty();
@@ -59,6 +73,7 @@ namespace
     o.estimate = search.parabolic_estimate();
     o.runs     = search.runs();
     o.state    = search.state();
+    o.islands  = search.islands().size();
     return o;
   }
 
@@ -72,7 +87,7 @@ namespace
         << o.rounds << " rounds, best " << o.bracket.best << " in ["
         << o.bracket.lower << ", " << o.bracket.upper << "], |best - " << x_max
         << "| = " << std::abs(o.bracket.best - x_max) << ", parabola "
-        << o.estimate << std::endl;
+        << o.estimate << ", " << o.islands << " island(s)" << std::endl;
   }
 } // namespace
 
@@ -86,8 +101,13 @@ main()
   const auto peak     = [](double x) {
     return 1. / ((x - 1.75) * (x - 1.75) + 0.05 * 0.05);
   };
-  const auto cliff = [inf](double x) { return x <= 1.5 ? x : -inf; };
-  const auto rise  = [](double x) { return x; };
+  const auto cliff   = [inf](double x) { return x <= 1.5 ? x : -inf; };
+  const auto rise    = [](double x) { return x; };
+  const auto islands = [inf](double x) {
+    return x < 1.4             ? 6. * std::exp(-(1.4 - x) / 0.03) :
+           x < 1.7 || x >= 2.2 ? -inf :
+                                 3. - 10. * (x - 1.95) * (x - 1.95);
+  };
 
   for (const unsigned int n : {2u, 1u})
     {
@@ -116,6 +136,36 @@ main()
       report(out, "peak" + tag, l, 1.75);
       report(out, "cliff" + tag, c, 1.5);
       report(out, "rise" + tag, r, 2.4);
+
+      // One island: every island makes the same runs.
+      for (const auto &[objective, o] :
+           std::vector<std::pair<std::function<double(double)>, Outcome>>{
+             {parabola, p}, {peak, l}, {cliff, c}, {rise, r}})
+        {
+          const Outcome e = search(objective, n, true);
+          MBSHELL_CHECK(e.runs == o.runs && e.bracket.best == o.bracket.best &&
+                          e.islands == 1,
+                        e.runs << " runs, best " << e.bracket.best << tag);
+        }
+
+      // Two islands.
+      const Outcome best_island = search(islands, n);
+      const Outcome every       = search(islands, n, true);
+      MBSHELL_CHECK(best_island.state == "converged" &&
+                      std::abs(best_island.bracket.best - 1.95) <= tol,
+                    best_island.bracket.best << tag);
+      if (n == 2)
+        MBSHELL_CHECK(every.state == "converged" && every.islands == 2 &&
+                        every.bracket.best < 1.4 &&
+                        1.4 - every.bracket.best <= tol,
+                      every.state << " " << every.bracket.best << " "
+                                  << every.islands << tag);
+      else
+        MBSHELL_CHECK(every.runs == best_island.runs &&
+                        every.bracket.best == best_island.bracket.best,
+                      every.bracket.best << tag);
+      report(out, "two islands, the best" + tag, best_island, 1.95);
+      report(out, "two islands, every" + tag, every, 1.4);
 
       OptimumSearch::Settings s;
       s.lower = 0.8, s.upper = 2.4, s.runs_per_round = n;

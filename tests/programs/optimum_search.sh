@@ -68,7 +68,8 @@ sed 's#set Directory = search#set Directory = stopped#' search.prm > stopped.prm
 pid=$!
 for i in $(seq 600); do [ -f stopped/search.csv ] && break; sleep 0.1; done
 kill -TERM $pid; wait $pid && fail "the stopped search ended with status 0"
-grep -q ",converged$" stopped/optimum.csv 2>/dev/null && fail "the search ended before it was stopped"
+awk -F, 'NR > 1 && $3 == "converged"' stopped/optimum.csv 2>/dev/null | grep -q . &&
+  fail "the search ended before it was stopped"
 "$sweep" --resume stopped.prm > stopped-resume.log 2>&1 || { cat stopped-resume.log; fail "the resumed killed search"; }
 cmp -s stopped/search.csv search-first.csv || fail "the killed and resumed search.csv differs: $(diff stopped/search.csv search-first.csv)"
 cmp -s stopped/optimum.csv optimum-first.csv || fail "the killed and resumed optimum.csv differs"

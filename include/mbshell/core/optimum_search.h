@@ -26,6 +26,13 @@ namespace mbshell
    * feasible part where the objective rises up to it. Points are rounded
    * to a tenth of the tolerance, rounded down to a power of ten. The
    * points depend only on the values returned, not on who computed them.
+   *
+   * Infeasible points can cut the feasible ones into islands (runs of
+   * consecutive feasible points), each with a maximum of its own. With
+   * every_island, a search that has converged on the island of its best
+   * point goes on to the other islands, the best first, until each is
+   * bounded to the tolerance; on one island it makes the same runs as
+   * without.
    */
   class OptimumSearch
   {
@@ -36,6 +43,8 @@ namespace mbshell
       double       tolerance      = 0.02;
       unsigned int runs_per_round = 2;
       unsigned int maximum_runs   = 30;
+      /// Bound the maximum of every island, not only of the best one.
+      bool every_island = false;
     };
 
     explicit OptimumSearch(const Settings &settings);
@@ -55,6 +64,11 @@ namespace mbshell
     };
     Bracket
     bracket() const;
+    /// The islands of feasible points in the order of x, each as its
+    /// best point, the value there and its neighbours (evaluated points
+    /// or the bracket's ends).
+    std::vector<Bracket>
+    islands() const;
     /// The vertex of the parabola through the best point and its two
     /// evaluated, feasible neighbours (the best point when it has not two
     /// or the parabola does not open downwards).
@@ -81,6 +95,14 @@ namespace mbshell
     std::map<double, double> values;
     bool
     converged() const;
+    /// Whether both sides of a bracket's best point are within the
+    /// tolerance.
+    bool
+    resolved(const Bracket &b) const;
+    /// The bracket the next round refines: the best point's, or with
+    /// every_island once that is resolved, the best unresolved island's.
+    Bracket
+    target() const;
     bool
     feasible() const;
     double

@@ -35,10 +35,12 @@ namespace mbshell
       };
       static const SelectionNames<Mode> mode_names;
       Mode                              mode = Mode::grid;
+      /// Search/Islands: best or every (search.every_island).
+      static const SelectionNames<bool> islands_names;
       std::vector<double> frequencies_MHz; // empty: the base frequency
       std::vector<double> amplitudes;      // empty: the base amplitude
       /// The optimum mode's bracket, tolerance and runs (MHz).
-      OptimumSearch::Settings search{0.5, 2.5, 0.02, 2, 30};
+      OptimumSearch::Settings search{0.5, 2.5, 0.02, 2, 30, false};
       std::vector<double>     bracket_MHz; // read into search
       /// buckled: the largest |a_n| (n = 2..6) over the run above this.
       double      buckling_threshold = 0.1;
