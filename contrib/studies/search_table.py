@@ -72,17 +72,13 @@ def beside_dense(row, prefix, u, du, dense_row):
 
 
 def searches(study):
-    """(case, defect, folder) of every search in STUDY/results: the
-    case's bracket (case-C-DEFECT) and others (case-C-DEFECT-bracketLO-HI),
-    in the order of the cases and defects."""
-    folders = sorted(os.listdir(os.path.join(study, "results")))
+    """(case, defect, folder) of every search in STUDY/results
+    (case-C-DEFECT), in the order of the cases and defects."""
     for case in ("I", "II"):
         for defect in DEFECTS:
-            base = f"case-{case}-{defect}"
-            for name in folders:
-                if (name == base or name.startswith(base + "-bracket")) and \
-                        os.path.exists(os.path.join(study, "results", name, "optimum.csv")):
-                    yield case, defect, os.path.join(study, "results", name)
+            folder = os.path.join(study, "results", f"case-{case}-{defect}")
+            if os.path.exists(os.path.join(folder, "optimum.csv")):
+                yield case, defect, folder
 
 
 def main():

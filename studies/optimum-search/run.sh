@@ -1,7 +1,8 @@
 #!/bin/bash
 # The search for the fastest frequency (README.md beside this file;
 # doc/sweeps.md, "Finding the optimum"): mbshell-sweep in Sweep/Mode =
-# optimum on two ranks, two runs a round, to 0.02 MHz, over the bracket of
+# optimum on two ranks, two runs a round, to 0.02 MHz, every island of ok
+# runs between failed ones (Sweep/Search/Islands = every), over the bracket of
 # the case (Case I 1.2-2.2 MHz, Case II 0.6-1.3 MHz), every run until its
 # speed has settled by the rule of studies/defects (five two-period means
 # within 2 %, at least 10 and at most 30 periods). The base prm file is
@@ -13,10 +14,7 @@
 # With ELEMENTS=N and FREQUENCIES="F1, F2, ..." in the environment, the
 # runs of the search at those frequencies again with N shell elements (a
 # grid sweep of the same runs, the resolution check of the optimum),
-# results in results/case-C-DEFECT-Nel/. With BRACKET="LO, HI" the search
-# over that bracket instead of the case's, results in
-# results/case-C-DEFECT-bracketLO-HI/ (a second search of one island of ok
-# runs where runs between islands reach self-contact).
+# results in results/case-C-DEFECT-Nel/.
 # Usage: studies/optimum-search/run.sh C DEFECT [WORK]
 #   C: I or II; DEFECT: literal, cusp or wide-deep
 set -euo pipefail
@@ -33,12 +31,9 @@ defect_entries "$c" "$defect" || usage
 source "$here/../../contrib/studies/settling_entries.sh"
 source "$here/../../contrib/studies/study_setup.sh" "${1:-}"
 name=case-$c-$defect
-if [ -n "${BRACKET:-}" ]; then
-  bracket=$BRACKET
-  name=$name-bracket$(echo "$BRACKET" | tr -d ' ' | tr , -)
-fi
 search=("Sweep/Frequencies (MHz)=" "Sweep/Mode=optimum" "Sweep/Search/Bracket (MHz)=$bracket"
-  "Sweep/Search/Tolerance (MHz)=0.02" "Sweep/Search/Runs per round=2" "Sweep/Search/Maximum runs=20")
+  "Sweep/Search/Tolerance (MHz)=0.02" "Sweep/Search/Runs per round=2" "Sweep/Search/Maximum runs=30"
+  "Sweep/Search/Islands=every")
 if [ -n "${ELEMENTS:-}" ]; then
   name=$name-${ELEMENTS}el
   search=("Sweep/Frequencies (MHz)=$FREQUENCIES" "Shell/Number of elements=$ELEMENTS")
