@@ -57,10 +57,11 @@ def folders(root, case, defect):
             [os.path.join(mine, "sweep"), os.path.join(mine, "settling"), os.path.join(mine, "peak")])
 
 
-def settled_speed(run):
+def settled_speed(run, periods=None):
     """(u, uncertainty, settled, periods, V_min, dominant modes) of a run
-    folder from its periods.csv, by the settling rule (above)."""
-    p = results.rows(os.path.join(run, "periods.csv"))
+    folder from its periods.csv (its first `periods` periods if given), by
+    the settling rule (above)."""
+    p = results.rows(os.path.join(run, "periods.csv"))[:periods]
     k = min(PAIRS, len(p) // 2)
     last = p[len(p) - 2 * k:]
     u = [float(r["u_mean_m_per_s"]) for r in last]

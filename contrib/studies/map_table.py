@@ -28,7 +28,9 @@ The map's runs of the literal defect at the amplitude and shell of the
 dense sweeps (studies/defects: Case I at eps = 0.8, Case II at 0.6) and at
 one of their frequencies are written beside the dense sweeps' runs to
 STUDY/results/map-vs-dense.csv, with whether the two settled speeds agree
-within the sum of their settling uncertainties.
+within the sum of their settling uncertainties. STUDY/results/fastest.csv
+has, per sweep and amplitude, the fastest ok run and the count of runs of
+each status.
 
 Usage: map_table.py STUDY [ROOT]   (the study's folder; ROOT the
        repository, default the one of this script)
@@ -39,7 +41,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 import mbshell_results as results  # noqa: E402
-from defects_table import EPS_F  # noqa: E402
+from defects_table import EPS_F, settled_speed  # noqa: E402
 from search_table import beside_dense, dense  # noqa: E402
 
 RUPTURE_AREA_STRAIN = 0.05
@@ -101,14 +103,48 @@ def write_against_dense(root, rows, path):
                     abs(float(r["eps"]) - EPS_F[case]) > 1e-12 or \
                     (float(r["chi_N_per_m"]), float(r["kb_N_m"])) != shell:
                 continue
-            out.append(beside_dense(
+            row = beside_dense(
                 {"case": case, "f_MHz": r["f_MHz"], "eps": r["eps"], "status": r["status"],
                  "periods_run": r["periods_run"]}, "map", abs(float(r["u_settled_m_per_s"])),
-                float(r["u_uncertainty_m_per_s"]), by_f[f]))
+                float(r["u_uncertainty_m_per_s"]), by_f[f])
+            # The same rule over the map run's first periods, as many as
+            # the dense run's: the two runs are the same run up to there.
+            n = int(by_f[f]["periods"])
+            run = os.path.join(r["folder"], f"f{r['f_MHz']}MHz-eps{r['eps']}")
+            if int(r["periods_run"]) >= n and os.path.exists(os.path.join(run, "periods.csv")):
+                row["map_u_over_dense_periods_m_per_s"] = f"{abs(settled_speed(run, n)[0]):.5g}"
+            out.append(row)
     results.write_rows(path, ["case", "f_MHz", "eps", "map_status", "map_periods",
                               "map_u_m_per_s", "map_uncertainty_m_per_s", "dense_status",
                               "dense_periods", "dense_u_m_per_s", "dense_uncertainty_m_per_s",
-                              "within_uncertainties"], out)
+                              "within_uncertainties", "map_u_over_dense_periods_m_per_s"], out)
+
+
+def write_fastest(rows, path):
+    """Per sweep and amplitude: the fastest ok run, and the runs of each
+    other status (fastest.csv)."""
+    out = []
+    for sweep in sorted({r["sweep"] for r in rows}):
+        for eps in sorted({float(r["eps"]) for r in rows if r["sweep"] == sweep}):
+            at = [r for r in rows if r["sweep"] == sweep and float(r["eps"]) == eps]
+            ok = [r for r in at if r["status"] == "ok"]
+            q = {"sweep": sweep, "case": at[0]["case"], "eps": at[0]["eps"], "runs": len(at),
+                 "ok": len(ok), "contact": sum(r["status"] == "contact" for r in at),
+                 "mesh": sum(r["status"] == "mesh" for r in at),
+                 "collapse": sum(r["status"] == "collapse" for r in at),
+                 "solver_failure": sum(r["status"] == "solver failure" for r in at)}
+            if ok:
+                best = max(ok, key=lambda r: abs(float(r["u_settled_m_per_s"])))
+                q.update({"f_fastest_MHz": best["f_MHz"],
+                          "u_fastest_m_per_s": f"{abs(float(best['u_settled_m_per_s'])):.4g}",
+                          "u_uncertainty_m_per_s": f"{float(best['u_uncertainty_m_per_s']):.2g}",
+                          "settled": best["settled"], "V_max": f"{float(best['V_max']):.3g}",
+                          "max_area_stretch": f"{float(best['max_area_stretch']):.3g}"})
+            out.append(q)
+    results.write_rows(path, ["sweep", "case", "eps", "runs", "ok", "contact", "mesh", "collapse",
+                              "solver_failure", "f_fastest_MHz", "u_fastest_m_per_s",
+                              "u_uncertainty_m_per_s", "settled", "V_max", "max_area_stretch"],
+                       out)
 
 
 def status(row):
@@ -148,10 +184,12 @@ def main():
                         "V_max": r["V_max"], "min_area_stretch": r.get("min_area_stretch", "nan"),
                         "max_area_stretch": r.get("max_area_stretch", "nan"),
                         "run_status": r["status"], "diagnosis": r["diagnosis"],
-                        "sweep": name, "imperfection": imperfection(prm)})
+                        "sweep": name, "imperfection": imperfection(prm),
+                        "folder": folder})
     path = os.path.join(study, "results", "map.csv")
     results.write_rows(path, COLUMNS, out)
     write_against_dense(root, out, os.path.join(study, "results", "map-vs-dense.csv"))
+    write_fastest(out, os.path.join(study, "results", "fastest.csv"))
     for case in sorted({r["case"] for r in out}):
         figure([r for r in out if r["case"] == case], case,
                os.path.join(study, "results", f"map-case-{case}.png"))
@@ -173,10 +211,16 @@ def figure(rows, case, path):
             u[i, j] = abs(float(r["u_settled_m_per_s"]))
         ok[i, j] = r["status"] == "ok"
         intact[i, j] = r["status"] == "ok" and r["ruptured"] == 0
-    fig, ax = plt.subplots(figsize=(6, 4.2))
+    fig, ax = plt.subplots(figsize=(6.5, 5))
     if len(fs) > 1 and len(es) > 1:
-        c = ax.contourf(fs, es, np.ma.masked_invalid(u), levels=12, cmap="viridis")
-        fig.colorbar(c, ax=ax, label="settled speed (m/s)")
+        # Logarithmic levels from 1 mm/s (the settling rule's floor): the
+        # speeds span five decades.
+        from matplotlib.colors import LogNorm
+        top = max(np.nanmax(u), 2e-3)
+        levels = np.logspace(-3, np.log10(top), 13)
+        c = ax.contourf(fs, es, np.ma.masked_invalid(np.clip(u, 1e-3, None)), levels=levels,
+                        norm=LogNorm(), cmap="viridis")
+        fig.colorbar(c, ax=ax, label="settled speed (m/s)", format="%.3g")
         ax.contour(fs, es, ok, levels=[0.5], colors="r", linewidths=1.5)
         if intact.any() and not intact.all():
             ax.contour(fs, es, intact, levels=[0.5], colors="orange", linestyles="--")
@@ -197,9 +241,10 @@ def figure(rows, case, path):
     ax.set_ylim(es[0] - pad(es), es[-1] + pad(es))
     ax.set_xlabel("f (MHz)")
     ax.set_ylabel("forcing amplitude eps")
-    ax.set_title(f"Case {case}: settled speed; red: edge of the ok runs,\n"
-                 f"dashed orange: areal strain {RUPTURE_AREA_STRAIN:.0%}", fontsize=9)
-    ax.legend(fontsize=7, loc="upper right")
+    strain = (f"dashed orange: areal strain {RUPTURE_AREA_STRAIN:.0%}" if intact.any() else
+              f"every run beyond {RUPTURE_AREA_STRAIN:.0%} areal strain")
+    ax.set_title(f"Case {case}: settled speed; red: edge of the ok runs;\n{strain}", fontsize=9)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=4)
     results.finish(fig, path)
 
 
