@@ -30,7 +30,8 @@ one of their frequencies are written beside the dense sweeps' runs to
 STUDY/results/map-vs-dense.csv, with whether the two settled speeds agree
 within the sum of their settling uncertainties. STUDY/results/fastest.csv
 has, per sweep and amplitude, the fastest ok run and the count of runs of
-each status.
+each status; STUDY/results/design.csv the runs of the shell grids
+(results/design-*), by chi and k_b.
 
 Usage: map_table.py STUDY [ROOT]   (the study's folder; ROOT the
        repository, default the one of this script)
@@ -190,8 +191,17 @@ def main():
     results.write_rows(path, COLUMNS, out)
     write_against_dense(root, out, os.path.join(study, "results", "map-vs-dense.csv"))
     write_fastest(out, os.path.join(study, "results", "fastest.csv"))
-    for case in sorted({r["case"] for r in out}):
-        figure([r for r in out if r["case"] == case], case,
+    design = [r for r in out if r["sweep"].startswith("design-")]
+    if design:
+        results.write_rows(os.path.join(study, "results", "design.csv"),
+                           ["case", "f_MHz", "eps", "chi_N_per_m", "kb_N_m", "status",
+                            "periods_run", "u_settled_m_per_s", "u_uncertainty_m_per_s",
+                            "settled", "V_max", "max_area_stretch"],
+                           sorted(design, key=lambda r: (r["case"], float(r["chi_N_per_m"]),
+                                                         float(r["kb_N_m"]))))
+    # A figure per map sweep (results/case-C), not of the shell grids.
+    for case in sorted({r["case"] for r in out if r["sweep"] == f"case-{r['case']}"}):
+        figure([r for r in out if r["sweep"] == f"case-{case}"], case,
                os.path.join(study, "results", f"map-case-{case}.png"))
 
 
