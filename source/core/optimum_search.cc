@@ -15,7 +15,35 @@ namespace mbshell
   namespace
   {
     const double golden = 0.5 * (std::sqrt(5.) - 1.); // 0.618...
-  }
+
+    /// The point of the largest value in [first, last); of equal ones the
+    /// first.
+    template <typename Iterator>
+    Iterator
+    first_largest(const Iterator first, const Iterator last)
+    {
+      return std::max_element(first, last, [](const auto &a, const auto &b) {
+        return a.second < b.second;
+      });
+    }
+
+    /// A point of values, its value and its neighbours (evaluated points
+    /// or the bracket's ends, lower and upper).
+    OptimumSearch::Bracket
+    around(const std::map<double, double>                &values,
+           const std::map<double, double>::const_iterator best,
+           const double                                   lower,
+           const double                                   upper)
+    {
+      OptimumSearch::Bracket b;
+      b.best  = best->first;
+      b.value = best->second;
+      b.lower = best == values.begin() ? lower : std::prev(best)->first;
+      b.upper =
+        std::next(best) == values.end() ? upper : std::next(best)->first;
+      return b;
+    }
+  } // namespace
 
   OptimumSearch::OptimumSearch(const Settings &s)
     : settings(s)
@@ -55,25 +83,19 @@ namespace mbshell
   OptimumSearch::Bracket
   OptimumSearch::bracket() const
   {
-    Bracket b;
-    b.lower = settings.lower;
-    b.upper = settings.upper;
-    b.best  = 0.5 * (b.lower + b.upper);
-    b.value = -std::numeric_limits<double>::infinity();
     if (values.empty())
-      return b;
-    // The largest value; of equal ones the first.
-    auto best = values.begin();
-    for (auto v = values.begin(); v != values.end(); ++v)
-      if (v->second > best->second)
-        best = v;
-    b.best  = best->first;
-    b.value = best->second;
-    if (best != values.begin())
-      b.lower = std::prev(best)->first;
-    if (std::next(best) != values.end())
-      b.upper = std::next(best)->first;
-    return b;
+      {
+        Bracket b;
+        b.lower = settings.lower;
+        b.upper = settings.upper;
+        b.best  = 0.5 * (b.lower + b.upper);
+        b.value = -std::numeric_limits<double>::infinity();
+        return b;
+      }
+    return around(values,
+                  first_largest(values.begin(), values.end()),
+                  settings.lower,
+                  settings.upper);
   }
 
   std::vector<OptimumSearch::Bracket>
@@ -88,19 +110,12 @@ namespace mbshell
             ++v;
             continue;
           }
-        // The island from v on; its largest value, of equal ones the first.
-        auto best = v;
-        for (; v != values.end() && v->second != lowest; ++v)
-          if (v->second > best->second)
-            best = v;
-        Bracket b;
-        b.best  = best->first;
-        b.value = best->second;
-        b.lower =
-          best == values.begin() ? settings.lower : std::prev(best)->first;
-        b.upper = std::next(best) == values.end() ? settings.upper :
-                                                    std::next(best)->first;
-        found.push_back(b);
+        // The island from v up to the next infeasible point.
+        const auto first = v;
+        while (v != values.end() && v->second != lowest)
+          ++v;
+        found.push_back(around(
+          values, first_largest(first, v), settings.lower, settings.upper));
       }
     return found;
   }
