@@ -7,6 +7,7 @@ and set up matplotlib.
     ts = results.timeseries(run)        # ts["t_us"], len(ts), ts.dtype.names
     for r in results.sweep(directory):  # dicts of strings, as csv gives them
     results.write_rows(path, ["a", "b"], [{"a": 1, "b": "x, y"}])
+    results.parameter(prm, "Shell/Number of elements")  # a value's text
     plt = results.pyplot()
     ...
     results.finish(fig, path)
@@ -20,6 +21,32 @@ def rows(path):
     sweep.csv's diagnosis, read whole)."""
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
+
+
+def parameters(path):
+    """The entries of a deal.II parameter file (a run's parameters.prm) as
+    a dict from "Subsection/.../Name" to the value's text, comments cut."""
+    entries, stack = {}, []
+    with open(path) as f:
+        for line in f:
+            s = line.split("#")[0].strip()
+            if s.startswith("subsection "):
+                stack.append(s[len("subsection "):].strip())
+            elif s == "end" and stack:
+                stack.pop()
+            elif s.startswith("set ") and "=" in s:
+                name, value = s[4:].split("=", 1)
+                entries.setdefault("/".join(stack + [name.strip()]), value.strip())
+    return entries
+
+
+def parameter(path, entry):
+    """One entry ("Subsection/.../Name") of a parameter file; exits naming
+    the file and the entry where it has none."""
+    value = parameters(path).get(entry)
+    if value is None:
+        raise SystemExit(f"{path}: no entry {entry}")
+    return value
 
 
 def write_rows(path, columns, table):

@@ -175,18 +175,11 @@ def response(path, f_ext):
 
 def defect_of(static):
     """(theta0, w0, R0/R_sph) from the static run's parameters and log."""
-    prm = open(os.path.join(static, "parameters.prm")).read().splitlines()
-
-    def entry(name):
-        for line in prm:
-            s = line.strip()
-            if s.startswith("set " + name) and "=" in s:
-                return s.split("=", 1)[1].split("#")[0].strip()
-        raise SystemExit(f"{static}/parameters.prm has no {name}")
+    w0 = results.parameter(os.path.join(static, "parameters.prm"), "Imperfection/Amplitude w0")
     log = open(os.path.join(static, "static.log")).read()
     theta0 = log.split("theta0 = ")[1].split(",")[0]
     ratio = log.split("R0/R_sph = ")[1].split()[0]
-    return float(theta0), float(entry("Amplitude w0")), float(ratio)
+    return float(theta0), float(w0), float(ratio)
 
 
 def folds(static):

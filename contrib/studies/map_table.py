@@ -53,30 +53,10 @@ COLUMNS = ["case", "f_MHz", "eps", "chi_N_per_m", "kb_N_m", "periods_run",
            "run_status", "diagnosis", "sweep"]
 
 
-def entry(prm, name):
-    """The value of the entry `name` in a parameters.prm."""
-    with open(prm) as f:
-        for line in f:
-            s = line.split("#")[0].strip()
-            if s.startswith("set ") and s[4:].split("=")[0].strip() == name:
-                return s.split("=", 1)[1].strip()
-    raise SystemExit(f"{prm}: no entry {name}")
-
-
 def imperfection(prm):
     """The entries of the subsection Imperfection of a prm file, a dict."""
-    entries, inside = {}, False
-    with open(prm) as f:
-        for line in f:
-            s = line.split("#")[0].strip()
-            if s == "subsection Imperfection":
-                inside = True
-            elif inside and s == "end":
-                break
-            elif inside and s.startswith("set "):
-                key, value = s[4:].split("=", 1)
-                entries[key.strip()] = value.strip()
-    return entries
+    return {key[len("Imperfection/"):]: value for key, value in results.parameters(prm).items()
+            if key.startswith("Imperfection/")}
 
 
 def same_defect(run, reference):
@@ -94,8 +74,8 @@ def write_against_dense(root, rows, path):
         reference = os.path.join(root, "prm", f"sweep-case-{case}-frequency.prm")
         if case not in EPS_F or not os.path.exists(reference):
             continue
-        shell = (float(entry(reference, "Area dilatation modulus chi (N/m)")),
-                 float(entry(reference, "Bending modulus kb (N m)")))
+        shell = (float(results.parameter(reference, "Case/Area dilatation modulus chi (N/m)")),
+                 float(results.parameter(reference, "Case/Bending modulus kb (N m)")))
         literal = imperfection(reference)
         by_f = {float(g["f_MHz"]): g for g in dense(root, case, "literal")}
         for r in rows:
@@ -173,8 +153,8 @@ def main():
         if not os.path.exists(os.path.join(folder, "sweep.csv")):
             continue
         prm = os.path.join(folder, "parameters.prm")
-        chi = entry(prm, "Area dilatation modulus chi (N/m)")
-        kb = entry(prm, "Bending modulus kb (N m)")
+        chi = results.parameter(prm, "Case/Area dilatation modulus chi (N/m)")
+        kb = results.parameter(prm, "Case/Bending modulus kb (N m)")
         for r in results.sweep(folder):
             out.append({"case": r["case"], "f_MHz": r["f_MHz"], "eps": r["eps"],
                         "chi_N_per_m": chi, "kb_N_m": kb, "periods_run": r["periods_run"],

@@ -42,12 +42,9 @@ def runs_to_bound(search, width):
 
 def bracket(folder):
     """Sweep/Search/Bracket (MHz) of the search's parameters.prm."""
-    with open(os.path.join(folder, "parameters.prm")) as f:
-        for line in f:
-            if line.strip().startswith("set Bracket (MHz)"):
-                lo, hi = line.split("#")[0].split("=", 1)[1].split(",")
-                return float(lo), float(hi)
-    raise SystemExit(f"{folder}/parameters.prm: no Bracket (MHz)")
+    lo, hi = results.parameter(os.path.join(folder, "parameters.prm"),
+                               "Sweep/Search/Bracket (MHz)").split(",")
+    return float(lo), float(hi)
 
 
 def dense(root, case, defect):
@@ -151,11 +148,8 @@ def main():
 
 def elements(folder):
     """Shell/Number of elements of a results folder's parameters.prm."""
-    with open(os.path.join(folder, "parameters.prm")) as f:
-        for line in f:
-            if line.strip().startswith("set Number of elements"):
-                return int(line.split("#")[0].split("=", 1)[1])
-    raise SystemExit(f"{folder}/parameters.prm: no Number of elements")
+    return int(results.parameter(os.path.join(folder, "parameters.prm"),
+                                 "Shell/Number of elements"))
 
 
 def resolution(study):
