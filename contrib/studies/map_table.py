@@ -29,7 +29,7 @@ dense sweeps (studies/defects: Case I at eps = 0.8, Case II at 0.6) and at
 one of their frequencies are written beside the dense sweeps' runs to
 STUDY/results/map-vs-dense.csv, with whether the two settled speeds agree
 within the sum of their settling uncertainties. STUDY/results/fastest.csv
-has, per sweep and amplitude, the fastest ok run and the count of runs of
+has, per map sweep and amplitude, the fastest ok run and the count of runs of
 each status; STUDY/results/design.csv the runs of the shell grids
 (results/design-*), by chi and k_b.
 
@@ -102,10 +102,10 @@ def write_against_dense(root, rows, path):
 
 
 def write_fastest(rows, path):
-    """Per sweep and amplitude: the fastest ok run, and the runs of each
-    other status (fastest.csv)."""
+    """Per map sweep and amplitude: the fastest ok run, and the runs of
+    each other status (fastest.csv). The shell grids have design.csv."""
     out = []
-    for sweep in sorted({r["sweep"] for r in rows}):
+    for sweep in sorted({r["sweep"] for r in rows if not r["sweep"].startswith("design-")}):
         for eps in sorted({float(r["eps"]) for r in rows if r["sweep"] == sweep}):
             at = [r for r in rows if r["sweep"] == sweep and float(r["eps"]) == eps]
             ok = [r for r in at if r["status"] == "ok"]

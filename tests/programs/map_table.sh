@@ -77,6 +77,11 @@ against = list(csv.DictReader(open("results/map-vs-dense.csv")))
 got = [(r["f_MHz"], r["eps"], r["map_u_m_per_s"], r["dense_u_m_per_s"], r["within_uncertainties"]) for r in against]
 assert got == [("1.7", "0.8", "0.86", "0.85", "1"), ("1.9", "0.8", "0.3", "0.2", "0")], got
 print("map-vs-dense.csv: the two comparable runs")
+fastest = list(csv.DictReader(open("results/fastest.csv")))
+got = [(r["sweep"], r["eps"], r["runs"], r["ok"], r["f_fastest_MHz"]) for r in fastest if r["sweep"] == "case-I"]
+assert got == [("case-I", "0.6", "1", "1", "1.7"), ("case-I", "0.8", "3", "3", "1.7")], got
+assert not [r for r in fastest if r["sweep"].startswith("design-")], "fastest.csv has the shell grid"
+print("fastest.csv: per map sweep and amplitude")
 PY
 [ -s results/map-case-X.png ] && [ -s results/map-case-Y.png ] && [ -s results/map-case-I.png ] ||
   fail "the figures"
