@@ -108,6 +108,12 @@ def sweep(directory):
     return rows(os.path.join(directory, "sweep.csv"))
 
 
+def run_folder(directory, row):
+    """The folder of the run of a sweep.csv row in the sweep's DIRECTORY
+    (f<f_MHz>MHz-eps<eps>, the values as the row writes them)."""
+    return os.path.join(directory, f"f{row['f_MHz']}MHz-eps{row['eps']}")
+
+
 def pyplot():
     """matplotlib.pyplot without a display (the Agg backend)."""
     import matplotlib

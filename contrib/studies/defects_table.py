@@ -57,15 +57,22 @@ def folders(root, case, defect):
             [os.path.join(mine, "sweep"), os.path.join(mine, "settling"), os.path.join(mine, "peak")])
 
 
-def settled_speed(run, periods=None):
-    """(u, uncertainty, settled, periods, V_min, dominant modes) of a run
-    folder from its periods.csv (its first `periods` periods if given), by
-    the settling rule (above)."""
+def two_period_means(run, periods=None):
+    """(rows of the run's periods.csv, the rows of its settling window, the
+    window's two-period mean speeds), over its first `periods` periods if
+    given."""
     p = results.rows(os.path.join(run, "periods.csv"))[:periods]
     k = min(PAIRS, len(p) // 2)
     last = p[len(p) - 2 * k:]
     u = [float(r["u_mean_m_per_s"]) for r in last]
-    pairs = [0.5 * (u[i] + u[i + 1]) for i in range(0, len(u), 2)]
+    return p, last, [0.5 * (u[i] + u[i + 1]) for i in range(0, len(u), 2)]
+
+
+def settled_speed(run, periods=None):
+    """(u, uncertainty, settled, periods, V_min, dominant modes) of a run
+    folder from its periods.csv (its first `periods` periods if given), by
+    the settling rule (above)."""
+    p, last, pairs = two_period_means(run, periods)
     mean = sum(pairs) / len(pairs)
     uncertainty = 0.5 * (max(pairs) - min(pairs))
     settled = len(p) >= max(MINIMUM, 2 * PAIRS) and \
@@ -87,7 +94,7 @@ def runs(sweeps, case):
             if abs(float(r["eps"]) - EPS_F[case]) > 1e-12:
                 continue
             f = float(r["f_MHz"])
-            folder = os.path.join(d, f"f{r['f_MHz']}MHz-eps{r['eps']}")
+            folder = results.run_folder(d, r)
             if f not in best or float(r["periods_run"]) >= float(best[f][0]["periods_run"]):
                 best[f] = (r, folder)
     return best
@@ -116,7 +123,7 @@ def amplitude_runs(root, case, defect):
         return []
     rows = []
     for r in results.sweep(d):
-        folder = os.path.join(d, f"f{r['f_MHz']}MHz-eps{r['eps']}")
+        folder = results.run_folder(d, r)
         p = results.rows(os.path.join(folder, "periods.csv"))
         largest = [max(max(abs(float(q[f"a{m}_min"])), abs(float(q[f"a{m}_max"]))) for m in range(2, 7))
                    for q in p]

@@ -22,6 +22,11 @@ al. 2005, J. Acoust. Soc. Am. 118:3499): 0.072/chi, 3.6 % for chi = 2
 N/m. The shell law of the model stays elastic beyond it; a run marked
 ruptured is one whose shell a real lipid coat would not have kept.
 The settled speed and its uncertainty are the runs' own (Forcing/Settling).
+`u_drift_m_per_s` is the change of the two-period means across the
+settling window by a least-squares line (its slope times the window less
+one two-period mean; blank where the run folder has no periods.csv): the
+uncertainty, half the spread of the means, does not say whether they
+still move one way; a drift as large as the spread says they do.
 The column `sweep` names the results folder a row comes from.
 
 The map's runs of the literal defect at the amplitude and shell of the
@@ -42,7 +47,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 import mbshell_results as results  # noqa: E402
-from defects_table import EPS_F, settled_speed  # noqa: E402
+from defects_table import EPS_F, settled_speed, two_period_means  # noqa: E402
 from search_table import beside_dense, dense  # noqa: E402
 
 RUPTURE_AREA_STRAIN = 0.05
@@ -50,7 +55,23 @@ INERTIAL_VOLUME = 8.0
 COLUMNS = ["case", "f_MHz", "eps", "chi_N_per_m", "kb_N_m", "periods_run",
            "u_settled_m_per_s", "u_uncertainty_m_per_s", "settled", "status",
            "ruptured", "V_min", "V_max", "min_area_stretch", "max_area_stretch",
-           "run_status", "diagnosis", "sweep"]
+           "run_status", "diagnosis", "sweep", "u_drift_m_per_s"]
+
+
+def drift(run):
+    """The change of the run's two-period means across its settling window
+    by a least-squares line, m/s ('' without periods.csv or with fewer than
+    two means)."""
+    if not os.path.exists(os.path.join(run, "periods.csv")):
+        return ""
+    pairs = two_period_means(run)[2]
+    n = len(pairs)
+    if n < 2:
+        return ""
+    x0, y0 = (n - 1) / 2, sum(pairs) / n
+    slope = sum((i - x0) * (y - y0) for i, y in enumerate(pairs)) / \
+        sum((i - x0) ** 2 for i in range(n))
+    return f"{slope * (n - 1):.4g}"
 
 
 def imperfection(prm):
@@ -91,7 +112,7 @@ def write_against_dense(root, rows, path):
             # The same rule over the map run's first periods, as many as
             # the dense run's: the two runs are the same run up to there.
             n = int(by_f[f]["periods"])
-            run = os.path.join(r["folder"], f"f{r['f_MHz']}MHz-eps{r['eps']}")
+            run = results.run_folder(r["folder"], r)
             if int(r["periods_run"]) >= n and os.path.exists(os.path.join(run, "periods.csv")):
                 row["map_u_over_dense_periods_m_per_s"] = f"{abs(settled_speed(run, n)[0]):.5g}"
             out.append(row)
@@ -165,7 +186,8 @@ def main():
                         "V_max": r["V_max"], "min_area_stretch": r.get("min_area_stretch", "nan"),
                         "max_area_stretch": r.get("max_area_stretch", "nan"),
                         "run_status": r["status"], "diagnosis": r["diagnosis"],
-                        "sweep": name, "imperfection": imperfection(prm),
+                        "sweep": name, "u_drift_m_per_s": drift(results.run_folder(folder, r)),
+                        "imperfection": imperfection(prm),
                         "folder": folder})
     path = os.path.join(study, "results", "map.csv")
     results.write_rows(path, COLUMNS, out)

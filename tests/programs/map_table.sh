@@ -37,6 +37,10 @@ row() { # f eps V_max status stop u area_max diagnosis
 } > results/case-X/sweep.csv
 { echo "$head,diagnosis"; echo "Y,1,0.5,20,0.1,0,0.1,1,0.6,1.5,0.1,0.1,0,0,0,2,1,ok,20,1,0,1,1,settled,0.1,0.001,\"\""; } \
   > results/case-Y/sweep.csv
+# Its run's two-period means rise by 0.1 m/s each over ten periods: a drift of 0.4 m/s across them.
+mkdir -p results/case-Y/f1MHz-eps0.5
+{ echo "period,u_mean_m_per_s"; for i in 1 2 3 4 5 6 7 8 9 10; do echo "$i,0.$(((i + 1) / 2))"; done; } \
+  > results/case-Y/f1MHz-eps0.5/periods.csv
 shell() { printf 'subsection Case\n  set Area dilatation modulus chi (N/m) = %s\n  set Bending modulus kb (N m) = 3e-14\nend\n' "$1"; }
 defect() { printf 'subsection Imperfection\n  # the depth\n  set Amplitude w0    = %s # default: 0.1\n  set Profile = exponential\nend\n' "$1"; }
 { shell 0.5; defect 0.1; } > root/prm/sweep-case-I-frequency.prm
@@ -72,6 +76,8 @@ assert contact["diagnosis"] == "shell self-contact, at t = 1", contact["diagnosi
 assert [(r["sweep"], r["f_MHz"], r["eps"]) for r in rows if r["case"] == "I"] == \
     [("case-I", "1.7", "0.8"), ("case-I", "1.9", "0.8"), ("case-I", "1.7", "0.6"), ("case-I", "1.5", "0.8"),
      ("case-I-cusp", "1.7", "0.8"), ("design-I", "1.7", "0.8")]
+assert [r["u_drift_m_per_s"] for r in rows if r["case"] == "Y"] == ["0.4"], "the drift"
+assert all(r["u_drift_m_per_s"] == "" for r in rows if r["case"] == "X"), "a drift without periods.csv"
 print("map.csv: %d rows as the rule says" % len(rows))
 against = list(csv.DictReader(open("results/map-vs-dense.csv")))
 got = [(r["f_MHz"], r["eps"], r["map_u_m_per_s"], r["dense_u_m_per_s"], r["within_uncertainties"]) for r in against]
