@@ -35,7 +35,9 @@ one of their frequencies are written beside the dense sweeps' runs to
 STUDY/results/map-vs-dense.csv, with whether the two settled speeds agree
 within the sum of their settling uncertainties. STUDY/results/fastest.csv
 has, per map sweep and amplitude, the fastest ok run and the count of runs of
-each status; STUDY/results/design.csv the runs of the shell grids
+each status; STUDY/results/drives.csv per map sweep the fastest ok run and
+the fastest ok run whose four grid neighbours are ok (the drive of a shell
+grid); STUDY/results/design.csv the runs of the shell grids
 (results/design-*), by chi and k_b.
 
 Usage: map_table.py STUDY [ROOT]   (the study's folder; ROOT the
@@ -149,6 +151,36 @@ def write_fastest(rows, path):
                        out)
 
 
+def write_drives(rows, path):
+    """Per map sweep (results/case-C): its fastest ok run, and its fastest
+    ok run whose four neighbours on the grid (the next frequency and
+    amplitude up and down) ran and are ok (drives.csv): a drive at which a
+    small change of frequency or amplitude stays inside the ok region, the
+    drive of a shell grid."""
+    out = []
+    for sweep in sorted({r["sweep"] for r in rows if r["sweep"] == f"case-{r['case']}"}):
+        at = {(float(r["f_MHz"]), float(r["eps"])): r for r in rows if r["sweep"] == sweep}
+        fs, es = sorted({f for f, _ in at}), sorted({e for _, e in at})
+        ok = lambda key: key in at and at[key]["status"] == "ok"
+
+        def inside(key):
+            i, j = fs.index(key[0]), es.index(key[1])
+            return 0 < i < len(fs) - 1 and 0 < j < len(es) - 1 and all(
+                ok(k) for k in ((fs[i - 1], key[1]), (fs[i + 1], key[1]),
+                                (key[0], es[j - 1]), (key[0], es[j + 1])))
+        for drive, keep in (("fastest ok", ok), ("fastest ok inside", lambda k: ok(k) and inside(k))):
+            good = [at[k] for k in at if keep(k)]
+            if good:
+                best = max(good, key=lambda r: abs(float(r["u_settled_m_per_s"])))
+                out.append({"sweep": sweep, "case": best["case"], "drive": drive,
+                            "f_MHz": best["f_MHz"], "eps": best["eps"],
+                            "u_settled_m_per_s": f"{abs(float(best['u_settled_m_per_s'])):.4g}",
+                            "u_uncertainty_m_per_s": f"{float(best['u_uncertainty_m_per_s']):.2g}",
+                            "settled": best["settled"]})
+    results.write_rows(path, ["sweep", "case", "drive", "f_MHz", "eps", "u_settled_m_per_s",
+                              "u_uncertainty_m_per_s", "settled"], out)
+
+
 def status(row):
     if row["status"] != "ok":
         return row["status"]
@@ -193,6 +225,7 @@ def main():
     results.write_rows(path, COLUMNS, out)
     write_against_dense(root, out, os.path.join(study, "results", "map-vs-dense.csv"))
     write_fastest(out, os.path.join(study, "results", "fastest.csv"))
+    write_drives(out, os.path.join(study, "results", "drives.csv"))
     design = [r for r in out if r["sweep"].startswith("design-")]
     if design:
         results.write_rows(os.path.join(study, "results", "design.csv"),

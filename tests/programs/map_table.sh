@@ -56,6 +56,14 @@ printf 'case,defect,f_MHz,periods,u_settled_m_per_s,u_uncertainty_m_per_s,settle
 } > results/case-I/sweep.csv
 { echo "$head,min_area_stretch,max_area_stretch,diagnosis"
   row 1.7 0.8 1.5 ok settled 0.1 1.3 "" | sed 's/^X/I/'; } > results/design-I/sweep.csv
+# A 4 x 3 grid: its fastest run (3, 0.2) has a contact run beside it; the
+# fastest with ok runs on its four sides is (2, 0.2).
+mkdir -p results/case-Z; cp results/case-X/parameters.prm results/case-Z/
+{ echo "$head,min_area_stretch,max_area_stretch,diagnosis"
+  for f in 1 2 3 4; do for e in 0.1 0.2 0.3; do
+    case $f-$e in 3-0.2) u=0.9 s=ok ;; 2-0.2) u=0.5 s=ok ;; 4-0.2) u=0.1 s=contact ;; *) u=0.1 s=ok ;; esac
+    row $f $e 1.5 $s settled $u 1.1 "" | sed 's/^X/Z/'
+  done; done; } > results/case-Z/sweep.csv
 mkdir -p results/case-I-cusp
 { shell 0.5; defect 0.2; } > results/case-I-cusp/parameters.prm
 cp results/design-I/sweep.csv results/case-I-cusp/
@@ -64,7 +72,7 @@ cp results/design-I/sweep.csv results/case-I-cusp/
 import csv
 rows = list(csv.DictReader(open("results/map.csv")))
 got = [(r["case"], r["f_MHz"], r["eps"], r["status"], r["ruptured"], r["chi_N_per_m"], r["kb_N_m"]) for r in rows
-       if r["case"] != "I"]
+       if r["case"] not in ("I", "Z")]
 want = [("X", "1.0", "0.4", "ok", "0", "2", "7.4e-14"), ("X", "1.2", "0.4", "ok", "1", "2", "7.4e-14"),
         ("X", "1.0", "0.8", "collapse", "1", "2", "7.4e-14"), ("X", "1.2", "0.8", "contact", "1", "2", "7.4e-14"),
         ("X", "1.4", "0.4", "mesh", "1", "2", "7.4e-14"), ("X", "1.4", "0.8", "solver failure", "1", "2", "7.4e-14"),
@@ -88,6 +96,12 @@ got = [(r["sweep"], r["eps"], r["runs"], r["ok"], r["f_fastest_MHz"]) for r in f
 assert got == [("case-I", "0.6", "1", "1", "1.7"), ("case-I", "0.8", "3", "3", "1.7")], got
 assert not [r for r in fastest if r["sweep"].startswith("design-")], "fastest.csv has the shell grid"
 print("fastest.csv: per map sweep and amplitude")
+drives = [(r["sweep"], r["drive"], r["f_MHz"], r["eps"]) for r in csv.DictReader(open("results/drives.csv"))]
+assert [d for d in drives if d[0] == "case-Z"] == [("case-Z", "fastest ok", "3", "0.2"),
+                                                   ("case-Z", "fastest ok inside", "2", "0.2")], drives
+assert ("case-X", "fastest ok", "1.2", "0.4") in drives, drives
+assert not [d for d in drives if d[0] == "design-I" or d[:2] == ("case-X", "fastest ok inside")], drives
+print("drives.csv: the fastest ok run, and the fastest with ok grid neighbours")
 PY
 [ -s results/map-case-X.png ] && [ -s results/map-case-Y.png ] && [ -s results/map-case-I.png ] ||
   fail "the figures"
