@@ -33,7 +33,10 @@ The map's runs of the literal defect at the amplitude and shell of the
 dense sweeps (studies/defects: Case I at eps = 0.8, Case II at 0.6) and at
 one of their frequencies are written beside the dense sweeps' runs to
 STUDY/results/map-vs-dense.csv, with whether the two settled speeds agree
-within the sum of their settling uncertainties. STUDY/results/fastest.csv
+within the sum of their settling uncertainties (where both ran to their
+end), whether they stopped at the same boundary, and the settling rule
+over the longer run's first periods, as many as the shorter one ran (the
+two are the same run up to there). STUDY/results/fastest.csv
 has, per map sweep and amplitude, the fastest ok run and the count of runs of
 each status; STUDY/results/drives.csv per map sweep the fastest ok run and
 the fastest ok run whose four grid neighbours are ok (the drive of a shell
@@ -49,7 +52,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 import mbshell_results as results  # noqa: E402
-from defects_table import EPS_F, settled_speed, two_period_means  # noqa: E402
+from defects_table import EPS_F, folders, runs, settled_speed, two_period_means  # noqa: E402
 from search_table import beside_dense, dense  # noqa: E402
 
 RUPTURE_AREA_STRAIN = 0.05
@@ -101,6 +104,7 @@ def write_against_dense(root, rows, path):
                  float(results.parameter(reference, "Case/Bending modulus kb (N m)")))
         literal = imperfection(reference)
         by_f = {float(g["f_MHz"]): g for g in dense(root, case, "literal")}
+        dense_runs = runs(folders(root, case, "literal")[3], case)
         for r in rows:
             f = float(r["f_MHz"])
             if r["case"] != case or not same_defect(r["imperfection"], literal) or f not in by_f or \
@@ -111,24 +115,35 @@ def write_against_dense(root, rows, path):
                 {"case": case, "f_MHz": r["f_MHz"], "eps": r["eps"], "status": r["status"],
                  "periods_run": r["periods_run"]}, "map", abs(float(r["u_settled_m_per_s"])),
                 float(r["u_uncertainty_m_per_s"]), by_f[f])
-            # The same rule over the map run's first periods, as many as
-            # the dense run's: the two runs are the same run up to there.
-            n = int(by_f[f]["periods"])
+            # Speeds are compared where both runs ran to their end; a run
+            # stopped at a boundary agrees by reaching the same one.
+            row["same_status"] = int(r["status"] == by_f[f]["status"])
+            if "ok" != r["status"] or "ok" != by_f[f]["status"]:
+                row["within_uncertainties"] = ""
+            # The same rule over the longer run's first periods, as many as
+            # the shorter one ran: the two are the same run up to there.
+            n, m = int(by_f[f]["periods"]), int(r["periods_run"])
             run = results.run_folder(r["folder"], r)
-            if int(r["periods_run"]) >= n and os.path.exists(os.path.join(run, "periods.csv")):
+            if m >= n and os.path.exists(os.path.join(run, "periods.csv")):
                 row["map_u_over_dense_periods_m_per_s"] = f"{abs(settled_speed(run, n)[0]):.5g}"
+            if n > m and f in dense_runs and os.path.exists(os.path.join(dense_runs[f][1], "periods.csv")):
+                row["dense_u_over_map_periods_m_per_s"] = \
+                    f"{abs(settled_speed(dense_runs[f][1], m)[0]):.5g}"
             out.append(row)
     results.write_rows(path, ["case", "f_MHz", "eps", "map_status", "map_periods",
                               "map_u_m_per_s", "map_uncertainty_m_per_s", "dense_status",
                               "dense_periods", "dense_u_m_per_s", "dense_uncertainty_m_per_s",
-                              "within_uncertainties", "map_u_over_dense_periods_m_per_s"], out)
+                              "within_uncertainties", "same_status",
+                              "map_u_over_dense_periods_m_per_s",
+                              "dense_u_over_map_periods_m_per_s"], out)
 
 
 def write_fastest(rows, path):
-    """Per map sweep and amplitude: the fastest ok run, and the runs of
-    each other status (fastest.csv). The shell grids have design.csv."""
+    """Per map sweep (results/case-C) and amplitude: the fastest ok run,
+    and the runs of each other status (fastest.csv). The shell grids have
+    design.csv; runs extended beyond the map's maximum are in map.csv."""
     out = []
-    for sweep in sorted({r["sweep"] for r in rows if not r["sweep"].startswith("design-")}):
+    for sweep in sorted({r["sweep"] for r in rows if r["sweep"] == f"case-{r['case']}"}):
         for eps in sorted({float(r["eps"]) for r in rows if r["sweep"] == sweep}):
             at = [r for r in rows if r["sweep"] == sweep and float(r["eps"]) == eps]
             ok = [r for r in at if r["status"] == "ok"]

@@ -10,17 +10,23 @@
 #   design C F EPS
 #             at the drive F (MHz), EPS: the settled speed against the
 #             shell's chi and k_b, 0.5, 1 and 2 times the case's each (a
-#             sweep of one run per shell)
+#             sweep of one run per shell); the drive of the committed
+#             grids is results/drives.csv's "fastest ok inside"
+#   extend C FREQUENCIES EPS MAX
+#             the map's runs at FREQUENCIES (MHz, "1.0, 1.1") and EPS again,
+#             until settled with at most MAX periods (the map's first 30
+#             periods, then more), for runs the map left unsettled
 # then contrib/studies/map_table.py writes results/map.csv and the contour
 # figures. The base prm file is the case's frequency sweep
 # (prm/sweep-case-C-frequency.prm). WORK (default a new temporary folder)
 # keeps the runs; a killed stage continues with the same WORK.
 # Usage: studies/operating-map/run.sh map I|II [WORK]
 #        studies/operating-map/run.sh design I|II F EPS [WORK]
+#        studies/operating-map/run.sh extend I|II FREQUENCIES EPS MAX [WORK]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 usage() {
-  echo "usage: $0 map I|II [WORK] | design I|II F EPS [WORK]" >&2
+  echo "usage: $0 map I|II [WORK] | design I|II F EPS [WORK] | extend I|II FREQUENCIES EPS MAX [WORK]" >&2
   exit 2
 }
 [ $# -ge 2 ] || usage
@@ -29,6 +35,9 @@ case $c in I | II) ;; *) usage ;; esac
 if [ "$stage" = design ]; then
   [ $# -ge 2 ] || usage
   f=$1 eps=$2; shift 2
+elif [ "$stage" = extend ]; then
+  [ $# -ge 3 ] || usage
+  f=$1 eps=$2 max=$3; shift 3
 fi
 source "$here/../../contrib/studies/study_setup.sh" "${1:-}"
 source "$here/../../contrib/studies/settling_entries.sh"
@@ -66,6 +75,12 @@ case $stage in
       done
     done
     wait
+    ;;
+  extend)
+    name=extend-$c-eps$eps
+    variant $name.prm "Forcing/Settling/Maximum periods=$max" "Sweep/Frequencies (MHz)=$f" \
+      "Sweep/Amplitudes=$eps"
+    RESULTS=results/$name "$root/contrib/studies/sweep_study.sh" "$work/$name.prm" "$here" "$work/$name"
     ;;
   *) usage ;;
 esac

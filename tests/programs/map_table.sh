@@ -46,7 +46,7 @@ defect() { printf 'subsection Imperfection\n  # the depth\n  set Amplitude w0   
 { shell 0.5; defect 0.1; } > root/prm/sweep-case-I-frequency.prm
 { shell 0.5; defect 0.1; echo "subsection Sweep"; echo "  set Mode = grid"; echo "end"; } > results/case-I/parameters.prm
 { shell 1; defect 0.1; } > results/design-I/parameters.prm
-printf 'case,defect,f_MHz,periods,u_settled_m_per_s,u_uncertainty_m_per_s,settled,status,V_min,modes\nI,literal,1.7,30,0.85,0.01,1,ok,0.5,4/5\nI,literal,1.9,30,0.2,0.01,0,ok,0.6,4/5\nI,cusp,1.5,30,0.4,0.01,1,ok,0.6,4/5\n' \
+printf 'case,defect,f_MHz,periods,u_settled_m_per_s,u_uncertainty_m_per_s,settled,status,V_min,modes\nI,literal,1.7,30,0.85,0.01,1,ok,0.5,4/5\nI,literal,1.9,30,0.2,0.01,0,ok,0.6,4/5\nI,cusp,1.5,30,0.4,0.01,1,ok,0.6,4/5\nI,literal,1.5,30,0.4,0.01,0,contact,0.6,4/5\n' \
   > root/studies/defects/results/settled-speeds.csv
 { echo "$head,min_area_stretch,max_area_stretch,diagnosis"
   row 1.7 0.8 1.5 ok settled 0.86 1.3 "" | sed 's/^X/I/'
@@ -88,13 +88,15 @@ assert [r["u_drift_m_per_s"] for r in rows if r["case"] == "Y"] == ["0.4"], "the
 assert all(r["u_drift_m_per_s"] == "" for r in rows if r["case"] == "X"), "a drift without periods.csv"
 print("map.csv: %d rows as the rule says" % len(rows))
 against = list(csv.DictReader(open("results/map-vs-dense.csv")))
-got = [(r["f_MHz"], r["eps"], r["map_u_m_per_s"], r["dense_u_m_per_s"], r["within_uncertainties"]) for r in against]
-assert got == [("1.7", "0.8", "0.86", "0.85", "1"), ("1.9", "0.8", "0.3", "0.2", "0")], got
-print("map-vs-dense.csv: the two comparable runs")
+got = [(r["f_MHz"], r["eps"], r["map_u_m_per_s"], r["dense_u_m_per_s"], r["within_uncertainties"], r["same_status"])
+       for r in against]
+assert got == [("1.7", "0.8", "0.86", "0.85", "1", "1"), ("1.9", "0.8", "0.3", "0.2", "0", "1"),
+               ("1.5", "0.8", "0.4", "0.4", "", "0")], got
+print("map-vs-dense.csv: the two comparable runs, and a run beside a contact run")
 fastest = list(csv.DictReader(open("results/fastest.csv")))
 got = [(r["sweep"], r["eps"], r["runs"], r["ok"], r["f_fastest_MHz"]) for r in fastest if r["sweep"] == "case-I"]
 assert got == [("case-I", "0.6", "1", "1", "1.7"), ("case-I", "0.8", "3", "3", "1.7")], got
-assert not [r for r in fastest if r["sweep"].startswith("design-")], "fastest.csv has the shell grid"
+assert {r["sweep"] for r in fastest} == {"case-I", "case-X", "case-Y", "case-Z"}, "fastest.csv: not the map sweeps"
 print("fastest.csv: per map sweep and amplitude")
 drives = [(r["sweep"], r["drive"], r["f_MHz"], r["eps"]) for r in csv.DictReader(open("results/drives.csv"))]
 assert [d for d in drives if d[0] == "case-Z"] == [("case-Z", "fastest ok", "3", "0.2"),
