@@ -36,7 +36,9 @@ STUDY/results/map-vs-dense.csv, with whether the two settled speeds agree
 within the sum of their settling uncertainties (where both ran to their
 end), whether they stopped at the same boundary, and the settling rule
 over the longer run's first periods, as many as the shorter one ran (the
-two are the same run up to there). STUDY/results/fastest.csv
+two are the same run up to there), and whether they agree within the
+sum of their uncertainties and the magnitudes of their drifts (where both
+run folders have their periods.csv). STUDY/results/fastest.csv
 has, per map sweep and amplitude, the fastest ok run and the count of runs of
 each status; STUDY/results/drives.csv per map sweep the fastest ok run and
 the fastest ok run whose four grid neighbours are ok (the drive of a shell
@@ -126,14 +128,23 @@ def write_against_dense(root, rows, path):
             run = results.run_folder(r["folder"], r)
             if m >= n and os.path.exists(os.path.join(run, "periods.csv")):
                 row["map_u_over_dense_periods_m_per_s"] = f"{abs(settled_speed(run, n)[0]):.5g}"
-            if n > m and f in dense_runs and os.path.exists(os.path.join(dense_runs[f][1], "periods.csv")):
-                row["dense_u_over_map_periods_m_per_s"] = \
-                    f"{abs(settled_speed(dense_runs[f][1], m)[0]):.5g}"
+            dense_run = dense_runs[f][1] if f in dense_runs else ""
+            if n > m and os.path.exists(os.path.join(dense_run, "periods.csv")):
+                row["dense_u_over_map_periods_m_per_s"] = f"{abs(settled_speed(dense_run, m)[0]):.5g}"
+            # With each run's drift across its window added to its
+            # uncertainty: a bound on what a later window may give.
+            drifts = (r["u_drift_m_per_s"], drift(dense_run))
+            if row["within_uncertainties"] != "" and "" not in drifts:
+                g = by_f[f]
+                bound = float(r["u_uncertainty_m_per_s"]) + float(g["u_uncertainty_m_per_s"]) + \
+                    sum(abs(float(d)) for d in drifts)
+                difference = abs(float(r["u_settled_m_per_s"])) - abs(float(g["u_settled_m_per_s"]))
+                row["within_uncertainties_and_drifts"] = int(abs(difference) <= bound + 1e-12)
             out.append(row)
     results.write_rows(path, ["case", "f_MHz", "eps", "map_status", "map_periods",
                               "map_u_m_per_s", "map_uncertainty_m_per_s", "dense_status",
                               "dense_periods", "dense_u_m_per_s", "dense_uncertainty_m_per_s",
-                              "within_uncertainties", "same_status",
+                              "within_uncertainties", "within_uncertainties_and_drifts", "same_status",
                               "map_u_over_dense_periods_m_per_s",
                               "dense_u_over_map_periods_m_per_s"], out)
 

@@ -14,7 +14,8 @@
 # of the Case I rows only those at the dense sweeps' eps = 0.8, shell and
 # defect and at a frequency they ran are compared, 1.7 MHz agreeing within
 # the uncertainties (|0.86 - 0.85| <= 0.002 + 0.01), 1.9 MHz not (|-0.3| vs
-# 0.2); eps = 0.6, a frequency the dense sweeps did not run, another
+# 0.2) but within them and its drift (0.4 m/s), 1.5 MHz (map ok, dense
+# contact) not compared and of another status; eps = 0.6, a frequency the dense sweeps did not run, another
 # defect (w0 = 0.2) and another shell (chi = 1) are left out.
 set -u
 script=$1; dir=$2
@@ -39,8 +40,11 @@ row() { # f eps V_max status stop u area_max diagnosis
   > results/case-Y/sweep.csv
 # Its run's two-period means rise by 0.1 m/s each over ten periods: a drift of 0.4 m/s across them.
 mkdir -p results/case-Y/f1MHz-eps0.5
-{ echo "period,u_mean_m_per_s"; for i in 1 2 3 4 5 6 7 8 9 10; do echo "$i,0.$(((i + 1) / 2))"; done; } \
-  > results/case-Y/f1MHz-eps0.5/periods.csv
+periods() { # the speed of period i as an awk expression
+  echo "period,u_mean_m_per_s,V_min,a2_min,a2_max,a3_min,a3_max,a4_min,a4_max,a5_min,a5_max,a6_min,a6_max"
+  awk "BEGIN { for (i = 1; i <= 10; ++i) print i \",\" ($1) \",0.6,0,0.1,0,0.1,0,0,0,0,0,0\" }"
+}
+periods "int((i + 1) / 2) / 10" > results/case-Y/f1MHz-eps0.5/periods.csv
 shell() { printf 'subsection Case\n  set Area dilatation modulus chi (N/m) = %s\n  set Bending modulus kb (N m) = 3e-14\nend\n' "$1"; }
 defect() { printf 'subsection Imperfection\n  # the depth\n  set Amplitude w0    = %s # default: 0.1\n  set Profile = exponential\nend\n' "$1"; }
 { shell 0.5; defect 0.1; } > root/prm/sweep-case-I-frequency.prm
@@ -48,6 +52,13 @@ defect() { printf 'subsection Imperfection\n  # the depth\n  set Amplitude w0   
 { shell 1; defect 0.1; } > results/design-I/parameters.prm
 printf 'case,defect,f_MHz,periods,u_settled_m_per_s,u_uncertainty_m_per_s,settled,status,V_min,modes\nI,literal,1.7,30,0.85,0.01,1,ok,0.5,4/5\nI,literal,1.9,30,0.2,0.01,0,ok,0.6,4/5\nI,cusp,1.5,30,0.4,0.01,1,ok,0.6,4/5\nI,literal,1.5,30,0.4,0.01,0,contact,0.6,4/5\n' \
   > root/studies/defects/results/settled-speeds.csv
+# The 1.9 MHz runs, map and dense, with their periods: the map's two-period
+# means rise by 0.1 m/s each (a drift of 0.4 m/s), the dense run's stay.
+dense_runs=root/studies/frequency-sweep-case-I/results
+mkdir -p results/case-I/f1.9MHz-eps0.8 $dense_runs/f1.9MHz-eps0.8
+printf 'f_MHz,eps,periods_run\n1.9,0.8,30\n' > $dense_runs/sweep.csv
+cp results/case-Y/f1MHz-eps0.5/periods.csv results/case-I/f1.9MHz-eps0.8/
+periods 0.2 > $dense_runs/f1.9MHz-eps0.8/periods.csv
 { echo "$head,min_area_stretch,max_area_stretch,diagnosis"
   row 1.7 0.8 1.5 ok settled 0.86 1.3 "" | sed 's/^X/I/'
   row 1.9 0.8 1.5 ok settled -0.3 1.3 "" | sed 's/^X/I/'
@@ -88,10 +99,10 @@ assert [r["u_drift_m_per_s"] for r in rows if r["case"] == "Y"] == ["0.4"], "the
 assert all(r["u_drift_m_per_s"] == "" for r in rows if r["case"] == "X"), "a drift without periods.csv"
 print("map.csv: %d rows as the rule says" % len(rows))
 against = list(csv.DictReader(open("results/map-vs-dense.csv")))
-got = [(r["f_MHz"], r["eps"], r["map_u_m_per_s"], r["dense_u_m_per_s"], r["within_uncertainties"], r["same_status"])
-       for r in against]
-assert got == [("1.7", "0.8", "0.86", "0.85", "1", "1"), ("1.9", "0.8", "0.3", "0.2", "0", "1"),
-               ("1.5", "0.8", "0.4", "0.4", "", "0")], got
+got = [(r["f_MHz"], r["eps"], r["map_u_m_per_s"], r["dense_u_m_per_s"], r["within_uncertainties"],
+        r["within_uncertainties_and_drifts"], r["same_status"]) for r in against]
+assert got == [("1.7", "0.8", "0.86", "0.85", "1", "", "1"), ("1.9", "0.8", "0.3", "0.2", "0", "1", "1"),
+               ("1.5", "0.8", "0.4", "0.4", "", "", "0")], got
 print("map-vs-dense.csv: the two comparable runs, and a run beside a contact run")
 fastest = list(csv.DictReader(open("results/fastest.csv")))
 got = [(r["sweep"], r["eps"], r["runs"], r["ok"], r["f_fastest_MHz"]) for r in fastest if r["sweep"] == "case-I"]
