@@ -27,7 +27,10 @@ settling window by a least-squares line (its slope times the window less
 one two-period mean; blank where the run folder has no periods.csv): the
 uncertainty, half the spread of the means, does not say whether they
 still move one way; a drift as large as the spread says they do.
-The column `sweep` names the results folder a row comes from.
+The column `sweep` names the results folder a row comes from. A run of
+an extension (results/extend-C-*: the map's runs again with a larger
+maximum of periods) replaces the map's run at its point in fastest.csv,
+drives.csv and the figure; map.csv has both.
 
 The map's runs of the literal defect at the amplitude and shell of the
 dense sweeps (studies/defects: Case I at eps = 0.8, Case II at 0.6) and at
@@ -149,14 +152,27 @@ def write_against_dense(root, rows, path):
                               "dense_u_over_map_periods_m_per_s"], out)
 
 
+def map_points(rows):
+    """The rows of the map sweeps (results/case-C), each replaced by the
+    row of an extension (results/extend-C-*) at the same frequency and
+    amplitude where there is one: the same run, continued beyond the
+    map's maximum periods, whose status and speed are the later ones."""
+    later = {(r["case"], r["f_MHz"], r["eps"]): r for r in rows
+             if r["sweep"].startswith(f"extend-{r['case']}-")}
+    return [later.get((r["case"], r["f_MHz"], r["eps"]), r) for r in rows
+            if r["sweep"] == f"case-{r['case']}"]
+
+
 def write_fastest(rows, path):
-    """Per map sweep (results/case-C) and amplitude: the fastest ok run,
-    and the runs of each other status (fastest.csv). The shell grids have
-    design.csv; runs extended beyond the map's maximum are in map.csv."""
+    """Per map (map_points: the map sweeps with their extensions) and
+    amplitude: the fastest ok run, and the runs of each other status
+    (fastest.csv). The shell grids have design.csv."""
     out = []
-    for sweep in sorted({r["sweep"] for r in rows if r["sweep"] == f"case-{r['case']}"}):
-        for eps in sorted({float(r["eps"]) for r in rows if r["sweep"] == sweep}):
-            at = [r for r in rows if r["sweep"] == sweep and float(r["eps"]) == eps]
+    rows = map_points(rows)
+    for case in sorted({r["case"] for r in rows}):
+        for eps in sorted({float(r["eps"]) for r in rows if r["case"] == case}):
+            at = [r for r in rows if r["case"] == case and float(r["eps"]) == eps]
+            sweep = f"case-{case}"
             ok = [r for r in at if r["status"] == "ok"]
             q = {"sweep": sweep, "case": at[0]["case"], "eps": at[0]["eps"], "runs": len(at),
                  "ok": len(ok), "contact": sum(r["status"] == "contact" for r in at),
@@ -178,14 +194,16 @@ def write_fastest(rows, path):
 
 
 def write_drives(rows, path):
-    """Per map sweep (results/case-C): its fastest ok run, and its fastest
-    ok run whose four neighbours on the grid (the next frequency and
-    amplitude up and down) ran and are ok (drives.csv): a drive at which a
-    small change of frequency or amplitude stays inside the ok region, the
-    drive of a shell grid."""
+    """Per map (map_points): its fastest ok run, and its fastest ok run
+    whose four neighbours on the grid (the next frequency and amplitude up
+    and down) ran and are ok (drives.csv): a drive at which a small change
+    of frequency or amplitude stays inside the ok region, the drive of a
+    shell grid."""
     out = []
-    for sweep in sorted({r["sweep"] for r in rows if r["sweep"] == f"case-{r['case']}"}):
-        at = {(float(r["f_MHz"]), float(r["eps"])): r for r in rows if r["sweep"] == sweep}
+    rows = map_points(rows)
+    for case in sorted({r["case"] for r in rows}):
+        sweep = f"case-{case}"
+        at = {(float(r["f_MHz"]), float(r["eps"])): r for r in rows if r["case"] == case}
         fs, es = sorted({f for f, _ in at}), sorted({e for _, e in at})
         ok = lambda key: key in at and at[key]["status"] == "ok"
 
@@ -260,9 +278,10 @@ def main():
                             "settled", "V_max", "max_area_stretch"],
                            sorted(design, key=lambda r: (r["case"], float(r["chi_N_per_m"]),
                                                          float(r["kb_N_m"]))))
-    # A figure per map sweep (results/case-C), not of the shell grids.
-    for case in sorted({r["case"] for r in out if r["sweep"] == f"case-{r['case']}"}):
-        figure([r for r in out if r["sweep"] == f"case-{case}"], case,
+    # A figure per map (its sweep with its extensions), not of the shell grids.
+    points = map_points(out)
+    for case in sorted({r["case"] for r in points}):
+        figure([r for r in points if r["case"] == case], case,
                os.path.join(study, "results", f"map-case-{case}.png"))
 
 

@@ -75,6 +75,11 @@ mkdir -p results/case-Z; cp results/case-X/parameters.prm results/case-Z/
     case $f-$e in 3-0.2) u=0.9 s=ok ;; 2-0.2) u=0.5 s=ok ;; 4-0.2) u=0.1 s=contact ;; *) u=0.1 s=ok ;; esac
     row $f $e 1.5 $s settled $u 1.1 "" | sed 's/^X/Z/'
   done; done; } > results/case-Z/sweep.csv
+# An extension of its run at (1, 0.1), which reaches contact: it replaces
+# the map's row in fastest.csv, drives.csv and the figure.
+mkdir -p results/extend-Z-eps0.1; cp results/case-X/parameters.prm results/extend-Z-eps0.1/
+{ echo "$head,min_area_stretch,max_area_stretch,diagnosis"
+  row 1 0.1 1.5 contact failed 0.1 1.1 "shell self-contact" | sed 's/^X/Z/'; } > results/extend-Z-eps0.1/sweep.csv
 mkdir -p results/case-I-cusp
 { shell 0.5; defect 0.2; } > results/case-I-cusp/parameters.prm
 cp results/design-I/sweep.csv results/case-I-cusp/
@@ -84,6 +89,8 @@ import csv
 rows = list(csv.DictReader(open("results/map.csv")))
 got = [(r["case"], r["f_MHz"], r["eps"], r["status"], r["ruptured"], r["chi_N_per_m"], r["kb_N_m"]) for r in rows
        if r["case"] not in ("I", "Z")]
+assert [(r["sweep"], r["status"]) for r in rows if r["case"] == "Z" and (r["f_MHz"], r["eps"]) == ("1", "0.1")] == \
+    [("case-Z", "ok"), ("extend-Z-eps0.1", "contact")], "the map's run and its extension"
 want = [("X", "1.0", "0.4", "ok", "0", "2", "7.4e-14"), ("X", "1.2", "0.4", "ok", "1", "2", "7.4e-14"),
         ("X", "1.0", "0.8", "collapse", "1", "2", "7.4e-14"), ("X", "1.2", "0.8", "contact", "1", "2", "7.4e-14"),
         ("X", "1.4", "0.4", "mesh", "1", "2", "7.4e-14"), ("X", "1.4", "0.8", "solver failure", "1", "2", "7.4e-14"),
@@ -108,6 +115,8 @@ fastest = list(csv.DictReader(open("results/fastest.csv")))
 got = [(r["sweep"], r["eps"], r["runs"], r["ok"], r["f_fastest_MHz"]) for r in fastest if r["sweep"] == "case-I"]
 assert got == [("case-I", "0.6", "1", "1", "1.7"), ("case-I", "0.8", "3", "3", "1.7")], got
 assert {r["sweep"] for r in fastest} == {"case-I", "case-X", "case-Y", "case-Z"}, "fastest.csv: not the map sweeps"
+got = [(r["eps"], r["ok"], r["contact"]) for r in fastest if r["sweep"] == "case-Z"]
+assert got == [("0.1", "3", "1"), ("0.2", "3", "1"), ("0.3", "4", "0")], got
 print("fastest.csv: per map sweep and amplitude")
 drives = [(r["sweep"], r["drive"], r["f_MHz"], r["eps"]) for r in csv.DictReader(open("results/drives.csv"))]
 assert [d for d in drives if d[0] == "case-Z"] == [("case-Z", "fastest ok", "3", "0.2"),
