@@ -97,9 +97,11 @@ def same_defect(run, reference):
 
 
 def write_against_dense(root, rows, path):
-    """The map's rows at the dense sweeps' amplitude, shell and defect (the
-    Imperfection and Case entries of prm/sweep-case-C-frequency.prm), at a
-    frequency they ran, beside their runs (map-vs-dense.csv)."""
+    """The rows of the map sweeps and their extensions (not the shell
+    grids, whose reference shell repeats a map run) at the dense sweeps'
+    amplitude, shell and defect (the Imperfection and Case entries of
+    prm/sweep-case-C-frequency.prm), at a frequency they ran, beside their
+    runs (map-vs-dense.csv)."""
     out = []
     for case in sorted({r["case"] for r in rows}):
         reference = os.path.join(root, "prm", f"sweep-case-{case}-frequency.prm")
@@ -112,12 +114,14 @@ def write_against_dense(root, rows, path):
         dense_runs = runs(folders(root, case, "literal")[3], case)
         for r in rows:
             f = float(r["f_MHz"])
-            if r["case"] != case or not same_defect(r["imperfection"], literal) or f not in by_f or \
+            if r["case"] != case or r["sweep"].startswith("design-") or \
+                    not same_defect(r["imperfection"], literal) or f not in by_f or \
                     abs(float(r["eps"]) - EPS_F[case]) > 1e-12 or \
                     (float(r["chi_N_per_m"]), float(r["kb_N_m"])) != shell:
                 continue
             row = beside_dense(
-                {"case": case, "f_MHz": r["f_MHz"], "eps": r["eps"], "status": r["status"],
+                {"sweep": r["sweep"], "case": case, "f_MHz": r["f_MHz"], "eps": r["eps"],
+                 "status": r["status"],
                  "periods_run": r["periods_run"]}, "map", abs(float(r["u_settled_m_per_s"])),
                 float(r["u_uncertainty_m_per_s"]), by_f[f])
             # Speeds are compared where both runs ran to their end; a run
@@ -144,7 +148,7 @@ def write_against_dense(root, rows, path):
                 difference = abs(float(r["u_settled_m_per_s"])) - abs(float(g["u_settled_m_per_s"]))
                 row["within_uncertainties_and_drifts"] = int(abs(difference) <= bound + 1e-12)
             out.append(row)
-    results.write_rows(path, ["case", "f_MHz", "eps", "map_status", "map_periods",
+    results.write_rows(path, ["sweep", "case", "f_MHz", "eps", "map_status", "map_periods",
                               "map_u_m_per_s", "map_uncertainty_m_per_s", "dense_status",
                               "dense_periods", "dense_u_m_per_s", "dense_uncertainty_m_per_s",
                               "within_uncertainties", "within_uncertainties_and_drifts", "same_status",

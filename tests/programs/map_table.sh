@@ -16,7 +16,8 @@
 # the uncertainties (|0.86 - 0.85| <= 0.002 + 0.01), 1.9 MHz not (|-0.3| vs
 # 0.2) but within them and its drift (0.4 m/s), 1.5 MHz (map ok, dense
 # contact) not compared and of another status; eps = 0.6, a frequency the dense sweeps did not run, another
-# defect (w0 = 0.2) and another shell (chi = 1) are left out.
+# defect (w0 = 0.2), another shell (chi = 1) and a shell grid's run are
+# left out.
 set -u
 script=$1; dir=$2
 rm -rf "$dir"; mkdir -p "$dir/results/case-X" "$dir/results/case-Y" "$dir/results/case-I" \
@@ -83,6 +84,9 @@ mkdir -p results/extend-Z-eps0.1; cp results/case-X/parameters.prm results/exten
 mkdir -p results/case-I-cusp
 { shell 0.5; defect 0.2; } > results/case-I-cusp/parameters.prm
 cp results/design-I/sweep.csv results/case-I-cusp/
+# A shell grid's run with the dense sweeps' shell and defect: not compared.
+mkdir -p results/design-I-reference
+cp results/case-I/parameters.prm results/design-I/sweep.csv results/design-I-reference/
 /usr/bin/python3 "$script" . root > map.log 2>&1 || { cat map.log; fail "map_table.py"; }
 /usr/bin/python3 - <<'PY' || fail "map.csv"
 import csv
@@ -101,11 +105,12 @@ contact = [r for r in rows if r["case"] == "X"][3]
 assert contact["diagnosis"] == "shell self-contact, at t = 1", contact["diagnosis"]
 assert [(r["sweep"], r["f_MHz"], r["eps"]) for r in rows if r["case"] == "I"] == \
     [("case-I", "1.7", "0.8"), ("case-I", "1.9", "0.8"), ("case-I", "1.7", "0.6"), ("case-I", "1.5", "0.8"),
-     ("case-I-cusp", "1.7", "0.8"), ("design-I", "1.7", "0.8")]
+     ("case-I-cusp", "1.7", "0.8"), ("design-I", "1.7", "0.8"), ("design-I-reference", "1.7", "0.8")]
 assert [r["u_drift_m_per_s"] for r in rows if r["case"] == "Y"] == ["0.4"], "the drift"
 assert all(r["u_drift_m_per_s"] == "" for r in rows if r["case"] == "X"), "a drift without periods.csv"
 print("map.csv: %d rows as the rule says" % len(rows))
 against = list(csv.DictReader(open("results/map-vs-dense.csv")))
+assert [r["sweep"] for r in against] == ["case-I"] * 3, [r["sweep"] for r in against]
 got = [(r["f_MHz"], r["eps"], r["map_u_m_per_s"], r["dense_u_m_per_s"], r["within_uncertainties"],
         r["within_uncertainties_and_drifts"], r["same_status"]) for r in against]
 assert got == [("1.7", "0.8", "0.86", "0.85", "1", "", "1"), ("1.9", "0.8", "0.3", "0.2", "0", "1", "1"),
