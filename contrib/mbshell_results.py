@@ -114,6 +114,11 @@ def run_folder(directory, row):
     return os.path.join(directory, f"f{row['f_MHz']}MHz-eps{row['eps']}")
 
 
+def fastest(rows):
+    """The row of the largest settled speed (magnitude, u_settled_m_per_s)."""
+    return max(rows, key=lambda r: abs(float(r["u_settled_m_per_s"])))
+
+
 def pyplot():
     """matplotlib.pyplot without a display (the Agg backend)."""
     import matplotlib

@@ -68,11 +68,16 @@ COLUMNS = ["case", "f_MHz", "eps", "chi_N_per_m", "kb_N_m", "periods_run",
            "run_status", "diagnosis", "sweep", "u_drift_m_per_s"]
 
 
+def has_periods(run):
+    """Whether the run folder (None: no folder) has its periods.csv."""
+    return run is not None and os.path.exists(os.path.join(run, "periods.csv"))
+
+
 def drift(run):
     """The change of the run's two-period means across its settling window
     by a least-squares line, m/s ('' without periods.csv or with fewer than
     two means)."""
-    if not os.path.exists(os.path.join(run, "periods.csv")):
+    if not has_periods(run):
         return ""
     pairs = two_period_means(run)[2]
     n = len(pairs)
@@ -119,30 +124,30 @@ def write_against_dense(root, rows, path):
                     abs(float(r["eps"]) - EPS_F[case]) > 1e-12 or \
                     (float(r["chi_N_per_m"]), float(r["kb_N_m"])) != shell:
                 continue
+            g = by_f[f]
             row = beside_dense(
                 {"sweep": r["sweep"], "case": case, "f_MHz": r["f_MHz"], "eps": r["eps"],
                  "status": r["status"],
                  "periods_run": r["periods_run"]}, "map", abs(float(r["u_settled_m_per_s"])),
-                float(r["u_uncertainty_m_per_s"]), by_f[f])
+                float(r["u_uncertainty_m_per_s"]), g)
             # Speeds are compared where both runs ran to their end; a run
             # stopped at a boundary agrees by reaching the same one.
-            row["same_status"] = int(r["status"] == by_f[f]["status"])
-            if "ok" != r["status"] or "ok" != by_f[f]["status"]:
+            row["same_status"] = int(r["status"] == g["status"])
+            if r["status"] != "ok" or g["status"] != "ok":
                 row["within_uncertainties"] = ""
             # The same rule over the longer run's first periods, as many as
             # the shorter one ran: the two are the same run up to there.
-            n, m = int(by_f[f]["periods"]), int(r["periods_run"])
+            n, m = int(g["periods"]), int(r["periods_run"])
             run = results.run_folder(r["folder"], r)
-            if m >= n and os.path.exists(os.path.join(run, "periods.csv")):
+            if m >= n and has_periods(run):
                 row["map_u_over_dense_periods_m_per_s"] = f"{abs(settled_speed(run, n)[0]):.5g}"
-            dense_run = dense_runs[f][1] if f in dense_runs else ""
-            if n > m and os.path.exists(os.path.join(dense_run, "periods.csv")):
+            dense_run = dense_runs[f][1] if f in dense_runs else None
+            if n > m and has_periods(dense_run):
                 row["dense_u_over_map_periods_m_per_s"] = f"{abs(settled_speed(dense_run, m)[0]):.5g}"
             # With each run's drift across its window added to its
             # uncertainty: a bound on what a later window may give.
             drifts = (r["u_drift_m_per_s"], drift(dense_run))
             if row["within_uncertainties"] != "" and "" not in drifts:
-                g = by_f[f]
                 bound = float(r["u_uncertainty_m_per_s"]) + float(g["u_uncertainty_m_per_s"]) + \
                     sum(abs(float(d)) for d in drifts)
                 difference = abs(float(r["u_settled_m_per_s"])) - abs(float(g["u_settled_m_per_s"]))
@@ -168,11 +173,10 @@ def map_points(rows):
 
 
 def write_fastest(rows, path):
-    """Per map (map_points: the map sweeps with their extensions) and
-    amplitude: the fastest ok run, and the runs of each other status
+    """Per map (rows: map_points, the map sweeps with their extensions)
+    and amplitude: the fastest ok run, and the runs of each other status
     (fastest.csv). The shell grids have design.csv."""
     out = []
-    rows = map_points(rows)
     for case in sorted({r["case"] for r in rows}):
         for eps in sorted({float(r["eps"]) for r in rows if r["case"] == case}):
             at = [r for r in rows if r["case"] == case and float(r["eps"]) == eps]
@@ -184,7 +188,7 @@ def write_fastest(rows, path):
                  "collapse": sum(r["status"] == "collapse" for r in at),
                  "solver_failure": sum(r["status"] == "solver failure" for r in at)}
             if ok:
-                best = max(ok, key=lambda r: abs(float(r["u_settled_m_per_s"])))
+                best = results.fastest(ok)
                 q.update({"f_fastest_MHz": best["f_MHz"],
                           "u_fastest_m_per_s": f"{abs(float(best['u_settled_m_per_s'])):.4g}",
                           "u_uncertainty_m_per_s": f"{float(best['u_uncertainty_m_per_s']):.2g}",
@@ -198,13 +202,12 @@ def write_fastest(rows, path):
 
 
 def write_drives(rows, path):
-    """Per map (map_points): its fastest ok run, and its fastest ok run
+    """Per map (rows: map_points): its fastest ok run, and its fastest ok run
     whose four neighbours on the grid (the next frequency and amplitude up
     and down) ran and are ok (drives.csv): a drive at which a small change
     of frequency or amplitude stays inside the ok region, the drive of a
     shell grid."""
     out = []
-    rows = map_points(rows)
     for case in sorted({r["case"] for r in rows}):
         sweep = f"case-{case}"
         at = {(float(r["f_MHz"]), float(r["eps"])): r for r in rows if r["case"] == case}
@@ -219,7 +222,7 @@ def write_drives(rows, path):
         for drive, keep in (("fastest ok", ok), ("fastest ok inside", lambda k: ok(k) and inside(k))):
             good = [at[k] for k in at if keep(k)]
             if good:
-                best = max(good, key=lambda r: abs(float(r["u_settled_m_per_s"])))
+                best = results.fastest(good)
                 out.append({"sweep": sweep, "case": best["case"], "drive": drive,
                             "f_MHz": best["f_MHz"], "eps": best["eps"],
                             "u_settled_m_per_s": f"{abs(float(best['u_settled_m_per_s'])):.4g}",
@@ -272,8 +275,9 @@ def main():
     path = os.path.join(study, "results", "map.csv")
     results.write_rows(path, COLUMNS, out)
     write_against_dense(root, out, os.path.join(study, "results", "map-vs-dense.csv"))
-    write_fastest(out, os.path.join(study, "results", "fastest.csv"))
-    write_drives(out, os.path.join(study, "results", "drives.csv"))
+    points = map_points(out)
+    write_fastest(points, os.path.join(study, "results", "fastest.csv"))
+    write_drives(points, os.path.join(study, "results", "drives.csv"))
     design = [r for r in out if r["sweep"].startswith("design-")]
     if design:
         results.write_rows(os.path.join(study, "results", "design.csv"),
@@ -283,7 +287,6 @@ def main():
                            sorted(design, key=lambda r: (r["case"], float(r["chi_N_per_m"]),
                                                          float(r["kb_N_m"]))))
     # A figure per map (its sweep with its extensions), not of the shell grids.
-    points = map_points(out)
     for case in sorted({r["case"] for r in points}):
         figure([r for r in points if r["case"] == case], case,
                os.path.join(study, "results", f"map-case-{case}.png"))
@@ -327,7 +330,7 @@ def figure(rows, case, path):
                     ls="none", label=s, clip_on=False)
     good = [r for r in rows if r["status"] == "ok"]
     if good:
-        best = max(good, key=lambda r: abs(float(r["u_settled_m_per_s"])))
+        best = results.fastest(good)
         ax.plot(float(best["f_MHz"]), float(best["eps"]), "*", color="gold", ms=14,
                 mec="k", label="fastest ok: %.3g m/s" % abs(float(best["u_settled_m_per_s"])))
     pad = lambda v: 0.5 * (v[-1] - v[0]) / max(1, len(v) - 1) if len(v) > 1 else 0.1

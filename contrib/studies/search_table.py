@@ -89,7 +89,7 @@ def main():
         sweep = results.rows(os.path.join(folder, "sweep.csv"))
         d = dense(root, case, defect)
         ok = [r for r in d if r["status"] == "ok"]
-        fastest = max(ok, key=lambda r: abs(float(r["u_settled_m_per_s"])))
+        fastest = results.fastest(ok)
         f_best = float(opt["f_best_MHz"])
         table.append({
             "case": case, "defect": defect, "state": opt["state"],

@@ -15,9 +15,9 @@
 # defect and at a frequency they ran are compared, 1.7 MHz agreeing within
 # the uncertainties (|0.86 - 0.85| <= 0.002 + 0.01), 1.9 MHz not (|-0.3| vs
 # 0.2) but within them and its drift (0.4 m/s), 1.5 MHz (map ok, dense
-# contact) not compared and of another status; eps = 0.6, a frequency the dense sweeps did not run, another
-# defect (w0 = 0.2), another shell (chi = 1) and a shell grid's run are
-# left out.
+# contact) not compared and of another status; eps = 0.6, a frequency the
+# dense sweeps did not run, another defect (w0 = 0.2), another shell
+# (chi = 1) and a shell grid's run are left out.
 set -u
 script=$1; dir=$2
 rm -rf "$dir"; mkdir -p "$dir/results/case-X" "$dir/results/case-Y" "$dir/results/case-I" \
